@@ -1,0 +1,21 @@
+#pragma once
+// Subcommand registration for the single `toolsight` binary. Each subsystem
+// adds its subcommands in its own app/src/cli/<name>.cpp; the callback stores
+// an exit status (0 ok, 2 expected failure with one "error: ..." line printed).
+#include <CLI/CLI.hpp>
+
+namespace ts::cli {
+
+struct Outcome {
+  int status = 0;
+};
+
+// Prints "error: <message>" to stderr and returns 2.
+int fail(const std::string& message);
+
+void registerDevices(CLI::App& app, Outcome& outcome);
+void registerRender(CLI::App& app, Outcome& outcome);
+// Further subsystems (calibrate, track, sim, scan, report) register here.
+void registerAll(CLI::App& app, Outcome& outcome);
+
+}  // namespace ts::cli

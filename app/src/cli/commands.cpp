@@ -1,0 +1,16 @@
+#include "app/cli.hpp"
+
+#include <iostream>
+
+namespace ts::cli {
+
+int fail(const std::string& message) {
+  std::cerr << "error: " << message << '\n';
+  return 2;
+}
+
+void registerAll(CLI::App& app, Outcome& outcome) {
+  (void)app; (void)outcome;
+}
+
+}  // namespace ts::cli

@@ -1,0 +1,24 @@
+# Tests: GoogleTest executables registered with CTest through gtest_discover_tests.
+# Labels: unit (pure CPU), render (Vulkan off-screen), window (Xvfb).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# toolsight_test(NAME n SOURCES ... [LIBS ...] [LABELS ...])
+function(toolsight_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main toolsight_warnings)
+  target_compile_definitions(${T_NAME} PRIVATE
+    TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+foreach(suite core engine render window scene scans vision sim interaction viewer bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
