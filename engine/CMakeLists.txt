@@ -1,1 +1,38 @@
+# engine/: the Vulkan renderer. Knows nothing of surgery: it composites a
+# video texture, lit meshes, vector overlays and text onto an off-screen or a
+# window target.
 add_subdirectory(core)
+include(Shaders)
+
+add_library(toolsight_engine STATIC
+  src/context.cpp
+  src/gpu_resources.cpp
+  src/camera.cpp
+  src/mesh.cpp
+  src/overlay.cpp
+  src/font.cpp
+  src/offscreen_target.cpp
+  src/window_target.cpp
+  src/pipelines.cpp
+  src/video_layer.cpp
+  src/renderer.cpp
+  src/image_io.cpp)
+target_include_directories(toolsight_engine PUBLIC include)
+target_link_libraries(toolsight_engine
+  PUBLIC toolsight_core Vulkan::Vulkan glm::glm toolsight_opencv glfw
+  PRIVATE toolsight_warnings Freetype::Freetype OpenImageIO::OpenImageIO)
+target_compile_definitions(toolsight_engine PUBLIC
+  VULKAN_HPP_NO_CONSTRUCTORS GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLFW_INCLUDE_NONE
+  PRIVATE TOOLSIGHT_FONT_PATH="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+# vulkan_raii.hpp is large: precompile it once for the engine's sources.
+target_precompile_headers(toolsight_engine PRIVATE <vulkan/vulkan_raii.hpp>)
+
+toolsight_embed_shaders(TARGET toolsight_engine SOURCES
+  ${PROJECT_SOURCE_DIR}/shaders/video.vert
+  ${PROJECT_SOURCE_DIR}/shaders/video.frag
+  ${PROJECT_SOURCE_DIR}/shaders/mesh.vert
+  ${PROJECT_SOURCE_DIR}/shaders/mesh.frag
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+  ${PROJECT_SOURCE_DIR}/shaders/text.vert
+  ${PROJECT_SOURCE_DIR}/shaders/text.frag)

@@ -10,7 +10,8 @@ int fail(const std::string& message) {
 }
 
 void registerAll(CLI::App& app, Outcome& outcome) {
-  (void)app; (void)outcome;
+  registerDevices(app, outcome);
+  registerRender(app, outcome);
 }
 
 }  // namespace ts::cli

@@ -1,0 +1,2 @@
+target_sources(toolsight_app PRIVATE scene_render.cpp)
+target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/render.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli/devices.cpp)

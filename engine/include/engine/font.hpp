@@ -1,0 +1,63 @@
+#pragma once
+// Glyph atlas: FreeType rasterises each (glyph, pixel size) once into an R8
+// atlas (shelf-packed, 3 px of empty padding for the outline); text is laid
+// out on whole pixels so atlas texels map 1:1 to screen pixels.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/result.hpp"
+
+namespace ts::gfx {
+
+struct GlyphQuad {
+  glm::vec2 p0, p1;    // pixel-centre coordinates of the quad's top-left and bottom-right corners
+  glm::vec2 uv0, uv1;  // atlas texel coordinates
+};
+
+class FontAtlas {
+ public:
+  static constexpr int kPad = 2;  // quads extend this far beyond the glyph for the outline
+  static Result<std::unique_ptr<FontAtlas>> load(const std::filesystem::path& ttf, int atlasSize = 1024);
+  static std::filesystem::path defaultFont();  // DejaVu Sans (fonts-dejavu-core)
+  ~FontAtlas();
+  FontAtlas(const FontAtlas&) = delete;
+  FontAtlas& operator=(const FontAtlas&) = delete;
+
+  // Appends quads for UTF-8 text starting at `baseline` (invalid bytes render as U+FFFD).
+  void layout(std::string_view utf8, float sizePx, glm::vec2 baseline, std::vector<GlyphQuad>& out);
+  // Advance width of the text in px.
+  float measure(std::string_view utf8, float sizePx);
+
+  int size() const { return size_; }
+  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  bool dirty() const { return dirty_; }
+  void clearDirty() { dirty_ = false; }
+
+ private:
+  struct Glyph {
+    int x = 0, y = 0, w = 0, h = 0;  // atlas rect
+    int left = 0, top = 0;           // bearing
+    float advance = 0;
+  };
+  FontAtlas() = default;
+  const Glyph& glyph(char32_t cp, int px);
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int size_ = 0;
+  std::vector<std::uint8_t> pixels_;
+  std::unordered_map<std::uint64_t, Glyph> glyphs_;
+  int shelfX_ = 0, shelfY_ = 0, shelfH_ = 0;
+  bool dirty_ = true;
+};
+
+// Decodes UTF-8; invalid sequences yield U+FFFD. Exposed for tests.
+std::vector<char32_t> decodeUtf8(std::string_view s);
+
+}  // namespace ts::gfx

@@ -1,0 +1,121 @@
+#pragma once
+// The renderer: composites, in this order, (1) the video frame, (2) lit
+// meshes with depth (opaque, then translucent triangles sorted back to
+// front), (3) the vector overlay, (4) text — into an off-screen or a window
+// target. Frames in flight each own their command buffer, fence, staging
+// memory and vertex buffers; nothing is created per frame after warm-up,
+// and anything replaced is retired until its slot's fence has signalled.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <opencv2/core.hpp>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "core/result.hpp"
+#include "engine/camera.hpp"
+#include "engine/context.hpp"
+#include "engine/mesh.hpp"
+#include "engine/overlay.hpp"
+#include "engine/target.hpp"
+
+namespace ts::gfx {
+
+using MeshHandle = std::uint32_t;
+
+struct MeshDraw {
+  MeshHandle mesh = 0;
+  glm::mat4 model{1.0f};  // object -> camera frame (mm), rigid
+  glm::vec4 tint{1.0f};   // multiplies the vertex colours (alpha too)
+};
+
+struct Lighting {
+  float referenceMm = 80.0f;  // distance at which the light at the lens has unit intensity (inverse square)
+  float ambient = 0.18f;
+  float specular = 0.35f;
+  float shininess = 40.0f;
+};
+
+struct FrameContent {
+  const cv::Mat* video = nullptr;     // BGR8 (CV_8UC3), any size; nullptr: clearColor
+  glm::vec4 clearColor{0, 0, 0, 1};
+  bool undistortVideo = false;        // through the table set by Renderer::setUndistortion
+  std::vector<MeshDraw> meshes;
+  Lighting lighting;
+  Overlay overlay;                    // vector overlay + text items; camera set by the renderer
+  void clear() {
+    video = nullptr;
+    meshes.clear();
+    overlay.clear();
+  }
+};
+
+class FontAtlas;
+struct FrameSlot;
+struct Pipelines;
+
+class Renderer {
+ public:
+  static constexpr std::uint32_t kFramesInFlight = 2;
+
+  static Result<std::unique_ptr<Renderer>> create(const Context& ctx, RenderTarget& target, const Intrinsics& camera);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void setCamera(const Intrinsics& camera) { camera_ = camera; }
+  const Intrinsics& camera() const { return camera_; }
+
+  // Uploads a mesh once (warm-up); returns its handle.
+  Result<MeshHandle> addMesh(const MeshData& mesh);
+  // Builds the undistortion table for video of the camera's size (computed once).
+  Status setUndistortion(const Intrinsics& cameraWithDistortion);
+
+  // Records and submits one frame; returns once submitted (and presented).
+  // `rendered` (optional) tells whether a frame was drawn (a minimised window draws none).
+  Status render(FrameContent& frame, bool* rendered = nullptr);
+  // Renders and reads the result back as a BGR8 image (off-screen or a presentable
+  // swapchain image with TRANSFER_SRC), waiting for the GPU.
+  Result<cv::Mat> renderAndRead(FrameContent& frame);
+  // Waits until every submitted frame is done.
+  void waitIdle();
+
+  std::uint64_t framesRendered() const { return frameNumber_; }
+  // Resources created after warm-up (growth of buffers, resized images): 0 in steady state.
+  std::uint64_t lateAllocations() const { return lateAllocations_; }
+  void markWarm() { warm_ = true; }
+
+ private:
+  Renderer(const Context& ctx, RenderTarget& target) : ctx_(ctx), target_(target) {}
+  Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
+  Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr);
+  Status ensureAtlas();
+  void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
+  Status submitFrame(FrameContent& frame, bool readback, bool* rendered, FrameSlot** used);
+  void countAllocation() {
+    if (warm_) ++lateAllocations_;
+  }
+
+  const Context& ctx_;
+  RenderTarget& target_;
+  Intrinsics camera_;
+  std::unique_ptr<Pipelines> pipelines_;
+  std::vector<std::unique_ptr<FrameSlot>> slots_;
+  struct MeshGpu;
+  std::vector<std::unique_ptr<MeshGpu>> meshes_;
+  std::unique_ptr<FontAtlas> font_;
+  struct SharedImages;
+  std::unique_ptr<SharedImages> shared_;
+  vk::raii::DescriptorPool descriptorPool_{nullptr};
+  vk::raii::DescriptorSet atlasSet_{nullptr};
+  std::uint64_t frameNumber_ = 0;
+  std::uint64_t lateAllocations_ = 0;
+  bool warm_ = false;
+  // Scratch reused every frame (no per-frame allocation once grown).
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
+};
+
+}  // namespace ts::gfx

@@ -1,0 +1,135 @@
+#include "engine/font.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/log.hpp"
+
+namespace ts::gfx {
+
+struct FontAtlas::Impl {
+  FT_Library library = nullptr;
+  FT_Face face = nullptr;
+  ~Impl() {
+    if (face) FT_Done_Face(face);
+    if (library) FT_Done_FreeType(library);
+  }
+};
+
+std::vector<char32_t> decodeUtf8(std::string_view s) {
+  std::vector<char32_t> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int len = 0;
+    char32_t cp = 0;
+    if (c < 0x80) { cp = c; len = 1; }
+    else if ((c & 0xE0) == 0xC0) { cp = c & 0x1F; len = 2; }
+    else if ((c & 0xF0) == 0xE0) { cp = c & 0x0F; len = 3; }
+    else if ((c & 0xF8) == 0xF0) { cp = c & 0x07; len = 4; }
+    else { out.push_back(0xFFFD); ++i; continue; }
+    if (i + static_cast<std::size_t>(len) > s.size()) { out.push_back(0xFFFD); break; }
+    bool ok = true;
+    for (int k = 1; k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((cc & 0xC0) != 0x80) { ok = false; break; }
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    const bool overlong = (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000);
+    if (!ok || overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+      out.push_back(0xFFFD);
+      ++i;
+      continue;
+    }
+    out.push_back(cp);
+    i += static_cast<std::size_t>(len);
+  }
+  return out;
+}
+
+std::filesystem::path FontAtlas::defaultFont() { return TOOLSIGHT_FONT_PATH; }
+
+FontAtlas::~FontAtlas() = default;
+
+Result<std::unique_ptr<FontAtlas>> FontAtlas::load(const std::filesystem::path& ttf, int atlasSize) {
+  std::unique_ptr<FontAtlas> a(new FontAtlas());
+  a->impl_ = std::make_unique<Impl>();
+  if (FT_Init_FreeType(&a->impl_->library) != 0) return makeError("FreeType: initialisation failed");
+  if (FT_New_Face(a->impl_->library, ttf.c_str(), 0, &a->impl_->face) != 0) {
+    return makeError(ttf.string() + ": cannot load font (Debian package fonts-dejavu-core)");
+  }
+  a->size_ = atlasSize;
+  a->pixels_.assign(static_cast<std::size_t>(atlasSize) * static_cast<std::size_t>(atlasSize), 0);
+  return a;
+}
+
+const FontAtlas::Glyph& FontAtlas::glyph(char32_t cp, int px) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(px) << 32) | cp;
+  if (auto it = glyphs_.find(key); it != glyphs_.end()) return it->second;
+  Glyph g;
+  FT_Face face = impl_->face;
+  FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(px));
+  FT_UInt index = FT_Get_Char_Index(face, cp);
+  if (index == 0) index = FT_Get_Char_Index(face, 0xFFFD);
+  if (FT_Load_Glyph(face, index, FT_LOAD_DEFAULT) == 0 && FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
+    const FT_Bitmap& bm = face->glyph->bitmap;
+    g.w = static_cast<int>(bm.width);
+    g.h = static_cast<int>(bm.rows);
+    g.left = face->glyph->bitmap_left;
+    g.top = face->glyph->bitmap_top;
+    g.advance = static_cast<float>(face->glyph->advance.x) / 64.0f;
+    const int pad = kPad + 1;
+    if (shelfX_ + g.w + 2 * pad > size_) {
+      shelfX_ = 0;
+      shelfY_ += shelfH_;
+      shelfH_ = 0;
+    }
+    if (shelfY_ + g.h + 2 * pad > size_) {
+      log::warn("font atlas full; glyph not drawn");
+      g.w = g.h = 0;
+    } else {
+      g.x = shelfX_ + pad;
+      g.y = shelfY_ + pad;
+      for (int r = 0; r < g.h; ++r) {
+        const unsigned char* src = bm.buffer + static_cast<std::ptrdiff_t>(r) * bm.pitch;
+        std::copy(src, src + g.w, pixels_.begin() + static_cast<std::ptrdiff_t>((g.y + r) * size_ + g.x));
+      }
+      shelfX_ += g.w + 2 * pad;
+      shelfH_ = std::max(shelfH_, g.h + 2 * pad);
+      dirty_ = true;
+    }
+  }
+  return glyphs_.emplace(key, g).first->second;
+}
+
+void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, std::vector<GlyphQuad>& out) {
+  const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
+  float pen = std::round(baseline.x);
+  const float by = std::round(baseline.y);
+  for (const char32_t cp : decodeUtf8(utf8)) {
+    const Glyph& g = glyph(cp, px);
+    if (g.w > 0 && g.h > 0) {
+      const float x0 = pen + static_cast<float>(g.left - kPad), y0 = by - static_cast<float>(g.top + kPad);
+      const float w = static_cast<float>(g.w + 2 * kPad), h = static_cast<float>(g.h + 2 * kPad);
+      GlyphQuad q;
+      q.p0 = {x0 - 0.5f, y0 - 0.5f};
+      q.p1 = {x0 + w - 0.5f, y0 + h - 0.5f};
+      q.uv0 = {static_cast<float>(g.x - kPad), static_cast<float>(g.y - kPad)};
+      q.uv1 = q.uv0 + glm::vec2(w, h);
+      out.push_back(q);
+    }
+    pen += std::round(g.advance);
+  }
+}
+
+float FontAtlas::measure(std::string_view utf8, float sizePx) {
+  const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
+  float pen = 0;
+  for (const char32_t cp : decodeUtf8(utf8)) pen += std::round(glyph(cp, px).advance);
+  return pen;
+}
+
+}  // namespace ts::gfx

@@ -1,0 +1,48 @@
+#pragma once
+// The renderer's graphics pipelines (dynamic rendering, one colour format,
+// D32 depth). Private to the engine.
+#include <vulkan/vulkan_raii.hpp>
+
+#include "engine/context.hpp"
+
+namespace ts::gfx {
+
+inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+
+struct Pipelines {
+  vk::raii::DescriptorSetLayout videoSetLayout{nullptr};  // video + remap samplers
+  vk::raii::DescriptorSetLayout atlasSetLayout{nullptr};  // glyph atlas
+  vk::raii::PipelineLayout videoLayout{nullptr};
+  vk::raii::PipelineLayout meshLayout{nullptr};
+  vk::raii::PipelineLayout overlayLayout{nullptr};
+  vk::raii::PipelineLayout textLayout{nullptr};
+  vk::raii::Pipeline video{nullptr};
+  vk::raii::Pipeline meshOpaque{nullptr};
+  vk::raii::Pipeline meshTranslucent{nullptr};
+  vk::raii::Pipeline overlayFlat{nullptr};
+  vk::raii::Pipeline overlayDepth{nullptr};
+  vk::raii::Pipeline text{nullptr};
+
+  static Pipelines create(const Context& ctx, vk::Format colorFormat);  // throws vk::SystemError
+};
+
+struct VideoPush {
+  float clearColor[4];
+  float viewport[2];
+  int mode;
+  int pad;
+};
+
+struct MeshPush {
+  float model[16];
+  float projA[4];  // m00, m20, m11, m21 of the projection
+  float projB[4];  // m22, m32
+  float tint[4];
+  float light[4];
+};
+
+struct ViewportPush {
+  float viewport[2];
+};
+
+}  // namespace ts::gfx

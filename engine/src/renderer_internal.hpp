@@ -1,0 +1,78 @@
+#pragma once
+// Per-frame-slot state of the renderer (private to the engine).
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "engine/font.hpp"
+#include "engine/gpu_resources.hpp"
+#include "engine/renderer.hpp"
+#include "pipelines.hpp"
+
+namespace ts::gfx {
+
+struct FrameSlot {
+  vk::raii::CommandPool pool{nullptr};
+  vk::raii::CommandBuffer cb{nullptr};
+  vk::raii::Fence fence{nullptr};        // signalled when this slot's last submission finished
+  vk::raii::Semaphore acquired{nullptr};  // swapchain image ready (window targets)
+  GpuImage depth;
+  vk::Extent2D depthExtent{};
+  GpuBuffer videoStaging;
+  GpuImage video;
+  cv::Size videoSize{0, 0};
+  bool hasVideo = false;
+  bool videoUploadPending = false;
+  vk::raii::DescriptorSet videoSet{nullptr};
+  GpuBuffer overlayVertices, textVertices, translucentVertices;
+  std::uint32_t textVertexCount = 0, translucentVertexCount = 0;
+  GpuBuffer readback;
+  vk::Format readbackFormat = vk::Format::eUndefined;
+  vk::Extent2D readbackExtent{};
+  // Replaced resources, destroyed once this slot's fence has signalled again.
+  std::vector<GpuBuffer> retiredBuffers;
+  std::vector<GpuImage> retiredImages;
+  bool submitted = false;
+};
+
+struct Renderer::MeshGpu {
+  GpuBuffer vertices, indices;
+  std::uint32_t indexCount = 0;
+  bool opaque = true;
+  MeshData cpu;  // kept for sorting translucent triangles
+};
+
+struct Renderer::SharedImages {
+  vk::raii::Sampler linear{nullptr};
+  GpuImage dummy;  // 1x1, bound where no video / no remap table exists
+  GpuImage remap;  // RG32F: source pixel of every output pixel
+  bool hasRemap = false;
+  GpuImage atlas;  // R8 glyph atlas
+  bool atlasValid = false;
+};
+
+struct TextVertex {
+  glm::vec2 pos;
+  glm::vec2 uv;
+  glm::vec4 color;
+};
+
+struct TriangleKey {
+  float depth;
+  std::uint32_t first;  // index into the scratch triangle vertices
+};
+
+struct Renderer::Scratch {
+  std::vector<MeshVertex> triangles;
+  std::vector<TriangleKey> keys;
+  std::vector<MeshVertex> sorted;
+  std::vector<GlyphQuad> quads;
+  std::vector<TextVertex> text;
+};
+
+// Grows `buffer` to hold `bytes` (retiring the old one in `slot`); true when it allocated.
+Result<bool> ensureCapacity(const Context& ctx, FrameSlot& slot, GpuBuffer& buffer, vk::DeviceSize bytes,
+                            vk::BufferUsageFlags usage);
+
+}  // namespace ts::gfx
