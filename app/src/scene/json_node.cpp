@@ -32,22 +32,19 @@ namespace {
 // at line L, column C: <reason>; last read: '<token>'[; expected ...]". The
 // token may hold the offending raw bytes (invalid UTF-8), so it is dropped
 // to keep the message one clean line.
-std::string cleanParseReason(const std::string& what, std::string* lineColumn) {
+std::string cleanParseReason(const std::string& what) {
   std::string reason = what;
   const std::string atLine = "parse error at ";
   if (auto p = reason.find(atLine); p != std::string::npos) {
     reason = reason.substr(p + atLine.size());
-    if (auto colon = reason.find(": "); colon != std::string::npos) {
-      *lineColumn = reason.substr(0, colon);  // "line L, column C"
-      reason = reason.substr(colon + 2);
-    }
+    if (auto colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
   } else if (auto close = reason.find("] "); close != std::string::npos) {
     reason = reason.substr(close + 2);  // "[json.exception.out_of_range.406] ..."
   }
   const std::string lastRead = "; last read: '";
   if (auto p = reason.find(lastRead); p != std::string::npos) {
     const std::string expected = "'; expected ";
-    if (auto e = reason.rfind(expected); e != std::string::npos && e >= p + lastRead.size() - 1) {
+    if (auto e = reason.rfind(expected); e != std::string::npos && e + 1 >= p + lastRead.size()) {
       reason.erase(p, e + 1 - p);
     } else {
       reason.erase(p);
@@ -57,6 +54,24 @@ std::string cleanParseReason(const std::string& what, std::string* lineColumn) {
     if (c == '\n' || c == '\r') c = ' ';
   }
   return reason;
+}
+
+// "line L, column C" (1-based, columns in bytes) of the last byte the lexer
+// read; `bytesRead` is parse_error::byte. nlohmann's own line/column says
+// "column 0" when that byte is a line break, so it is computed here, and a
+// line break read past the end of a token counts as the token's line.
+std::string lineColumn(const std::string& text, std::size_t bytesRead) {
+  std::size_t idx = bytesRead == 0 ? 0 : bytesRead - 1;
+  if (idx >= text.size()) idx = text.empty() ? 0 : text.size() - 1;
+  if (idx > 0 && (text[idx] == '\n' || text[idx] == '\r')) --idx;
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < idx && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(idx - lineStart + 1);
 }
 
 // Tracks the JSON pointer of the value being parsed, to name duplicate keys.
@@ -123,10 +138,10 @@ json parseJsonText(const std::string& text, const std::string& file) {
   json doc;
   try {
     doc = json::parse(text, std::ref(finder), /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const json::exception& e) {
-    std::string lineColumn;
-    std::string reason = cleanParseReason(e.what(), &lineColumn);
-    throw SceneError(file + ": invalid JSON" + (lineColumn.empty() ? "" : " at " + lineColumn) + ": " + reason);
+  } catch (const json::parse_error& e) {
+    throw SceneError(file + ": invalid JSON at " + lineColumn(text, e.byte) + ": " + cleanParseReason(e.what()));
+  } catch (const json::exception& e) {  // number overflow (out_of_range.406) carries no position
+    throw SceneError(file + ": invalid JSON: " + cleanParseReason(e.what()));
   }
   if (finder.duplicate()) throw SceneError(file + ": " + *finder.duplicate() + ": duplicate key");
   return doc;

@@ -1,0 +1,1 @@
+toolsight_test(NAME test_scene SOURCES test_scene.cpp LIBS toolsight_app LABELS unit)
