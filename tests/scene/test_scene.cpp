@@ -3,8 +3,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -499,6 +501,13 @@ TEST_F(SceneParse, LoadSceneResolvesImagesAgainstTheFilesFolder) {
   EXPECT_EQ(e.message(), bad.string() + ": /background/image: cannot read \"tissue.png\"");
 }
 
+TEST_F(SceneParse, AbsoluteImagePathIsKept) {
+  const fs::path image = fs::absolute(dir_ / "tissue.png").lexically_normal();
+  const nlohmann::json path = image.string();
+  const Scene s = parsed("{" + kCamera + R"(, "background": {"image": )" + path.dump() + R"(}, "layers": []})");
+  EXPECT_EQ(*s.background.image, image);
+}
+
 TEST_F(SceneParse, LoadSceneMissingFile) {
   const fs::path file = dir_ / "nope.json";
   auto r = loadScene(file);
@@ -507,6 +516,47 @@ TEST_F(SceneParse, LoadSceneMissingFile) {
   auto d = loadScene(dir_);
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.message(), dir_.string() + ": is a directory, expected a scene file");
+}
+
+// The committed scenes: every golden scene parses, every bad one fails with
+// the message listed beside it (the CLI error tests rely on both).
+TEST(SceneFiles, GoldenScenesParse) {
+  const fs::path folder = fs::path(TOOLSIGHT_SOURCE_DIR) / "tests" / "scenes";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".json") continue;
+    ++count;
+    auto r = loadScene(entry.path());
+    ASSERT_TRUE(r.ok()) << r.message();
+    EXPECT_LE(r->width, 640) << entry.path();
+    EXPECT_LE(r->height, 480) << entry.path();
+    EXPECT_FALSE(r->layers.empty() && !r->background.image) << entry.path() << ": draws nothing";
+  }
+  EXPECT_GE(count, 10);
+}
+
+TEST(SceneFiles, BadScenesGiveTheirListedMessage) {
+  const fs::path folder = fs::path(TOOLSIGHT_SOURCE_DIR) / "tests" / "scenes" / "bad";
+  std::map<std::string, std::string> expected;
+  std::ifstream list(folder / "expected_errors.txt");
+  ASSERT_TRUE(list.good());
+  for (std::string line; std::getline(list, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    expected[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".json") continue;
+    ++count;
+    const std::string name = entry.path().filename().string();
+    ASSERT_TRUE(expected.count(name)) << name << " is not listed in expected_errors.txt";
+    auto r = loadScene(entry.path());
+    ASSERT_FALSE(r.ok()) << name;
+    EXPECT_EQ(r.message(), entry.path().string() + ": " + expected[name]);
+  }
+  EXPECT_EQ(count, static_cast<int>(expected.size()));
 }
 
 }  // namespace
