@@ -298,6 +298,11 @@ TEST_F(SceneParse, TopLevelShape) {
             "scene.json: /widht: unknown key \"widht\" (expected width, height, camera, background, layers)");
   EXPECT_EQ(errorOf("{" + kCamera + R"(, "layers": [], "a/b~c": 3})"),
             "scene.json: /a~1b~0c: unknown key \"a/b~c\" (expected width, height, camera, background, layers)");
+  EXPECT_EQ(errorOf("{" + kCamera + R"(, "layers": [], "a\nb": 3})"),
+            "scene.json: /a\\u000ab: unknown key \"a\\nb\" (expected width, height, camera, background, layers)");
+  EXPECT_EQ(errorOf(withLayers(R"({"type": "me\"sh"})")),
+            "scene.json: /layers/0/type: unknown layer type \"me\\\"sh\" (expected mesh, lines, polygon, marker, arc, "
+            "sector, text)");
   EXPECT_EQ(errorOf("{" + kCamera + R"(, "layers": [], "width": 640, "width": 320})"),
             "scene.json: /width: duplicate key");
   EXPECT_EQ(errorOf(withLayers(R"({"type": "lines", "points": [[0, 0], [1, 1]]},

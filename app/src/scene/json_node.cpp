@@ -26,7 +26,29 @@ std::string escapePointerToken(std::string_view token) {
   return out;
 }
 
+std::string quoted(const std::string& s) {
+  return json(s).dump(-1, ' ', /*ensure_ascii=*/false, json::error_handler_t::replace);
+}
+
 namespace {
+
+// Control characters (from escaped keys, say) would break the one-line rule.
+std::string oneLine(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\u00";
+      out += hex[u >> 4];
+      out += hex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 // nlohmann's parse_error text is "[json.exception.parse_error.101] parse error
 // at line L, column C: <reason>; last read: '<token>'[; expected ...]". The
@@ -49,9 +71,6 @@ std::string cleanParseReason(const std::string& what) {
     } else {
       reason.erase(p);
     }
-  }
-  for (char& c : reason) {
-    if (c == '\n' || c == '\r') c = ' ';
   }
   return reason;
 }
@@ -139,16 +158,16 @@ json parseJsonText(const std::string& text, const std::string& file) {
   try {
     doc = json::parse(text, std::ref(finder), /*allow_exceptions=*/true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
-    throw SceneError(file + ": invalid JSON at " + lineColumn(text, e.byte) + ": " + cleanParseReason(e.what()));
+    throw SceneError(oneLine(file + ": invalid JSON at " + lineColumn(text, e.byte) + ": " + cleanParseReason(e.what())));
   } catch (const json::exception& e) {  // number overflow (out_of_range.406) carries no position
-    throw SceneError(file + ": invalid JSON: " + cleanParseReason(e.what()));
+    throw SceneError(oneLine(file + ": invalid JSON: " + cleanParseReason(e.what())));
   }
-  if (finder.duplicate()) throw SceneError(file + ": " + *finder.duplicate() + ": duplicate key");
+  if (finder.duplicate()) throw SceneError(oneLine(file + ": " + *finder.duplicate() + ": duplicate key"));
   return doc;
 }
 
 void Node::fail(const std::string& problem) const {
-  throw SceneError(*file_ + ": " + pointer_ + ": " + problem);
+  throw SceneError(oneLine(*file_ + ": " + pointer_ + ": " + problem));
 }
 
 std::string Node::describeType() const {
@@ -175,7 +194,7 @@ void Node::allowOnlyKeys(std::initializer_list<std::string_view> keys) const {
     std::string list;
     for (auto allowed : keys) list += (list.empty() ? "" : ", ") + std::string(allowed);
     Node(item.value(), pointer_ + '/' + escapePointerToken(k), *file_)
-        .fail("unknown key \"" + k + "\" (expected " + list + ")");
+        .fail("unknown key " + quoted(k) + " (expected " + list + ")");
   }
 }
 

@@ -22,6 +22,8 @@ struct SceneError : std::runtime_error {
 
 // Shortest round-trip decimal form of a number, for messages ("2", "0.5").
 std::string formatNumber(double v);
+// A string as a JSON string literal ("a\"b"), for messages.
+std::string quoted(const std::string& s);
 // RFC 6901 escaping of one reference token ("~" -> "~0", "/" -> "~1").
 std::string escapePointerToken(std::string_view token);
 

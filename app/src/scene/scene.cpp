@@ -13,6 +13,7 @@ namespace ts::scene {
 namespace {
 
 using detail::formatNumber;
+using detail::quoted;
 using detail::Node;
 using detail::SceneError;
 
@@ -83,7 +84,7 @@ Space readSpace(const Node& layer) {
   const std::string name = s->string();
   if (name == "pixel") return Space::Pixel;
   if (name == "camera") return Space::Camera;
-  s->fail("unknown space \"" + name + "\" (expected pixel or camera)");
+  s->fail("unknown space " + quoted(name) + " (expected pixel or camera)");
 }
 
 bool readDepthTest(const Node& layer, Space space) {
@@ -121,7 +122,7 @@ MeshLayer readMesh(const Node& n) {
   const Node shape = n.member("shape");
   const std::string name = shape.string();
   auto rejectKey = [&](std::string_view key) {
-    if (auto k = n.optionalMember(key)) k->fail("not used by shape \"" + name + "\"");
+    if (auto k = n.optionalMember(key)) k->fail("not used by shape " + quoted(name));
   };
   if (name == "box") {
     m.shape = MeshLayer::Shape::Box;
@@ -141,7 +142,7 @@ MeshLayer readMesh(const Node& n) {
     m.radius = n.member("radius").positiveNumber();
     m.length = n.member("length").positiveNumber();
   } else {
-    shape.fail("unknown shape \"" + name + "\" (expected box, sphere, cylinder)");
+    shape.fail("unknown shape " + quoted(name) + " (expected box, sphere, cylinder)");
   }
   if (auto pose = n.optionalMember("pose")) {
     pose->allowOnlyKeys({"translation", "rotation_deg"});
@@ -184,7 +185,7 @@ MarkerLayer readMarker(const Node& n) {
     if (name == "+") m.shape = MarkerLayer::Shape::Plus;
     else if (name == "x") m.shape = MarkerLayer::Shape::Cross;
     else if (name == "circle") m.shape = MarkerLayer::Shape::Circle;
-    else s->fail("unknown marker shape \"" + name + "\" (expected +, x, circle)");
+    else s->fail("unknown marker shape " + quoted(name) + " (expected +, x, circle)");
   }
   m.size = optionalPositive(n, "size", m.size);
   m.width = optionalPositive(n, "width", m.width);
@@ -243,7 +244,7 @@ Layer readLayer(const Node& n) {
   if (name == "arc") return readArc(n);
   if (name == "sector") return readSector(n);
   if (name == "text") return readText(n);
-  type.fail("unknown layer type \"" + name + "\" (expected mesh, lines, polygon, marker, arc, sector, text)");
+  type.fail("unknown layer type " + quoted(name) + " (expected mesh, lines, polygon, marker, arc, sector, text)");
 }
 
 Camera readCamera(const Node& n) {
@@ -285,9 +286,9 @@ Background readBackground(const Node& n, const Camera& camera, const std::filesy
     const std::filesystem::path resolved = (baseDir / std::filesystem::path(written)).lexically_normal();
     std::error_code ec;
     std::ifstream probe(resolved, std::ios::binary);
-    if (!probe || std::filesystem::is_directory(resolved, ec)) image->fail("cannot read \"" + written + "\"");
+    if (!probe || std::filesystem::is_directory(resolved, ec)) image->fail("cannot read " + quoted(written));
     if (!cv::haveImageReader(resolved.string())) {
-      image->fail("\"" + written + "\" is not an image format OpenCV can read");
+      image->fail(quoted(written) + " is not an image format OpenCV can read");
     }
     b.image = resolved;
   } else {
