@@ -24,6 +24,8 @@ Result<bool> ensureCapacity(const Context& ctx, FrameSlot& slot, GpuBuffer& buff
   return true;
 }
 
+Renderer::Renderer(const Context& ctx, RenderTarget& target) : ctx_(ctx), target_(target) {}
+
 Renderer::~Renderer() { waitIdle(); }
 
 void Renderer::waitIdle() {

@@ -88,7 +88,7 @@ class Renderer {
   void markWarm() { warm_ = true; }
 
  private:
-  Renderer(const Context& ctx, RenderTarget& target) : ctx_(ctx), target_(target) {}
+  Renderer(const Context& ctx, RenderTarget& target);
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr);
   Status ensureAtlas();
@@ -102,13 +102,13 @@ class Renderer {
   RenderTarget& target_;
   Intrinsics camera_;
   std::unique_ptr<Pipelines> pipelines_;
+  vk::raii::DescriptorPool descriptorPool_{nullptr};  // before every set allocated from it
   std::vector<std::unique_ptr<FrameSlot>> slots_;
   struct MeshGpu;
   std::vector<std::unique_ptr<MeshGpu>> meshes_;
   std::unique_ptr<FontAtlas> font_;
   struct SharedImages;
   std::unique_ptr<SharedImages> shared_;
-  vk::raii::DescriptorPool descriptorPool_{nullptr};
   vk::raii::DescriptorSet atlasSet_{nullptr};
   std::uint64_t frameNumber_ = 0;
   std::uint64_t lateAllocations_ = 0;
