@@ -279,13 +279,13 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   cb.setScissor(0, vk::Rect2D{{0, 0}, ext});
   const float viewport[2] = {static_cast<float>(ext.width), static_cast<float>(ext.height)};
 
-  // 1. Video (or the clear colour).
-  {
+  // 1. Video (the clear colour already fills the target when there is none).
+  if (frame.video != nullptr && slot.hasVideo) {
     VideoPush push{};
     std::memcpy(push.clearColor, &cc, sizeof(push.clearColor));
     push.viewport[0] = viewport[0];
     push.viewport[1] = viewport[1];
-    push.mode = frame.video == nullptr || !slot.hasVideo ? 0 : (frame.undistortVideo && shared_->hasRemap ? 2 : 1);
+    push.mode = frame.undistortVideo && shared_->hasRemap ? 2 : 1;
     cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.video);
     cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.videoLayout, 0, *slot.videoSet, {});
     cb.pushConstants<VideoPush>(*pl.videoLayout, vk::ShaderStageFlagBits::eFragment, 0, push);

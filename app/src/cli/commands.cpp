@@ -12,6 +12,7 @@ int fail(const std::string& message) {
 void registerAll(CLI::App& app, Outcome& outcome) {
   registerDevices(app, outcome);
   registerRender(app, outcome);
+  registerDemo(app, outcome);
 }
 
 }  // namespace ts::cli
