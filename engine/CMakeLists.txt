@@ -15,6 +15,7 @@ add_library(toolsight_engine STATIC
   src/window_target.cpp
   src/pipelines.cpp
   src/video_layer.cpp
+  src/volume_layer.cpp
   src/renderer.cpp
   src/image_io.cpp)
 target_include_directories(toolsight_engine PUBLIC include)
@@ -35,4 +36,6 @@ toolsight_embed_shaders(TARGET toolsight_engine SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
   ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
   ${PROJECT_SOURCE_DIR}/shaders/text.vert
-  ${PROJECT_SOURCE_DIR}/shaders/text.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/text.frag
+  ${PROJECT_SOURCE_DIR}/shaders/volume.vert
+  ${PROJECT_SOURCE_DIR}/shaders/volume.frag)

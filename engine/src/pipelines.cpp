@@ -14,6 +14,8 @@
 #include "shaders/text.vert.h"
 #include "shaders/video.frag.h"
 #include "shaders/video.vert.h"
+#include "shaders/volume.frag.h"
+#include "shaders/volume.vert.h"
 
 namespace ts::gfx {
 namespace {
@@ -35,7 +37,8 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
                          const vk::raii::ShaderModule& vs, const vk::raii::ShaderModule& fs,
                          std::span<const vk::VertexInputBindingDescription> bindings,
                          std::span<const vk::VertexInputAttributeDescription> attributes, vk::Format color,
-                         bool depthTest, bool depthWrite, Blend blend) {
+                         bool depthTest, bool depthWrite, Blend blend,
+                         vk::CullModeFlags cull = vk::CullModeFlagBits::eNone) {
   const std::array stages{
       vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vs, .pName = "main"},
       vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fs, .pName = "main"}};
@@ -47,7 +50,7 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
   vk::PipelineInputAssemblyStateCreateInfo ia{.topology = vk::PrimitiveTopology::eTriangleList};
   vk::PipelineViewportStateCreateInfo vp{.viewportCount = 1, .scissorCount = 1};
   vk::PipelineRasterizationStateCreateInfo rs{.polygonMode = vk::PolygonMode::eFill,
-                                              .cullMode = vk::CullModeFlagBits::eNone,
+                                              .cullMode = cull,
                                               .frontFace = vk::FrontFace::eCounterClockwise,
                                               .lineWidth = 1.0f};
   vk::PipelineMultisampleStateCreateInfo ms{.rasterizationSamples = vk::SampleCountFlagBits::e1};
@@ -118,6 +121,7 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
   p.meshLayout = pipelineLayout(dev, nullptr, sizeof(MeshPush), SS::eVertex | SS::eFragment);
   p.overlayLayout = pipelineLayout(dev, nullptr, sizeof(ViewportPush), SS::eVertex);
   p.textLayout = pipelineLayout(dev, &atlasSet, sizeof(ViewportPush), SS::eVertex);
+  p.volumeLayout = pipelineLayout(dev, &videoSet, sizeof(VolumePush), SS::eVertex | SS::eFragment);
 
   const auto videoVs = module(dev, spv_video_vert), videoFs = module(dev, spv_video_frag);
   const auto meshVs = module(dev, spv_mesh_vert), meshFs = module(dev, spv_mesh_frag);
@@ -149,6 +153,11 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
       vk::VertexInputAttributeDescription{1, 0, vk::Format::eR32G32Sfloat, offsetof(TextVertexLayout, uv)},
       vk::VertexInputAttributeDescription{2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(TextVertexLayout, color)}};
   p.text = build(dev, p.textLayout, txVs, txFs, txBinding, txAttr, colorFormat, false, false, Blend::Alpha);
+  // Volumes: the box's far faces (front-facing in Vulkan's terms for the box's inward winding, see
+  // volume.vert), so rays are found with the camera outside or inside the box.
+  const auto volVs = module(dev, spv_volume_vert), volFs = module(dev, spv_volume_frag);
+  p.volume = build(dev, p.volumeLayout, volVs, volFs, {}, {}, colorFormat, false, false, Blend::Alpha,
+                   vk::CullModeFlagBits::eBack);
   return p;
 }
 

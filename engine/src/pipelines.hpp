@@ -16,12 +16,14 @@ struct Pipelines {
   vk::raii::PipelineLayout meshLayout{nullptr};
   vk::raii::PipelineLayout overlayLayout{nullptr};
   vk::raii::PipelineLayout textLayout{nullptr};
+  vk::raii::PipelineLayout volumeLayout{nullptr};
   vk::raii::Pipeline video{nullptr};
   vk::raii::Pipeline meshOpaque{nullptr};
   vk::raii::Pipeline meshTranslucent{nullptr};
   vk::raii::Pipeline overlayFlat{nullptr};
   vk::raii::Pipeline overlayDepth{nullptr};
   vk::raii::Pipeline text{nullptr};
+  vk::raii::Pipeline volume{nullptr};
 
   static Pipelines create(const Context& ctx, vk::Format colorFormat);  // throws vk::SystemError
 };
@@ -40,6 +42,15 @@ struct MeshPush {
   float tint[4];
   float light[4];
 };
+
+struct VolumePush {
+  float boxToCamera[16];
+  float intrinsics[4];  // fx, fy, cx, cy
+  float params[4];      // mode, steps, opacity, iso
+  float values[4];      // value scale, offset, window centre, width
+  float extra[4];       // preset, viewport w, viewport h, unused
+};
+static_assert(sizeof(VolumePush) == 128, "lavapipe guarantees 128 bytes of push constants");
 
 struct ViewportPush {
   float viewport[2];

@@ -168,6 +168,9 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
   if (frame.video != nullptr) {
     if (auto st = uploadVideo(slot, *frame.video); !st) return st;
   }
+  for (const auto& v : frame.volumes) {
+    if (v.volume >= volumes_.size()) return makeError("volume handle " + std::to_string(v.volume) + " is not known");
+  }
   auto& sc = *scratch_;
   // Translucent triangles from every translucent draw, in camera space, sorted far to near.
   sc.triangles.clear();
@@ -327,6 +330,8 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
     cb.bindVertexBuffers(0, *slot.translucentVertices.buffer, vk::DeviceSize{0});
     cb.draw(slot.translucentVertexCount, 1, 0, 0);
   }
+
+  recordVolumes(cb, frame);
 
   // 3. Vector overlay, in the order items were added.
   const ViewportPush vpush{{viewport[0], viewport[1]}};

@@ -43,6 +43,14 @@ struct Renderer::MeshGpu {
   MeshData cpu;  // kept for sorting translucent triangles
 };
 
+struct Renderer::VolumeGpu {
+  GpuImage voxels;  // R16 unorm 3D
+  GpuImage blocks;  // RG16 unorm 3D: min, max per block
+  vk::raii::DescriptorPool pool{nullptr};
+  vk::raii::DescriptorSet set{nullptr};
+  float valueScale = 1.0f, valueOffset = 0.0f;
+};
+
 struct Renderer::SharedImages {
   vk::raii::Sampler linear{nullptr};
   GpuImage dummy;  // 1x1, bound where no video / no remap table exists

@@ -20,6 +20,7 @@
 #include "engine/mesh.hpp"
 #include "engine/overlay.hpp"
 #include "engine/target.hpp"
+#include "engine/volume.hpp"
 
 namespace ts::gfx {
 
@@ -43,11 +44,13 @@ struct FrameContent {
   glm::vec4 clearColor{0, 0, 0, 1};
   bool undistortVideo = false;        // through the table set by Renderer::setUndistortion
   std::vector<MeshDraw> meshes;
+  std::vector<VolumeDraw> volumes;   // ray-marched after the meshes, under the overlay
   Lighting lighting;
   Overlay overlay;                    // vector overlay + text items; camera set by the renderer
   void clear() {
     video = nullptr;
     meshes.clear();
+    volumes.clear();
     overlay.clear();
   }
 };
@@ -70,6 +73,8 @@ class Renderer {
 
   // Uploads a mesh once (warm-up); returns its handle.
   Result<MeshHandle> addMesh(const MeshData& mesh);
+  // Uploads a volume once (3D texture + min/max block grid); refuses > 2 GiB or beyond the device's 3D limit.
+  Result<VolumeHandle> addVolume(const VolumeData& volume);
   // Builds the undistortion table for video of the camera's size (computed once).
   Status setUndistortion(const Intrinsics& cameraWithDistortion);
 
@@ -92,6 +97,7 @@ class Renderer {
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr);
   Status ensureAtlas();
+  void recordVolumes(const vk::raii::CommandBuffer& cb, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
   Status submitFrame(FrameContent& frame, bool readback, bool* rendered, FrameSlot** used);
   void countAllocation() {
@@ -106,6 +112,8 @@ class Renderer {
   std::vector<std::unique_ptr<FrameSlot>> slots_;
   struct MeshGpu;
   std::vector<std::unique_ptr<MeshGpu>> meshes_;
+  struct VolumeGpu;
+  std::vector<std::unique_ptr<VolumeGpu>> volumes_;
   std::unique_ptr<FontAtlas> font_;
   struct SharedImages;
   std::unique_ptr<SharedImages> shared_;

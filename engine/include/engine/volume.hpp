@@ -1,0 +1,40 @@
+#pragma once
+// Volumes for ray marching: 16-bit voxels uploaded once as a 3D texture,
+// plus a coarse min/max grid (one cell per kBlock³ voxels) for empty-space
+// skipping. The engine knows nothing of DICOM: scans/ converts a series into
+// VolumeData; the app maps it into the cube's box.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace ts::gfx {
+
+struct VolumeData {
+  int nx = 0, ny = 0, nz = 0;          // voxels; x fastest, then y, then z
+  std::vector<std::uint16_t> voxels;   // nx*ny*nz stored values
+  float valueScale = 1.0f;             // value = stored * valueScale + valueOffset (e.g. Hounsfield units)
+  float valueOffset = 0.0f;
+};
+
+enum class VolumeMode : int { Mip = 0, Direct = 1, Iso = 2 };
+// Transfer-function presets for direct volume rendering (values in the volume's units).
+enum class VolumePreset : int { CtBone = 0, CtSoftTissue = 1, Mr = 2 };
+
+using VolumeHandle = std::uint32_t;
+
+struct VolumeDraw {
+  VolumeHandle volume = 0;
+  // Maps the unit box [-0.5, 0.5]³ (volume index space, x→i, y→j, z→k) to the camera frame (mm);
+  // its columns carry the box's physical edge lengths.
+  glm::mat4 boxToCamera{1.0f};
+  VolumeMode mode = VolumeMode::Mip;
+  VolumePreset preset = VolumePreset::CtBone;
+  float opacity = 1.0f;        // overall opacity multiplier, 0..1
+  float isoValue = 300.0f;     // iso-surface threshold (volume units)
+  float windowCenter = 400.0f; // MIP grey window (volume units)
+  float windowWidth = 1800.0f;
+  int steps = 128;             // samples along the box diagonal
+};
+
+}  // namespace ts::gfx

@@ -1,0 +1,142 @@
+#version 450
+// Ray marching in the box: MIP, direct volume rendering with presets, or an
+// iso-surface with gradient shading. Early ray termination and empty-space
+// skipping through the coarse min/max grid.
+layout(set = 0, binding = 0) uniform sampler3D uVolume;  // R16 unorm
+layout(set = 0, binding = 1) uniform sampler3D uBlocks;  // RG16 unorm: min, max per block (nearest)
+layout(push_constant) uniform Push {
+  mat4 boxToCamera;
+  vec4 intrinsics;
+  vec4 params;   // mode, steps, opacity, iso
+  vec4 values;   // scale, offset, window centre, window width
+  vec4 extra;    // x: transfer-function preset
+} pc;
+layout(location = 0) out vec4 outColor;
+
+float toValue(float s) { return s * pc.values.x + pc.values.y; }
+
+// Opacity and colour of the presets (values in volume units, e.g. HU).
+vec4 transfer(float v, int preset) {
+  if (preset == 0) {  // CT bone
+    float a = smoothstep(180.0, 700.0, v);
+    return vec4(mix(vec3(0.85, 0.75, 0.6), vec3(1.0, 0.98, 0.92), smoothstep(500.0, 1200.0, v)), a * 0.35);
+  } else if (preset == 1) {  // CT soft tissue and contrast vessels
+    float tissue = smoothstep(20.0, 60.0, v) * (1.0 - smoothstep(90.0, 130.0, v));
+    float vessel = smoothstep(150.0, 220.0, v) * (1.0 - smoothstep(450.0, 600.0, v));
+    vec3 c = tissue * vec3(0.8, 0.35, 0.3) + vessel * vec3(1.0, 0.15, 0.1);
+    float a = tissue * 0.04 + vessel * 0.4;
+    return vec4(c / max(tissue + vessel, 1e-3), a);
+  }
+  float a = smoothstep(0.25, 0.6, v);  // MR: normalised intensity
+  return vec4(vec3(0.9, 0.85, 0.8), a * 0.12);
+}
+// Lowest value at which the preset becomes visible: blocks below it are empty.
+float visibleFrom(int preset) { return preset == 0 ? 180.0 : (preset == 1 ? 20.0 : 0.25); }
+
+void main() {
+  // Ray through this pixel (pixel centre convention), in camera then box coordinates.
+  vec2 px = gl_FragCoord.xy - 0.5;
+  vec3 dirCam = vec3((px.x - pc.intrinsics.z) / pc.intrinsics.x, (px.y - pc.intrinsics.w) / pc.intrinsics.y, 1.0);
+  mat4 inv = inverse(pc.boxToCamera);
+  vec3 o = (inv * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
+  vec3 d = (inv * vec4(dirCam, 0.0)).xyz;
+  // Slab test against [-0.5, 0.5]^3.
+  vec3 invd = 1.0 / d;
+  vec3 t0 = (vec3(-0.5) - o) * invd, t1 = (vec3(0.5) - o) * invd;
+  vec3 tmin = min(t0, t1), tmax = max(t0, t1);
+  float tn = max(max(tmin.x, tmin.y), max(tmin.z, 0.0));
+  float tf = min(min(tmax.x, tmax.y), tmax.z);
+  if (tf <= tn) discard;
+  int mode = int(pc.params.x);
+  int steps = max(int(pc.params.y), 1);
+  float opacity = pc.params.z;
+  float iso = pc.params.w;
+  // Step: the box diagonal in `steps` samples (in box units along the ray).
+  float dt = 1.7320508 / (float(steps) * length(d));
+  ivec3 blocks = textureSize(uBlocks, 0);
+  vec3 voxels = vec3(textureSize(uVolume, 0));
+  int preset = int(pc.extra.x);
+  float threshold = mode == 1 ? visibleFrom(preset) : iso;
+
+  float best = -1e30;
+  vec4 acc = vec4(0.0);
+  float prevV = 0.0;
+  bool hit = false;
+  vec3 hitP = vec3(0.0);
+  float t = tn + 0.5 * dt;
+  int guard = 0;
+  while (t < tf && guard < 4096) {
+    ++guard;
+    vec3 p = o + d * t;  // box coordinates
+    vec3 uvw = p + 0.5;
+    // Empty-space skipping: jump over blocks that cannot contribute.
+    vec3 bc = clamp(floor(uvw * vec3(blocks)), vec3(0.0), vec3(blocks) - 1.0);
+    vec2 mm = texelFetch(uBlocks, ivec3(bc), 0).rg;
+    float bmin = toValue(mm.r), bmax = toValue(mm.g);
+    bool skip = (mode == 0 && bmax <= best) || (mode == 1 && bmax < threshold) ||
+                (mode == 2 && (bmax < iso || (bmin > iso && prevV > iso)));
+    if (skip) {
+      vec3 lo = bc / vec3(blocks) - 0.5, hi = (bc + 1.0) / vec3(blocks) - 0.5;
+      vec3 e0 = (lo - o) * invd, e1 = (hi - o) * invd;
+      vec3 emax = max(e0, e1);
+      float texit = min(min(emax.x, emax.y), emax.z);
+      t = max(t + dt, texit + 0.25 * dt);
+      if (mode == 2) prevV = bmax < iso ? bmin : prevV;
+      continue;
+    }
+    float v = toValue(texture(uVolume, uvw).r);
+    if (mode == 0) {
+      best = max(best, v);
+    } else if (mode == 1) {
+      vec4 s = transfer(v, preset);
+      s.a = 1.0 - pow(1.0 - clamp(s.a, 0.0, 1.0), 128.0 / float(steps));  // opacity per unit of 1/128 diagonal
+      acc.rgb += (1.0 - acc.a) * s.a * s.rgb;
+      acc.a += (1.0 - acc.a) * s.a;
+      if (acc.a > 0.985) break;  // early ray termination
+    } else {
+      if (v >= iso && t > tn + dt) {
+        // Refine the crossing between the previous and this sample.
+        float ta = t - dt, tb = t;
+        for (int i = 0; i < 6; ++i) {
+          float tm = 0.5 * (ta + tb);
+          if (toValue(texture(uVolume, o + d * tm + 0.5).r) >= iso) tb = tm; else ta = tm;
+        }
+        hitP = o + d * tb;
+        hit = true;
+        break;
+      }
+      if (v >= iso) {
+        hitP = p;
+        hit = true;
+        break;
+      }
+    }
+    prevV = v;
+    t += dt;
+  }
+
+  if (mode == 0) {
+    if (best < -1e29) discard;
+    float g = clamp((best - (pc.values.z - 0.5 * pc.values.w)) / max(pc.values.w, 1e-6), 0.0, 1.0);
+    outColor = vec4(vec3(g), g * opacity);
+  } else if (mode == 1) {
+    if (acc.a <= 0.0) discard;
+    outColor = vec4(acc.rgb / acc.a, acc.a * opacity);
+  } else {
+    if (!hit) discard;
+    vec3 uvw = hitP + 0.5;
+    vec3 h = 1.0 / voxels;
+    vec3 grad = vec3(texture(uVolume, uvw + vec3(h.x, 0, 0)).r - texture(uVolume, uvw - vec3(h.x, 0, 0)).r,
+                     texture(uVolume, uvw + vec3(0, h.y, 0)).r - texture(uVolume, uvw - vec3(0, h.y, 0)).r,
+                     texture(uVolume, uvw + vec3(0, 0, h.z)).r - texture(uVolume, uvw - vec3(0, 0, h.z)).r);
+    // Normal in camera space (gradient transforms with the inverse transpose).
+    vec3 n = normalize(transpose(mat3(inv)) * (-grad) + vec3(1e-9));
+    vec3 pCam = (pc.boxToCamera * vec4(hitP, 1.0)).xyz;
+    vec3 toEye = normalize(-pCam);
+    if (dot(n, toEye) < 0.0) n = -n;
+    float lambert = max(dot(n, toEye), 0.0);
+    float spec = pow(lambert, 40.0);
+    vec3 c = vec3(0.92, 0.86, 0.78) * (0.2 + 0.8 * lambert) + vec3(0.3 * spec);
+    outColor = vec4(min(c, vec3(1.0)), opacity);
+  }
+}

@@ -1,0 +1,126 @@
+// Volume ray marching: a bright sphere in a synthetic volume renders its
+// disc centred on the sphere's projection, for several box poses and modes.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/offscreen_target.hpp"
+#include "engine/renderer.hpp"
+#include "vulkan_fixture.hpp"
+
+namespace {
+
+using ts::gfx::VolumeData;
+
+// 64³ volume, background 0, a sphere of radius 6 voxels of value 1000 at voxel (40, 24, 30).
+VolumeData sphereVolume() {
+  VolumeData v;
+  v.nx = v.ny = v.nz = 64;
+  v.voxels.assign(64 * 64 * 64, 0);
+  for (int z = 0; z < 64; ++z)
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const double d = std::sqrt((x - 40.0) * (x - 40.0) + (y - 24.0) * (y - 24.0) + (z - 30.0) * (z - 30.0));
+        // Smooth edge (about one voxel wide) so the surface is well sampled.
+        const double s = std::clamp(6.5 - d, 0.0, 1.0);
+        v.voxels[static_cast<std::size_t>((z * 64 + y) * 64 + x)] = static_cast<std::uint16_t>(1000.0 * s);
+      }
+  return v;
+}
+
+glm::dvec3 sphereCentreInBox() { return {(40.5 / 64.0) - 0.5, (24.5 / 64.0) - 0.5, (30.5 / 64.0) - 0.5}; }
+
+class VolumeTest : public ts::testing::VulkanTest {
+ protected:
+  void SetUp() override {
+    VulkanTest::SetUp();
+    k_.width = 320;
+    k_.height = 240;
+    k_.fx = k_.fy = 250;
+    k_.cx = 159.5;
+    k_.cy = 119.5;
+    auto t = ts::gfx::OffscreenTarget::create(ctx(), {320, 240});
+    ASSERT_TRUE(t.ok());
+    target_ = std::move(t).value();
+    auto r = ts::gfx::Renderer::create(ctx(), *target_, k_);
+    ASSERT_TRUE(r.ok()) << r.message();
+    renderer_ = std::move(r).value();
+    auto h = renderer_->addVolume(sphereVolume());
+    ASSERT_TRUE(h.ok()) << h.message();
+    volume_ = *h;
+  }
+  cv::Mat draw(const glm::mat4& box, ts::gfx::VolumeMode mode) {
+    ts::gfx::FrameContent f;
+    ts::gfx::VolumeDraw d;
+    d.volume = volume_;
+    d.boxToCamera = box;
+    d.mode = mode;
+    d.windowCenter = 500;
+    d.windowWidth = 1000;
+    d.isoValue = 500;
+    d.preset = ts::gfx::VolumePreset::CtBone;
+    f.volumes.push_back(d);
+    auto img = renderer_->renderAndRead(f);
+    EXPECT_TRUE(img.ok()) << (img.ok() ? "" : img.message());
+    return img.ok() ? *img : cv::Mat();
+  }
+  ts::gfx::Intrinsics k_;
+  std::unique_ptr<ts::gfx::OffscreenTarget> target_;
+  std::unique_ptr<ts::gfx::Renderer> renderer_;
+  ts::gfx::VolumeHandle volume_ = 0;
+};
+
+glm::mat4 boxPose(glm::vec3 t, glm::vec3 axis, float angle, glm::vec3 size) {
+  return glm::translate(glm::mat4(1.0f), t) * glm::rotate(glm::mat4(1.0f), angle, glm::normalize(axis)) *
+         glm::scale(glm::mat4(1.0f), size);
+}
+
+TEST_F(VolumeTest, SphereDiscIsCentredOnItsProjection) {
+  const std::vector<glm::mat4> poses{
+      boxPose({0, 0, 150}, {0, 1, 0}, 0.0f, {64, 64, 64}),
+      boxPose({-10, 5, 140}, {0, 1, 0}, 0.6f, {64, 64, 64}),
+      boxPose({8, -6, 170}, {1, 1, 0.3f}, 1.1f, {70, 60, 80}),
+      boxPose({0, 0, 120}, {0.2f, -1, 0.5f}, 2.4f, {64, 64, 64})};
+  for (const auto mode : {ts::gfx::VolumeMode::Mip, ts::gfx::VolumeMode::Iso, ts::gfx::VolumeMode::Direct}) {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const cv::Mat img = draw(poses[i], mode);
+      ASSERT_FALSE(img.empty());
+      cv::Mat g;
+      cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+      cv::Mat mask = g > 40;
+      const cv::Moments m = cv::moments(mask, true);
+      ASSERT_GT(m.m00, 20.0) << "mode " << static_cast<int>(mode) << " pose " << i << ": no disc";
+      const glm::dvec3 c = glm::dvec3(glm::dmat4(poses[i]) * glm::dvec4(sphereCentreInBox(), 1.0));
+      const glm::dvec2 expect = ts::gfx::projectToPixel(k_, c);
+      EXPECT_NEAR(m.m10 / m.m00, expect.x, 1.0) << "mode " << static_cast<int>(mode) << " pose " << i;
+      EXPECT_NEAR(m.m01 / m.m00, expect.y, 1.0) << "mode " << static_cast<int>(mode) << " pose " << i;
+    }
+  }
+}
+
+TEST_F(VolumeTest, CameraInsideTheBoxStillSeesTheSphere) {
+  // A large box around the camera: the sphere lies ahead at z ≈ 60 mm.
+  const glm::mat4 box = boxPose({0, 0, 60}, {0, 1, 0}, 0.0f, {400, 400, 400});
+  const cv::Mat img = draw(box, ts::gfx::VolumeMode::Mip);
+  cv::Mat g;
+  cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(g > 40), 10);
+}
+
+TEST_F(VolumeTest, RejectsInconsistentVolumes) {
+  VolumeData bad;
+  bad.nx = 4;
+  bad.ny = 4;
+  bad.nz = 4;
+  bad.voxels.resize(10);
+  auto r = renderer_->addVolume(bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("needs 64"), std::string::npos) << r.message();
+  VolumeData huge;
+  huge.nx = huge.ny = 1 << 11;
+  huge.nz = 1 << 9;  // 2^31 voxels = 4 GiB
+  EXPECT_FALSE(renderer_->addVolume(huge).ok());
+}
+
+}  // namespace
