@@ -1,2 +1,16 @@
-# scans/: DICOM reading (GDCM), series -> volume, the patient catalogue.
-# Knows nothing of Vulkan.
+# scans/: DICOM reading (GDCM), series -> volume, the patient catalogue, the
+# demo phantom. Knows nothing of Vulkan. See docs/SCANS.md.
+add_library(toolsight_scans STATIC
+  src/preflight.cpp
+  src/gdcm_support.cpp
+  src/scan_header.cpp
+  src/scan_image.cpp
+  src/display.cpp
+  src/series_volume.cpp
+  src/dicom_writer.cpp
+  src/phantom.cpp
+  src/catalogue.cpp)
+target_include_directories(toolsight_scans PUBLIC include PRIVATE src)
+target_link_libraries(toolsight_scans
+  PUBLIC toolsight_core
+  PRIVATE toolsight_gdcm toolsight_warnings)

@@ -1,0 +1,201 @@
+#include "scans/dicom_writer.hpp"
+
+#include <gdcmAttribute.h>
+#include <gdcmDataElement.h>
+#include <gdcmFile.h>
+#include <gdcmFileMetaInformation.h>
+#include <gdcmTransferSyntax.h>
+#include <gdcmWriter.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <system_error>
+
+#include "gdcm_support.hpp"
+
+namespace ts::scans {
+namespace {
+
+void put(gdcm::DataSet& ds, std::uint16_t g, std::uint16_t e, gdcm::VR vr, std::string value) {
+  if (value.size() % 2 != 0) value.push_back(vr == gdcm::VR::UI ? '\0' : ' ');
+  gdcm::DataElement de(gdcm::Tag(g, e));
+  de.SetVR(vr);
+  de.SetByteValue(value.data(), static_cast<std::uint32_t>(value.size()));
+  ds.Replace(de);
+}
+
+void putUs(gdcm::DataSet& ds, std::uint16_t g, std::uint16_t e, unsigned value, gdcm::VR vr = gdcm::VR::US) {
+  const auto v = static_cast<std::uint16_t>(value);
+  gdcm::DataElement de(gdcm::Tag(g, e));
+  de.SetVR(vr);
+  de.SetByteValue(reinterpret_cast<const char*>(&v), 2);
+  ds.Replace(de);
+}
+
+std::string ds(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  std::string out = s.str();
+  if (out.size() > 16) {  // DS is at most 16 characters
+    std::ostringstream t;
+    t.precision(8);
+    t << v;
+    out = t.str();
+  }
+  return out;
+}
+
+std::string dsList(std::initializer_list<double> values) {
+  std::string out;
+  for (double v : values) {
+    if (!out.empty()) out += '\\';
+    out += ds(v);
+  }
+  return out;
+}
+
+}  // namespace
+
+Status writeScanImage(const ScanImage& image, const std::filesystem::path& path, const DicomWriteOptions& o) {
+  detail::quietGdcm();
+  const ScanHeader& h = image.header;
+  const std::string name = path.string();
+  if (h.rows == 0 || h.columns == 0 || h.frames == 0) return makeError(name + ": cannot write an empty image");
+  if (h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
+    return makeError(name + ": writer supports Bits Allocated 8, 16, 32");
+  const std::size_t samples = static_cast<std::size_t>(h.rows) * h.columns * h.frames * image.samples;
+  if (image.values.size() != samples) return makeError(name + ": value count does not match the header");
+
+  // Stored values.
+  const std::size_t bytesPer = h.bitsAllocated / 8;
+  std::vector<char> pixels(samples * bytesPer);
+  const double lo = h.pixelSigned ? -std::ldexp(1.0, static_cast<int>(h.bitsStored) - 1) : 0.0;
+  const double hi = h.pixelSigned ? std::ldexp(1.0, static_cast<int>(h.bitsStored) - 1) - 1.0
+                                  : std::ldexp(1.0, static_cast<int>(h.bitsStored)) - 1.0;
+  const bool grey = image.samples == 1;
+  for (std::size_t i = 0; i < samples; ++i) {
+    double stored = grey ? std::round((image.values[i] - h.rescaleIntercept) / h.rescaleSlope) : std::round(image.values[i]);
+    if (grey && h.paddingValue && image.isPadding(i)) stored = *h.paddingValue;
+    if (stored < lo || stored > hi)
+      return makeError(name + ": value " + std::to_string(image.values[i]) + " does not fit " + std::to_string(h.bitsStored) + " stored bits");
+    const auto s64 = static_cast<std::int64_t>(stored);
+    if (bytesPer == 1) {
+      pixels[i] = static_cast<char>(static_cast<std::uint8_t>(s64 & 0xFF));
+    } else if (bytesPer == 2) {
+      const auto v = static_cast<std::uint16_t>(s64 & 0xFFFF);
+      std::memcpy(&pixels[2 * i], &v, 2);
+    } else {
+      const auto v = static_cast<std::uint32_t>(s64 & 0xFFFFFFFF);
+      std::memcpy(&pixels[4 * i], &v, 4);
+    }
+  }
+
+  gdcm::Writer writer;
+  gdcm::File& file = writer.GetFile();
+  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  gdcm::DataSet& d = file.GetDataSet();
+  put(d, 0x0008, 0x0008, gdcm::VR::CS, o.imageType);
+  put(d, 0x0008, 0x0016, gdcm::VR::UI, h.sopClassUid);
+  put(d, 0x0008, 0x0018, gdcm::VR::UI, h.sopInstanceUid);
+  put(d, 0x0008, 0x0020, gdcm::VR::DA, h.studyDate);
+  put(d, 0x0008, 0x0021, gdcm::VR::DA, h.seriesDate);
+  put(d, 0x0008, 0x0023, gdcm::VR::DA, h.contentDate.empty() ? h.seriesDate : h.contentDate);
+  put(d, 0x0008, 0x0030, gdcm::VR::TM, h.studyTime);
+  put(d, 0x0008, 0x0031, gdcm::VR::TM, h.seriesTime);
+  put(d, 0x0008, 0x0033, gdcm::VR::TM, h.seriesTime);
+  put(d, 0x0008, 0x0050, gdcm::VR::SH, "");
+  put(d, 0x0008, 0x0060, gdcm::VR::CS, h.modality);
+  put(d, 0x0008, 0x0070, gdcm::VR::LO, "ToolSight");
+  put(d, 0x0008, 0x0090, gdcm::VR::PN, "");
+  put(d, 0x0008, 0x1030, gdcm::VR::LO, h.studyDescription);
+  put(d, 0x0008, 0x103E, gdcm::VR::LO, h.seriesDescription);
+  put(d, 0x0010, 0x0010, gdcm::VR::PN, o.patientName);
+  put(d, 0x0010, 0x0020, gdcm::VR::LO, o.patientId);
+  put(d, 0x0010, 0x0030, gdcm::VR::DA, "19700101");
+  put(d, 0x0010, 0x0040, gdcm::VR::CS, "O");
+  if (h.geometry.sliceThickness > 0.0) put(d, 0x0018, 0x0050, gdcm::VR::DS, ds(h.geometry.sliceThickness));
+  if (!o.viewPosition.empty()) put(d, 0x0018, 0x5101, gdcm::VR::CS, o.viewPosition);
+  if (h.geometry.hasPosition) put(d, 0x0018, 0x5100, gdcm::VR::CS, "HFS");
+  put(d, 0x0020, 0x000D, gdcm::VR::UI, h.studyInstanceUid);
+  put(d, 0x0020, 0x000E, gdcm::VR::UI, h.seriesInstanceUid);
+  put(d, 0x0020, 0x0010, gdcm::VR::SH, "1");
+  put(d, 0x0020, 0x0011, gdcm::VR::IS, std::to_string(h.seriesNumber));
+  put(d, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(h.instanceNumber));
+  if (!o.patientOrientation.empty()) put(d, 0x0020, 0x0020, gdcm::VR::CS, o.patientOrientation);
+  const PlaneGeometry& g = h.geometry;
+  if (g.hasPosition)
+    put(d, 0x0020, 0x0032, gdcm::VR::DS, dsList({g.position[0], g.position[1], g.position[2]}));
+  if (g.hasOrientation)
+    put(d, 0x0020, 0x0037, gdcm::VR::DS,
+        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0], g.columnDirection[1],
+                g.columnDirection[2]}));
+  if (g.hasPosition && !o.frameOfReferenceUid.empty()) {
+    put(d, 0x0020, 0x0052, gdcm::VR::UI, o.frameOfReferenceUid);
+    put(d, 0x0020, 0x1040, gdcm::VR::LO, "");
+  }
+  if (h.frames > 1) put(d, 0x0028, 0x0008, gdcm::VR::IS, std::to_string(h.frames));
+  putUs(d, 0x0028, 0x0002, image.samples);
+  put(d, 0x0028, 0x0004, gdcm::VR::CS, h.photometric);
+  if (image.samples == 3) putUs(d, 0x0028, 0x0006, 0);
+  putUs(d, 0x0028, 0x0010, h.rows);
+  putUs(d, 0x0028, 0x0011, h.columns);
+  if (g.hasSpacing) {
+    const std::string sp = dsList({g.spacingY, g.spacingX});
+    if (h.modality == "DX" || h.modality == "CR") put(d, 0x0018, 0x1164, gdcm::VR::DS, sp);
+    put(d, 0x0028, 0x0030, gdcm::VR::DS, sp);
+  }
+  putUs(d, 0x0028, 0x0100, h.bitsAllocated);
+  putUs(d, 0x0028, 0x0101, h.bitsStored);
+  putUs(d, 0x0028, 0x0102, h.highBit);
+  putUs(d, 0x0028, 0x0103, h.pixelSigned ? 1u : 0u);
+  if (h.paddingValue && grey) {
+    const auto pv = static_cast<unsigned>(static_cast<std::int64_t>(*h.paddingValue) & 0xFFFF);
+    putUs(d, 0x0028, 0x0120, pv, h.pixelSigned ? gdcm::VR::SS : gdcm::VR::US);
+  }
+  if (h.window && grey) {
+    std::string c = ds(h.window->centre);
+    std::string w = ds(h.window->width);
+    if (!o.extraWindowCentre.empty()) {
+      c += "\\" + o.extraWindowCentre;
+      w += "\\" + o.extraWindowWidth;
+    }
+    put(d, 0x0028, 0x1050, gdcm::VR::DS, c);
+    put(d, 0x0028, 0x1051, gdcm::VR::DS, w);
+    if (!o.windowExplanation.empty()) put(d, 0x0028, 0x1055, gdcm::VR::LO, o.windowExplanation);
+  }
+  if (grey && (h.rescaleSlope != 1.0 || h.rescaleIntercept != 0.0 || h.modality == "CT")) {
+    put(d, 0x0028, 0x1052, gdcm::VR::DS, ds(h.rescaleIntercept));
+    put(d, 0x0028, 0x1053, gdcm::VR::DS, ds(h.rescaleSlope));
+    if (h.modality == "CT") put(d, 0x0028, 0x1054, gdcm::VR::LO, "HU");
+  }
+  if (h.modality == "DX") put(d, 0x0008, 0x0068, gdcm::VR::CS, "FOR PRESENTATION");
+  gdcm::DataElement pd(gdcm::Tag(0x7FE0, 0x0010));
+  pd.SetVR(h.bitsAllocated == 8 ? gdcm::VR::OB : gdcm::VR::OW);
+  if (pixels.size() % 2 != 0) pixels.push_back('\0');
+  pd.SetByteValue(pixels.data(), static_cast<std::uint32_t>(pixels.size()));
+  d.Replace(pd);
+
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  writer.SetFileName(tmp.string().c_str());
+  bool ok = false;
+  try {
+    ok = writer.Write();
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  std::error_code ec;
+  if (!ok) {
+    std::filesystem::remove(tmp, ec);
+    return makeError(name + ": GDCM could not write the file");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    return makeError(name + ": cannot rename the temporary file: " + ec.message());
+  }
+  return {};
+}
+
+}  // namespace ts::scans

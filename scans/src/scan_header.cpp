@@ -1,0 +1,234 @@
+// Header extraction: ScanHeader from a GDCM file (read up to Pixel Data).
+#include "scan_header_parse.hpp"
+
+#include <gdcmImageHelper.h>
+#include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
+#include <gdcmSequenceOfItems.h>
+#include <gdcmTransferSyntax.h>
+#include <gdcmUIDs.h>
+
+#include <cmath>
+
+#include "gdcm_support.hpp"
+#include "preflight.hpp"
+
+namespace ts::scans {
+
+std::string ScanHeader::bestDate() const {
+  if (!seriesDate.empty()) return seriesDate;
+  if (!studyDate.empty()) return studyDate;
+  return contentDate;
+}
+
+namespace detail {
+namespace {
+
+std::optional<VoiLut> parseVoiLut(const gdcm::DataSet& ds, bool pixelSigned) {
+  const gdcm::Tag seqTag(0x0028, 0x3010);
+  if (!ds.FindDataElement(seqTag)) return std::nullopt;
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(seqTag).GetValueAsSQ();
+  if (!sq || sq->GetNumberOfItems() == 0) return std::nullopt;
+  const gdcm::DataSet& item = sq->GetItem(1).GetNestedDataSet();
+  const auto desc = rawBytes(item, gdcm::Tag(0x0028, 0x3002));
+  const auto data = rawBytes(item, gdcm::Tag(0x0028, 0x3006));
+  if (!desc || desc->size() < 6 || !data) return std::nullopt;
+  auto u16 = [&](std::size_t i) { return static_cast<unsigned>((*desc)[2 * i] | ((*desc)[2 * i + 1] << 8)); };
+  unsigned entries = u16(0);
+  if (entries == 0) entries = 65536;
+  const unsigned rawFirst = u16(1);
+  const double first = pixelSigned ? static_cast<double>(static_cast<std::int16_t>(rawFirst)) : rawFirst;
+  const unsigned bits = u16(2);
+  if (bits == 0 || bits > 16) return std::nullopt;
+  VoiLut lut;
+  lut.firstMapped = first;
+  lut.bits = bits;
+  if (data->size() >= entries * 2u) {
+    lut.data.resize(entries);
+    for (unsigned i = 0; i < entries; ++i)
+      lut.data[i] = static_cast<std::uint16_t>((*data)[2 * i] | ((*data)[2 * i + 1] << 8));
+  } else if (data->size() >= entries && bits <= 8) {
+    lut.data.resize(entries);
+    for (unsigned i = 0; i < entries; ++i) lut.data[i] = (*data)[i];
+  } else {
+    return std::nullopt;
+  }
+  return lut;
+}
+
+unsigned unsignedValue(const gdcm::DataSet& ds, const gdcm::Tag& tag, unsigned fallback) {
+  // US values: 2 bytes in host order as GDCM holds them.
+  const auto raw = rawBytes(ds, tag);
+  if (!raw || raw->size() < 2) return fallback;
+  return static_cast<unsigned>((*raw)[0] | ((*raw)[1] << 8));
+}
+
+std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace
+
+Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path, bool hasPixelData) {
+  const gdcm::DataSet& ds = file.GetDataSet();
+  ScanHeader h;
+  h.path = path;
+  h.sopClassUid = stringValue(ds, gdcm::Tag(0x0008, 0x0016));
+  h.sopInstanceUid = stringValue(ds, gdcm::Tag(0x0008, 0x0018));
+  h.studyInstanceUid = stringValue(ds, gdcm::Tag(0x0020, 0x000D));
+  h.seriesInstanceUid = stringValue(ds, gdcm::Tag(0x0020, 0x000E));
+  h.modality = stringValue(ds, gdcm::Tag(0x0008, 0x0060));
+  h.studyDescription = stringValue(ds, gdcm::Tag(0x0008, 0x1030));
+  h.seriesDescription = stringValue(ds, gdcm::Tag(0x0008, 0x103E));
+  h.studyDate = stringValue(ds, gdcm::Tag(0x0008, 0x0020));
+  h.studyTime = stringValue(ds, gdcm::Tag(0x0008, 0x0030));
+  h.seriesDate = stringValue(ds, gdcm::Tag(0x0008, 0x0021));
+  h.seriesTime = stringValue(ds, gdcm::Tag(0x0008, 0x0031));
+  h.contentDate = stringValue(ds, gdcm::Tag(0x0008, 0x0023));
+  h.seriesNumber = static_cast<int>(firstNumber(ds, gdcm::Tag(0x0020, 0x0011)).value_or(0));
+  h.instanceNumber = static_cast<int>(firstNumber(ds, gdcm::Tag(0x0020, 0x0013)).value_or(0));
+
+  const gdcm::TransferSyntax ts = file.GetHeader().GetDataSetTransferSyntax();
+  if (ts.GetString() != nullptr) h.transferSyntaxUid = ts.GetString();
+  gdcm::UIDs uid;
+  if (!h.transferSyntaxUid.empty() && uid.SetFromUID(h.transferSyntaxUid.c_str()) && uid.GetName() != nullptr)
+    h.transferSyntaxName = uid.GetName();
+
+  if (!hasPixelData) {
+    std::string kind = h.sopClassUid;
+    gdcm::UIDs sop;
+    if (!kind.empty() && sop.SetFromUID(kind.c_str()) && sop.GetName() != nullptr) kind = sop.GetName();
+    if (kind.empty()) kind = "unknown SOP class";
+    return makeError("not an image: no Pixel Data (" + kind + (h.modality.empty() ? "" : ", modality " + h.modality) + ")");
+  }
+
+  h.photometric = stringValue(ds, gdcm::Tag(0x0028, 0x0004));
+  h.rows = unsignedValue(ds, gdcm::Tag(0x0028, 0x0010), 0);
+  h.columns = unsignedValue(ds, gdcm::Tag(0x0028, 0x0011), 0);
+  const auto frames = firstNumber(ds, gdcm::Tag(0x0028, 0x0008));
+  if (frames && (*frames < 1.0 || *frames > 1.0e6 || std::floor(*frames) != *frames))
+    return makeError("Number of Frames " + std::to_string(*frames) + " is invalid");
+  h.frames = frames ? static_cast<unsigned>(*frames) : 1u;
+  h.samplesPerPixel = unsignedValue(ds, gdcm::Tag(0x0028, 0x0002), 1);
+  h.bitsAllocated = unsignedValue(ds, gdcm::Tag(0x0028, 0x0100), 0);
+  h.bitsStored = unsignedValue(ds, gdcm::Tag(0x0028, 0x0101), h.bitsAllocated);
+  h.highBit = unsignedValue(ds, gdcm::Tag(0x0028, 0x0102), h.bitsStored > 0 ? h.bitsStored - 1 : 0);
+  h.pixelSigned = unsignedValue(ds, gdcm::Tag(0x0028, 0x0103), 0) == 1;
+  h.planarConfiguration = unsignedValue(ds, gdcm::Tag(0x0028, 0x0006), 0);
+
+  if (h.rows == 0 || h.columns == 0) return makeError("Rows/Columns missing or zero");
+  if (h.bitsAllocated != 1 && h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
+    return makeError("Bits Allocated " + std::to_string(h.bitsAllocated) + " is not supported (1, 8, 16 or 32)");
+  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit >= h.bitsAllocated || h.highBit + 1 < h.bitsStored)
+    return makeError("Bits Stored " + std::to_string(h.bitsStored) + " / High Bit " + std::to_string(h.highBit) +
+                     " inconsistent with Bits Allocated " + std::to_string(h.bitsAllocated));
+  if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
+    return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
+  if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
+
+  // Rescale: classic tags, else (enhanced multi-frame) what GDCM finds in
+  // the functional groups.
+  const auto slope = firstNumber(ds, gdcm::Tag(0x0028, 0x1053));
+  const auto intercept = firstNumber(ds, gdcm::Tag(0x0028, 0x1052));
+  if (slope || intercept) {
+    h.rescaleSlope = slope.value_or(1.0);
+    h.rescaleIntercept = intercept.value_or(0.0);
+  } else if (ds.FindDataElement(gdcm::Tag(0x5200, 0x9229))) {
+    const std::vector<double> is = gdcm::ImageHelper::GetRescaleInterceptSlopeValue(file);
+    if (is.size() == 2) {
+      h.rescaleIntercept = is[0];
+      h.rescaleSlope = is[1];
+    }
+  }
+  if (h.rescaleSlope == 0.0 || !std::isfinite(h.rescaleSlope) || !std::isfinite(h.rescaleIntercept))
+    return makeError("Rescale Slope/Intercept invalid");
+
+  const auto wc = numberValues(ds, gdcm::Tag(0x0028, 0x1050));
+  const auto ww = numberValues(ds, gdcm::Tag(0x0028, 0x1051));
+  if (!wc.empty() && !ww.empty() && ww.front() > 0.0) h.window = Window{wc.front(), ww.front()};
+  h.voiLut = parseVoiLut(ds, h.pixelSigned);
+
+  if (const auto pad = rawBytes(ds, gdcm::Tag(0x0028, 0x0120)); pad && pad->size() >= 2) {
+    const unsigned raw = (*pad)[0] | ((*pad)[1] << 8);
+    h.paddingValue = h.pixelSigned ? static_cast<double>(static_cast<std::int16_t>(raw)) : raw;
+    if (const auto lim = rawBytes(ds, gdcm::Tag(0x0028, 0x0121)); lim && lim->size() >= 2) {
+      const unsigned rl = (*lim)[0] | ((*lim)[1] << 8);
+      h.paddingRangeLimit = h.pixelSigned ? static_cast<double>(static_cast<std::int16_t>(rl)) : rl;
+    }
+  }
+
+  PlaneGeometry& g = h.geometry;
+  const auto ipp = numberValues(ds, gdcm::Tag(0x0020, 0x0032));
+  const auto iop = numberValues(ds, gdcm::Tag(0x0020, 0x0037));
+  auto spacing = numberValues(ds, gdcm::Tag(0x0028, 0x0030));
+  if (spacing.size() != 2) spacing = numberValues(ds, gdcm::Tag(0x0018, 0x1164));  // Imager Pixel Spacing (DX/CR)
+  const bool enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9229)) || ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
+  if (ipp.size() == 3) {
+    g.hasPosition = true;
+    g.position = {ipp[0], ipp[1], ipp[2]};
+  } else if (enhanced) {
+    const auto o = gdcm::ImageHelper::GetOriginValue(file);
+    if (o.size() == 3) {
+      g.hasPosition = true;
+      g.position = {o[0], o[1], o[2]};
+    }
+  }
+  std::vector<double> dir = iop;
+  if (dir.size() != 6 && enhanced) dir = gdcm::ImageHelper::GetDirectionCosinesValue(file);
+  if (dir.size() == 6) {
+    std::array<double, 3> r{dir[0], dir[1], dir[2]};
+    std::array<double, 3> c{dir[3], dir[4], dir[5]};
+    const double nr = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    const double nc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const auto n = cross(r, c);
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (nr > 1e-6 && nc > 1e-6 && nn > 1e-6) {
+      for (int i = 0; i < 3; ++i) {
+        r[static_cast<std::size_t>(i)] /= nr;
+        c[static_cast<std::size_t>(i)] /= nc;
+      }
+      g.hasOrientation = true;
+      g.rowDirection = r;
+      g.columnDirection = c;
+    }
+  }
+  if (spacing.size() == 2 && spacing[0] > 0.0 && spacing[1] > 0.0) {
+    g.hasSpacing = true;
+    g.spacingY = spacing[0];
+    g.spacingX = spacing[1];
+  } else if (enhanced) {
+    const auto s = gdcm::ImageHelper::GetSpacingValue(file);
+    if (s.size() >= 2 && s[0] > 0.0 && s[1] > 0.0) {
+      g.hasSpacing = true;
+      g.spacingX = s[0];
+      g.spacingY = s[1];
+    }
+  }
+  g.sliceThickness = firstNumber(ds, gdcm::Tag(0x0018, 0x0050)).value_or(0.0);
+  return h;
+}
+
+}  // namespace detail
+
+Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
+  detail::quietGdcm();
+  const std::string name = path.string();
+  auto pre = detail::preflight(path);
+  if (!pre) return makeError(name + ": " + pre.message());
+  gdcm::Reader reader;
+  reader.SetFileName(name.c_str());
+  bool ok = false;
+  try {
+    ok = reader.ReadUpToTag(gdcm::Tag(0x7FE0, 0x0010));
+  } catch (const std::exception& e) {
+    return makeError(name + ": GDCM failed to parse the header (" + e.what() + ")");
+  }
+  if (!ok) return makeError(name + ": not a readable DICOM file (GDCM could not parse the header)");
+  // ReadUpToTag stops before Pixel Data, so its presence comes from the preflight
+  // (a deflated data set cannot be walked: assume present, the full read checks).
+  auto h = detail::headerFromFile(reader.GetFile(), path, pre->hasPixelData || pre->deflated);
+  if (!h) return makeError(name + ": " + h.message());
+  return h;
+}
+
+}  // namespace ts::scans

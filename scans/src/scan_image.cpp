@@ -1,0 +1,264 @@
+// Decoding one DICOM image to modality values / RGB (see docs/SCANS.md).
+#include "scans/scan_image.hpp"
+
+#include <gdcmImage.h>
+#include <gdcmImageApplyLookupTable.h>
+#include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmImageReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/log.hpp"
+#include "gdcm_support.hpp"
+#include "preflight.hpp"
+#include "scan_header_parse.hpp"
+
+namespace ts::scans {
+namespace {
+
+bool isSubsampled422(const std::string& pi) { return pi == "YBR_FULL_422" || pi == "YBR_PARTIAL_422"; }
+
+std::uint64_t storedBytes(const ScanHeader& h) {
+  std::uint64_t samples = std::uint64_t{h.rows} * h.columns * h.frames * h.samplesPerPixel;
+  if (isSubsampled422(h.photometric)) samples = std::uint64_t{h.rows} * h.columns * h.frames * 2;
+  return (samples * h.bitsAllocated + 7) / 8;
+}
+
+// Reads one stored sample: mask to Bits Stored at High Bit, sign-extend.
+struct SampleDecoder {
+  unsigned bitsAllocated;
+  unsigned bitsStored;
+  unsigned shift;
+  bool isSigned;
+  std::uint32_t mask;
+
+  explicit SampleDecoder(const gdcm::PixelFormat& pf)
+      : bitsAllocated(pf.GetBitsAllocated()),
+        bitsStored(pf.GetBitsStored()),
+        shift(pf.GetHighBit() + 1u - pf.GetBitsStored()),
+        isSigned(pf.GetPixelRepresentation() == 1),
+        mask(pf.GetBitsStored() >= 32 ? 0xFFFFFFFFu : ((1u << pf.GetBitsStored()) - 1u)) {}
+
+  [[nodiscard]] double decode(std::uint32_t raw) const {
+    const std::uint32_t v = (raw >> shift) & mask;
+    if (isSigned && bitsStored < 32 && (v & (1u << (bitsStored - 1))) != 0) {
+      return static_cast<double>(static_cast<std::int64_t>(v) - (std::int64_t{1} << bitsStored));
+    }
+    if (isSigned && bitsStored == 32) return static_cast<double>(static_cast<std::int32_t>(v));
+    return static_cast<double>(v);
+  }
+};
+
+std::uint32_t rawSample(const char* buf, std::size_t i, unsigned bitsAllocated) {
+  switch (bitsAllocated) {
+    case 1: return (static_cast<unsigned char>(buf[i / 8]) >> (i % 8)) & 1u;
+    case 8: return static_cast<unsigned char>(buf[i]);
+    case 16: {
+      std::uint16_t v;
+      std::memcpy(&v, buf + 2 * i, 2);
+      return v;
+    }
+    default: {
+      std::uint32_t v;
+      std::memcpy(&v, buf + 4 * i, 4);
+      return v;
+    }
+  }
+}
+
+float clampToFloat(double v) { return static_cast<float>(v); }
+
+void ybrToRgb(std::vector<float>& v, bool partial, double maxValue) {
+  const double half = (maxValue + 1.0) / 2.0;
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+    double y = v[i], cb = v[i + 1] - half, cr = v[i + 2] - half;
+    double r = 0, g = 0, b = 0;
+    if (partial) {  // PS3.3 C.7.6.3.1.2, YBR_PARTIAL (ITU-R BT.601 studio range)
+      const double s = maxValue / 255.0;
+      y = (y - 16.0 * s) * (255.0 / 219.0);
+      cb *= 255.0 / 224.0;
+      cr *= 255.0 / 224.0;
+    }
+    r = y + 1.402 * cr;
+    g = y - 0.344136 * cb - 0.714136 * cr;
+    b = y + 1.772 * cb;
+    v[i] = static_cast<float>(std::clamp(std::round(r), 0.0, maxValue));
+    v[i + 1] = static_cast<float>(std::clamp(std::round(g), 0.0, maxValue));
+    v[i + 2] = static_cast<float>(std::clamp(std::round(b), 0.0, maxValue));
+  }
+}
+
+}  // namespace
+
+ValueStats computeStats(const ScanImage& image) {
+  ValueStats s;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  double sum = 0.0;
+  const std::size_t spp = image.samples;
+  const std::size_t pixels = spp == 0 ? 0 : image.values.size() / spp;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    if (image.isPadding(p)) continue;
+    for (std::size_t c = 0; c < spp; ++c) {
+      const double v = image.values[p * spp + c];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      sum += v;
+      ++s.count;
+    }
+  }
+  if (s.count > 0) {
+    s.min = lo;
+    s.max = hi;
+    s.mean = sum / static_cast<double>(s.count);
+  }
+  return s;
+}
+
+Window defaultWindow(const ScanImage& image) {
+  if (image.header.window) return *image.header.window;
+  if (image.header.voiLut && !image.header.voiLut->data.empty()) {
+    const auto n = static_cast<double>(image.header.voiLut->data.size());
+    return Window{image.header.voiLut->firstMapped + n / 2.0, n};
+  }
+  const ValueStats s = computeStats(image);
+  return Window{(s.min + s.max) / 2.0, std::max(1.0, s.max - s.min + 1.0)};
+}
+
+Result<ScanImage> readScanImage(const std::filesystem::path& path) {
+  detail::quietGdcm();
+  const std::string name = path.string();
+  auto fail = [&](const std::string& why) -> Result<ScanImage> { return makeError(name + ": " + why); };
+
+  auto pre = detail::preflight(path);
+  if (!pre) return fail(pre.message());
+  if (!pre->deflated && !pre->hasPixelData) {
+    // Identify the object for the message (RT plan, SR, ...).
+    auto h = readScanHeader(path);
+    if (!h) return makeError(h.message());
+    return fail("not an image: no Pixel Data");
+  }
+
+  gdcm::ImageReader reader;
+  reader.SetFileName(name.c_str());
+  bool readOk = false;
+  try {
+    readOk = reader.Read();
+  } catch (const std::exception& e) {
+    return fail(std::string("GDCM failed to read the file (") + e.what() + ")");
+  }
+  const gdcm::File& file = reader.GetFile();
+  auto headerResult = detail::headerFromFile(file, path, file.GetDataSet().FindDataElement(gdcm::Tag(0x7FE0, 0x0010)));
+  if (!headerResult) return fail(headerResult.message());
+  if (!readOk) return fail("GDCM could not read the image (unsupported or corrupt Image Pixel module)");
+
+  ScanImage out;
+  out.header = std::move(headerResult.value());
+  const ScanHeader& h = out.header;
+  const gdcm::Image& image = reader.GetImage();
+  const gdcm::TransferSyntax ts = image.GetTransferSyntax();
+
+  // Sizes first, before any allocation.
+  const std::uint64_t pixels = std::uint64_t{h.rows} * h.columns * h.frames;
+  const unsigned outSamples = h.isColour() ? 3u : 1u;
+  if (pixels * outSamples * sizeof(float) > kMaxDecodedBytes)
+    return fail("image of " + std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) +
+                " pixels exceeds the 2 GiB limit");
+  if (!ts.IsEncapsulated() && !pre->deflated) {
+    const std::uint64_t need = storedBytes(h);
+    const std::uint64_t have = pre->pixelDataLength;
+    if (have != need && have != need + (need % 2)) {
+      return fail("Pixel Data is " + std::to_string(have) + " bytes, Rows×Columns×Frames×SamplesPerPixel×BitsAllocated (" +
+                  std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) + "×" +
+                  std::to_string(h.samplesPerPixel) + "×" + std::to_string(h.bitsAllocated) + ") needs " +
+                  std::to_string(need));
+    }
+  }
+
+  // Decode to native little-endian via GDCM's codecs.
+  const gdcm::Image* decoded = &image;
+  gdcm::ImageChangeTransferSyntax change;
+  if (ts.IsEncapsulated()) {
+    change.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    change.SetInput(image);
+    bool changed = false;
+    try {
+      changed = change.Change();
+    } catch (const std::exception& e) {
+      return fail(std::string("cannot decode ") + h.transferSyntaxName + " (" + e.what() + ")");
+    }
+    if (!changed) return fail("cannot decode transfer syntax " + (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) + " (unsupported or corrupt compressed data)");
+    decoded = &change.GetOutput();
+  }
+  gdcm::ImageApplyLookupTable palette;
+  if (decoded->GetPhotometricInterpretation() == gdcm::PhotometricInterpretation::PALETTE_COLOR) {
+    palette.SetInput(*decoded);
+    if (!palette.Apply()) return fail("cannot apply the palette colour lookup table");
+    decoded = &palette.GetOutput();
+  }
+
+  const gdcm::PixelFormat pf = decoded->GetPixelFormat();
+  const unsigned spp = pf.GetSamplesPerPixel();
+  if (spp != 1 && spp != 3) return fail("decoded image has " + std::to_string(spp) + " samples per pixel");
+  if (pf.GetBitsAllocated() != 1 && pf.GetBitsAllocated() != 8 && pf.GetBitsAllocated() != 16 && pf.GetBitsAllocated() != 32)
+    return fail("decoded Bits Allocated " + std::to_string(pf.GetBitsAllocated()) + " is not supported");
+  const unsigned dims = decoded->GetNumberOfDimensions();
+  const unsigned dFrames = dims >= 3 ? decoded->GetDimension(2) : 1u;
+  if (decoded->GetDimension(0) != h.columns || decoded->GetDimension(1) != h.rows || dFrames != h.frames)
+    return fail("decoded image size does not match Rows/Columns/Number of Frames");
+  const std::uint64_t samples = pixels * spp;
+  const std::uint64_t needBytes = (samples * pf.GetBitsAllocated() + 7) / 8;
+  const unsigned long bufLen = decoded->GetBufferLength();
+  if (bufLen < needBytes) return fail("decoded Pixel Data is " + std::to_string(bufLen) + " bytes, image needs " + std::to_string(needBytes));
+  if (bufLen > kMaxDecodedBytes) return fail("decoded Pixel Data exceeds the 2 GiB limit");
+  std::vector<char> buffer(bufLen);
+  bool got = false;
+  try {
+    got = decoded->GetBuffer(buffer.data());
+  } catch (const std::exception& e) {
+    return fail(std::string("decoding failed (") + e.what() + ")");
+  }
+  if (!got) return fail("decoding the Pixel Data failed (corrupt or truncated data)");
+
+  const SampleDecoder dec(pf);
+  out.samples = spp;
+  out.sampleBits = pf.GetBitsStored();
+  out.values.resize(static_cast<std::size_t>(samples));
+  const std::size_t perFrame = static_cast<std::size_t>(h.rows) * h.columns;
+  const bool planar = spp == 3 && decoded->GetPlanarConfiguration() == 1;
+  const bool grey = spp == 1;
+  const double slope = grey ? h.rescaleSlope : 1.0;
+  const double intercept = grey ? h.rescaleIntercept : 0.0;
+  const bool padded = grey && h.paddingValue.has_value();
+  double padLo = 0, padHi = 0;
+  if (padded) {
+    padLo = std::min(*h.paddingValue, h.paddingRangeLimit.value_or(*h.paddingValue));
+    padHi = std::max(*h.paddingValue, h.paddingRangeLimit.value_or(*h.paddingValue));
+    out.padding.assign(static_cast<std::size_t>(pixels), 0);
+  }
+  const unsigned ba = pf.GetBitsAllocated();
+  for (std::size_t f = 0; f < h.frames; ++f) {
+    for (std::size_t p = 0; p < perFrame; ++p) {
+      for (std::size_t c = 0; c < spp; ++c) {
+        const std::size_t src = planar ? f * perFrame * 3 + c * perFrame + p : (f * perFrame + p) * spp + c;
+        const double stored = dec.decode(rawSample(buffer.data(), src, ba));
+        if (padded && stored >= padLo && stored <= padHi) out.padding[f * perFrame + p] = 1;
+        out.values[(f * perFrame + p) * spp + c] = clampToFloat(stored * slope + intercept);
+      }
+    }
+  }
+  const auto pi = decoded->GetPhotometricInterpretation();
+  if (spp == 3 && (pi == gdcm::PhotometricInterpretation::YBR_FULL || pi == gdcm::PhotometricInterpretation::YBR_FULL_422 ||
+                   pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420)) {
+    const bool partial = pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420;
+    ybrToRgb(out.values, partial, std::ldexp(1.0, static_cast<int>(pf.GetBitsStored())) - 1.0);
+  }
+  ts::log::debug("read " + h.sopInstanceUid + " (" + std::to_string(h.columns) + "x" + std::to_string(h.rows) + "x" +
+                 std::to_string(h.frames) + ")");
+  return out;
+}
+
+}  // namespace ts::scans
