@@ -1,0 +1,34 @@
+#pragma once
+// Shared helpers for the scans tests: temp folders, the phantom written once
+// per test process, small synthetic images, GDCM re-encoding.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scans/scan_image.hpp"
+
+namespace ts::scans::test {
+
+// A fresh folder under the build dir, removed at process exit.
+std::filesystem::path tempDir(const std::string& name);
+
+// The phantom written once per process (tempDir("phantom")).
+const std::filesystem::path& phantomDir();
+
+// A small grey image with geometry: values[v] = f(i, j).
+ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<double, 3>& position,
+                         const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir, int instance,
+                         const std::string& seriesUid = "1.2.3.4.1");
+
+// Re-encodes `in` into `out` with the given transfer syntax UID using
+// gdcm::ImageChangeTransferSyntax (image codecs) or gdcm::Writer (deflate,
+// implicit, big endian). Returns "" or the reason it failed.
+std::string reencode(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& tsUid);
+
+std::vector<unsigned char> readBytes(const std::filesystem::path& p);
+void writeBytes(const std::filesystem::path& p, const std::vector<unsigned char>& bytes);
+
+// Runs a shell command, returns its exit status and combined output.
+int runCommand(const std::string& command, std::string& output);
+
+}  // namespace ts::scans::test
