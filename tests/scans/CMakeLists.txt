@@ -3,6 +3,6 @@ target_link_libraries(toolsight_scans_testsupport PUBLIC toolsight_scans PRIVATE
 target_compile_definitions(toolsight_scans_testsupport PRIVATE TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 toolsight_test(NAME test_scans
-  SOURCES test_transfer_syntax.cpp test_phantom.cpp
+  SOURCES test_transfer_syntax.cpp test_phantom.cpp test_series_volume.cpp test_pixel_formats.cpp
   LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
   LABELS unit)

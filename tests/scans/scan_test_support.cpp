@@ -142,6 +142,35 @@ std::string reencode(const fs::path& in, const fs::path& out, const std::string&
   return {};
 }
 
+bool editDataSet(const fs::path& path, const std::function<void(gdcm::DataSet&)>& edit) {
+  gdcm::Reader reader;
+  reader.SetFileName(path.string().c_str());
+  if (!reader.Read()) return false;
+  edit(reader.GetFile().GetDataSet());
+  gdcm::Writer writer;
+  writer.SetFileName(path.string().c_str());
+  writer.SetFile(reader.GetFile());
+  return writer.Write();
+}
+
+void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr, const std::string& bytes) {
+  gdcm::DataElement de(gdcm::Tag(group, element));
+  de.SetVR(gdcm::VR::GetVRType(vr));
+  std::string b = bytes;
+  if (b.size() % 2 != 0) b.push_back(' ');
+  de.SetByteValue(b.data(), static_cast<std::uint32_t>(b.size()));
+  ds.Replace(de);
+}
+
+std::string u16s(std::initializer_list<unsigned> values) {
+  std::string out;
+  for (unsigned v : values) {
+    out.push_back(static_cast<char>(v & 0xFF));
+    out.push_back(static_cast<char>((v >> 8) & 0xFF));
+  }
+  return out;
+}
+
 std::vector<unsigned char> readBytes(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};

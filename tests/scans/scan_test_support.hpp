@@ -1,7 +1,10 @@
 #pragma once
 // Shared helpers for the scans tests: temp folders, the phantom written once
 // per test process, small synthetic images, GDCM re-encoding.
+#include <gdcmDataSet.h>
+
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +27,13 @@ ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<doubl
 // gdcm::ImageChangeTransferSyntax (image codecs) or gdcm::Writer (deflate,
 // implicit, big endian). Returns "" or the reason it failed.
 std::string reencode(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& tsUid);
+
+// Reads `path` with gdcm::Reader, lets `edit` change the data set, writes it
+// back in place (explicit VR little endian). Returns false on failure.
+bool editDataSet(const std::filesystem::path& path, const std::function<void(gdcm::DataSet&)>& edit);
+// Puts one element with the given VR and raw value.
+void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr, const std::string& bytes);
+std::string u16s(std::initializer_list<unsigned> values);
 
 std::vector<unsigned char> readBytes(const std::filesystem::path& p);
 void writeBytes(const std::filesystem::path& p, const std::vector<unsigned char>& bytes);
