@@ -1,0 +1,248 @@
+// Bad input never crashes and never yields a partial image: each case is an
+// error naming the file and the reason; a folder with bad files still loads.
+#include <gtest/gtest.h>
+
+#include <gdcmReader.h>
+#include <gdcmSequenceOfFragments.h>
+#include <gdcmWriter.h>
+
+#include <fstream>
+
+#include "core/log.hpp"
+#include "scan_test_support.hpp"
+#include "scans/catalogue.hpp"
+#include "scans/dicom_writer.hpp"
+#include "scans/scan_image.hpp"
+#include "scans/series_volume.hpp"
+
+namespace ts::scans {
+namespace {
+namespace fs = std::filesystem;
+
+// A good 64×64 CT-like file.
+fs::path goodFile(const fs::path& dir, const std::string& name = "good") {
+  ScanImage im = test::syntheticSlice(64, 64, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 1);
+  const fs::path f = dir / name;
+  EXPECT_TRUE(writeScanImage(im, f).ok());
+  return f;
+}
+
+// Offset of the first occurrence of an explicit-VR LE element header.
+std::size_t findElement(const std::vector<unsigned char>& b, std::uint16_t g, std::uint16_t e, const char* vr) {
+  for (std::size_t i = 132; i + 6 < b.size(); ++i)
+    if (b[i] == (g & 0xFF) && b[i + 1] == (g >> 8) && b[i + 2] == (e & 0xFF) && b[i + 3] == (e >> 8) && b[i + 4] == vr[0] && b[i + 5] == vr[1])
+      return i;
+  return std::string::npos;
+}
+
+void expectError(const fs::path& f, const std::string& reasonPart) {
+  auto im = readScanImage(f);
+  ASSERT_FALSE(im.ok()) << f;
+  EXPECT_EQ(im.message().rfind(f.string() + ": ", 0), 0u) << "message does not start with the file: " << im.message();
+  EXPECT_NE(im.message().find(reasonPart), std::string::npos) << im.message();
+  auto h = readScanHeader(f);  // the header path must not crash either
+  (void)h;
+}
+
+TEST(BadInput, ZeroByteFile) {
+  const fs::path dir = test::tempDir("bad-zero");
+  std::ofstream(dir / "empty").close();
+  expectError(dir / "empty", "empty file");
+}
+
+TEST(BadInput, NotDicom) {
+  const fs::path dir = test::tempDir("bad-text");
+  std::ofstream(dir / "notes.txt") << "Patient notes, definitely not DICOM.\n";
+  expectError(dir / "notes.txt", "not a DICOM file");
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  test::writeBytes(dir / "image.png", png);
+  expectError(dir / "image.png", "not a DICOM file");
+}
+
+TEST(BadInput, TruncatedInPixelData) {
+  const fs::path dir = test::tempDir("bad-trunc");
+  const auto bytes = test::readBytes(goodFile(dir));
+  test::writeBytes(dir / "half", std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() - 1000)));
+  expectError(dir / "half", "(7fe0,0010) declares 8192 bytes");
+}
+
+TEST(BadInput, TruncatedInHeader) {
+  const fs::path dir = test::tempDir("bad-trunc-header");
+  const auto bytes = test::readBytes(goodFile(dir));
+  for (std::size_t cut : {3u, 100u, 131u, 135u, 200u, 400u}) {
+    const fs::path f = dir / ("cut" + std::to_string(cut));
+    test::writeBytes(f, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut)));
+    auto im = readScanImage(f);
+    EXPECT_FALSE(im.ok()) << cut;
+    if (!im.ok()) {
+      EXPECT_EQ(im.message().rfind(f.string() + ": ", 0), 0u) << im.message();
+    }
+  }
+}
+
+TEST(BadInput, DeclaredLengthBeyondEndOfFile) {
+  const fs::path dir = test::tempDir("bad-length");
+  auto bytes = test::readBytes(goodFile(dir));
+  const std::size_t at = findElement(bytes, 0x0008, 0x103E, "LO");  // Series Description
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 6] = 0xF0;  // 16-bit length -> 65520
+  bytes[at + 7] = 0xFF;
+  test::writeBytes(dir / "length", bytes);
+  expectError(dir / "length", "(0008,103e) declares 65520 bytes");
+  // A huge 32-bit length on Pixel Data (OW): must not be allocated.
+  auto px = test::readBytes(dir / "good");
+  const std::size_t p = findElement(px, 0x7FE0, 0x0010, "OW");
+  ASSERT_NE(p, std::string::npos);
+  px[p + 8] = 0xF0;
+  px[p + 9] = 0xFF;
+  px[p + 10] = 0xFF;
+  px[p + 11] = 0x7F;
+  test::writeBytes(dir / "huge", px);
+  expectError(dir / "huge", "declares 2147483632 bytes");
+}
+
+TEST(BadInput, PixelDataSizeDoesNotMatchRowsColumns) {
+  const fs::path dir = test::tempDir("bad-mismatch");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0010, "US", test::u16s({65})); }));
+  expectError(f, "Pixel Data is 8192 bytes");
+  const fs::path g = goodFile(dir, "g2");
+  ASSERT_TRUE(test::editDataSet(g, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "2"); }));
+  expectError(g, "needs 16384");
+}
+
+TEST(BadInput, MissingPixelData) {
+  const fs::path dir = test::tempDir("bad-nopixels");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { ds.Remove(gdcm::Tag(0x7FE0, 0x0010)); }));
+  expectError(f, "no Pixel Data");
+}
+
+TEST(BadInput, NonImageObjects) {
+  const fs::path dir = test::tempDir("bad-nonimage");
+  struct Kind {
+    const char* sopClass;
+    const char* modality;
+    const char* expect;
+  };
+  for (const Kind& k : {Kind{"1.2.840.10008.5.1.4.1.1.481.5", "RTPLAN", "RT Plan"},
+                        Kind{"1.2.840.10008.5.1.4.1.1.481.3", "RTSTRUCT", "RT Structure Set"},
+                        Kind{"1.2.840.10008.5.1.4.1.1.88.11", "SR", "Basic Text SR"},
+                        Kind{"1.2.840.10008.5.1.4.1.1.9.1.1", "ECG", "12-lead ECG"}}) {
+    const fs::path f = goodFile(dir, k.modality);
+    ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
+      ds.Remove(gdcm::Tag(0x7FE0, 0x0010));
+      for (std::uint16_t e : {0x0002, 0x0004, 0x0010, 0x0011, 0x0100, 0x0101, 0x0102, 0x0103}) ds.Remove(gdcm::Tag(0x0028, e));
+      test::putElement(ds, 0x0008, 0x0016, "UI", std::string(k.sopClass) + (std::string(k.sopClass).size() % 2 ? std::string(1, '\0') : ""));
+      test::putElement(ds, 0x0008, 0x0060, "CS", k.modality);
+    }));
+    expectError(f, "not an image");
+    expectError(f, k.expect);
+  }
+}
+
+TEST(BadInput, UnsupportedTransferSyntax) {
+  const fs::path dir = test::tempDir("bad-syntax");
+  const fs::path f = goodFile(dir);
+  // Claim MPEG-2 with an encapsulated fragment of noise.
+  {
+    gdcm::Reader r;
+    r.SetFileName(f.string().c_str());
+    ASSERT_TRUE(r.Read());
+    gdcm::File& file = r.GetFile();
+    gdcm::SmartPointer<gdcm::SequenceOfFragments> frags = new gdcm::SequenceOfFragments;
+    gdcm::Fragment frag;
+    std::string noise(4096, '\x5a');
+    frag.SetByteValue(noise.data(), static_cast<std::uint32_t>(noise.size()));
+    frags->AddFragment(frag);
+    gdcm::DataElement pd(gdcm::Tag(0x7FE0, 0x0010));
+    pd.SetValue(*frags);
+    pd.SetVLToUndefined();
+    pd.SetVR(gdcm::VR::OB);
+    file.GetDataSet().Replace(pd);
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::MPEG2MainProfile);
+    file.GetHeader().Remove(gdcm::Tag(0x0002, 0x0010));
+    gdcm::Writer w;
+    w.SetFileName((dir / "mpeg2").string().c_str());
+    w.SetFile(file);
+    ASSERT_TRUE(w.Write());
+  }
+  expectError(dir / "mpeg2", "MPEG2");
+}
+
+TEST(BadInput, CorruptCompressedData) {
+  const fs::path dir = test::tempDir("bad-jpegls");
+  const fs::path f = goodFile(dir);
+  ASSERT_EQ(test::reencode(f, dir / "jls", "1.2.840.10008.1.2.4.80"), "");
+  auto bytes = test::readBytes(dir / "jls");
+  // Overwrite the middle of the compressed stream with zeros.
+  const std::size_t p = findElement(bytes, 0x7FE0, 0x0010, "OB");
+  ASSERT_NE(p, std::string::npos);
+  for (std::size_t i = p + 40; i < bytes.size() - 20; ++i) bytes[i] = 0;
+  test::writeBytes(dir / "broken", bytes);
+  auto im = readScanImage(dir / "broken");
+  // Either refused with a reason, or (if the codec tolerated it) the full size: never a crash.
+  if (!im.ok()) {
+    EXPECT_EQ(im.message().rfind((dir / "broken").string() + ": ", 0), 0u) << im.message();
+  } else {
+    EXPECT_EQ(im->values.size(), 64u * 64u);
+  }
+}
+
+TEST(BadInput, VolumeOver2GiBIsRefusedBeforeDecoding) {
+  const fs::path dir = test::tempDir("bad-huge");
+  std::vector<fs::path> files;
+  for (int k = 0; k < 3; ++k) {
+    const fs::path f = goodFile(dir, "s" + std::to_string(k));
+    ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
+      test::putElement(ds, 0x0028, 0x0010, "US", test::u16s({16384}));
+      test::putElement(ds, 0x0028, 0x0011, "US", test::u16s({16384}));
+      test::putElement(ds, 0x0020, 0x0032, "DS", "0\\0\\" + std::to_string(k));
+    }));
+    files.push_back(f);
+  }
+  auto v = loadSeriesVolume(files);
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.message().find("2 GiB"), std::string::npos) << v.message();
+  // One 16384² slice of float is 1 GiB: fine by size, but its Pixel Data does not match.
+  expectError(files[0], "Pixel Data is 8192 bytes");
+}
+
+TEST(BadInput, FolderWithBadFilesStillLoadsTheGoodSeries) {
+  const fs::path dir = test::tempDir("bad-folder");
+  std::vector<fs::path> good;
+  for (int k = 0; k < 4; ++k) {
+    ScanImage im = test::syntheticSlice(16, 16, {0, 0, 2.0 * k}, {1, 0, 0}, {0, 1, 0}, k + 1);
+    good.push_back(dir / "series" / ("IM" + std::to_string(k)));
+    fs::create_directories(good.back().parent_path());
+    ASSERT_TRUE(writeScanImage(im, good.back()).ok());
+  }
+  std::ofstream(dir / "empty").close();
+  std::ofstream(dir / "readme.txt") << "hello";
+  auto bytes = test::readBytes(good[0]);
+  test::writeBytes(dir / "truncated", std::vector<unsigned char>(bytes.begin(), bytes.begin() + 300));
+  std::vector<std::string> logged;
+  ts::log::setSink([&](ts::log::Level, std::string_view m) { logged.emplace_back(m); });
+  auto cat = scanFolder(dir);
+  ts::log::setSink(nullptr);
+  ASSERT_TRUE(cat.ok()) << cat.message();
+  ASSERT_EQ(cat->errors.size(), 3u);
+  for (const auto& e : cat->errors) {
+    EXPECT_FALSE(e.reason.empty());
+    EXPECT_TRUE(fs::exists(e.file));
+  }
+  const auto ct = cat->entries(Category::Ct);
+  ASSERT_EQ(ct.size(), 1u);
+  EXPECT_EQ(ct[0]->imageCount, 4u);
+  auto v = loadSeriesVolume(ct[0]->files);
+  ASSERT_TRUE(v.ok()) << v.message();
+  EXPECT_EQ(v->slices, 4u);
+  // Patient identifiers never reach the log.
+  for (const auto& m : logged) {
+    EXPECT_EQ(m.find("PHANTOM^TOOLSIGHT"), std::string::npos) << m;
+    EXPECT_EQ(m.find("TS-PHANTOM"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace ts::scans

@@ -1,0 +1,133 @@
+// `toolsight scan info|export|phantom` as a user runs them.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
+
+#include "scan_test_support.hpp"
+#include "scans/display.hpp"
+#include "scans/phantom.hpp"
+#include "scans/series_volume.hpp"
+
+namespace ts::scans {
+namespace {
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::string kTool = std::string(TOOLSIGHT_BINARY_DIR) + "/app/toolsight";
+
+int tool(const std::string& args, std::string& out) { return test::runCommand(kTool + " " + args, out); }
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::vector<fs::path> filesIn(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ScanCli, InfoJsonOnOneFile) {
+  const fs::path f = test::phantomDir() / "CT" / "CT0033";
+  std::string out;
+  ASSERT_EQ(tool("scan info --json " + q(f), out), 0) << out;
+  const Json j = Json::parse(out);
+  auto im = readScanImage(f);
+  ASSERT_TRUE(im.ok());
+  const ValueStats s = computeStats(*im);
+  EXPECT_EQ(j["modality"], "CT");
+  EXPECT_EQ(j["rows"], 256);
+  EXPECT_EQ(j["columns"], 256);
+  EXPECT_EQ(j["frames"], 1);
+  EXPECT_EQ(j["photometric"], "MONOCHROME2");
+  EXPECT_EQ(j["transfer_syntax"], "1.2.840.10008.1.2.1");
+  EXPECT_EQ(j["bits_allocated"], 16);
+  EXPECT_EQ(j["rescale"], Json::array({1.0, -1024.0}));
+  EXPECT_EQ(j["window"], Json::array({40.0, 400.0}));
+  EXPECT_DOUBLE_EQ(j["min"].get<double>(), s.min);
+  EXPECT_DOUBLE_EQ(j["max"].get<double>(), s.max);
+  EXPECT_NEAR(j["mean"].get<double>(), s.mean, 1e-9);
+  EXPECT_EQ(s.min, -1000.0);  // padding (-1024) excluded
+}
+
+TEST(ScanCli, InfoJsonOnThePatientFolder) {
+  std::string out;
+  ASSERT_EQ(tool("scan info --json " + q(test::phantomDir()), out), 0) << out;
+  const Json j = Json::parse(out);
+  EXPECT_TRUE(j["errors"].empty());
+  ASSERT_EQ(j["studies"].size(), 4u);
+  ASSERT_EQ(j["categories"].size(), 3u);
+  EXPECT_EQ(j["categories"][0]["name"], "X-ray");
+  EXPECT_EQ(j["categories"][0]["entries"][0]["date"], "20261105");
+  bool sawCt = false;
+  for (const auto& st : j["studies"])
+    for (const auto& se : st["series"]) {
+      if (se["modality"] != "CT") continue;
+      sawCt = true;
+      EXPECT_EQ(se["slices"], 96);
+      EXPECT_EQ(se["spacing"], Json::array({1.5, 1.5, 1.5}));
+      EXPECT_EQ(se["origin"], Json::array({-191.25, -191.25, -150.0}));
+      EXPECT_EQ(se["orientation"], Json::array({Json::array({1.0, 0.0, 0.0}), Json::array({0.0, 1.0, 0.0})}));
+      EXPECT_EQ(se["min"], -1000.0);
+      EXPECT_GT(se["mean"].get<double>(), -1000.0);
+    }
+  EXPECT_TRUE(sawCt);
+}
+
+TEST(ScanCli, InfoListsFailedFilesAndFailsOnABadFile) {
+  const fs::path dir = test::tempDir("cli-bad");
+  fs::copy(test::phantomDir() / "DX", dir / "DX");
+  std::ofstream(dir / "DX" / "broken") << "not dicom at all";
+  std::string out;
+  ASSERT_EQ(tool("scan info --json " + q(dir), out), 0) << out;
+  const Json j = Json::parse(out);
+  ASSERT_EQ(j["errors"].size(), 1u);
+  EXPECT_EQ(j["errors"][0]["file"], (dir / "DX" / "broken").string());
+  EXPECT_NE(j["errors"][0]["reason"].get<std::string>().find("not a DICOM file"), std::string::npos);
+  EXPECT_EQ(j["studies"].size(), 2u);
+
+  ASSERT_EQ(tool("scan info " + q(dir / "DX" / "broken"), out), 2);
+  EXPECT_EQ(out, "error: " + (dir / "DX" / "broken").string() + ": not a DICOM file (no DICM marker and no recognisable first element)\n");
+}
+
+TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
+  const fs::path dir = test::tempDir("cli-export");
+  std::string out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --out " + q(dir / "s10.png"), out), 0) << out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --window 300,1500 --out " + q(dir / "w.png"), out), 0) << out;
+  const cv::Mat png = cv::imread((dir / "s10.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat png2 = cv::imread((dir / "w.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(png.rows, 256);
+  ASSERT_EQ(png.cols, 256);
+  ASSERT_EQ(png.type(), CV_8UC1);
+  const SeriesVolume v = phantom::ctVolume();
+  const std::size_t per = 256u * 256u;
+  const Image8 expected = renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{40, 400}, false, v.padding.data() + 10 * per);
+  const Image8 expected2 = renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{300, 1500}, false, v.padding.data() + 10 * per);
+  EXPECT_EQ(std::vector<std::uint8_t>(png.data, png.data + per), expected.pixels);
+  EXPECT_EQ(std::vector<std::uint8_t>(png2.data, png2.data + per), expected2.pixels);
+  EXPECT_FALSE(fs::exists(dir / "s10.png.tmp"));
+  // Out of range: exit 2, no file.
+  EXPECT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 96 --out " + q(dir / "no.png"), out), 2);
+  EXPECT_NE(out.find("out of range"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "no.png"));
+}
+
+TEST(ScanCli, PhantomIsDeterministicAcrossRuns) {
+  const fs::path dir = test::tempDir("cli-phantom");
+  std::string out;
+  ASSERT_EQ(tool("scan phantom --out " + q(dir), out), 0) << out;
+  for (const char* sub : {"CT", "MR", "DX"}) {
+    const auto a = filesIn(test::phantomDir() / sub);
+    const auto b = filesIn(dir / sub);
+    ASSERT_EQ(a.size(), b.size()) << sub;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].filename(), b[i].filename());
+      EXPECT_EQ(test::readBytes(a[i]), test::readBytes(b[i])) << b[i];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ts::scans
