@@ -1,6 +1,9 @@
 #include "preflight.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstring>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <system_error>
@@ -39,11 +42,24 @@ class Walker {
   std::string error;
   PreflightInfo* info = nullptr;
 
+  // Reads through a 64 KiB window: one system call per window, not per
+  // element; values that are skipped (Pixel Data) are never read.
   bool read(void* dst, std::size_t n) {
     if (pos + n > size_) return false;
-    in_.seekg(static_cast<std::streamoff>(pos));
-    in_.read(static_cast<char*>(dst), static_cast<std::streamsize>(n));
-    if (!in_) return false;
+    if (pos < windowStart_ || pos + n > windowStart_ + window_.size()) {
+      const std::uint64_t len = std::min<std::uint64_t>(kWindow, size_ - pos);
+      if (len < n) return false;
+      window_.resize(static_cast<std::size_t>(len));
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(pos));
+      in_.read(window_.data(), static_cast<std::streamsize>(len));
+      if (!in_) {
+        window_.clear();
+        return false;
+      }
+      windowStart_ = pos;
+    }
+    std::memcpy(dst, window_.data() + (pos - windowStart_), n);
     pos += n;
     return true;
   }
@@ -206,8 +222,11 @@ class Walker {
   }
 
  private:
+  static constexpr std::uint64_t kWindow = 64 * 1024;
   std::istream& in_;
   std::uint64_t size_;
+  std::vector<char> window_;
+  std::uint64_t windowStart_ = 0;
 };
 
 }  // namespace

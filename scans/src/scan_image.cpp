@@ -15,6 +15,7 @@
 #include "gdcm_support.hpp"
 #include "preflight.hpp"
 #include "scan_header_parse.hpp"
+#include "scan_image_decode.hpp"
 
 namespace ts::scans {
 namespace {
@@ -28,6 +29,14 @@ std::uint64_t storedBytes(const ScanHeader& h) {
 }
 
 // Reads one stored sample: mask to Bits Stored at High Bit, sign-extend.
+}  // namespace
+
+namespace detail {
+unsigned OpenedImage::outputSamples() const { return header.isColour() ? 3u : 1u; }
+}  // namespace detail
+
+namespace {
+
 struct SampleDecoder {
   unsigned bitsAllocated;
   unsigned bitsStored;
@@ -71,9 +80,9 @@ std::uint32_t rawSample(const char* buf, std::size_t i, unsigned bitsAllocated) 
 
 float clampToFloat(double v) { return static_cast<float>(v); }
 
-void ybrToRgb(std::vector<float>& v, bool partial, double maxValue) {
+void ybrToRgb(float* v, std::size_t n, bool partial, double maxValue) {
   const double half = (maxValue + 1.0) / 2.0;
-  for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+  for (std::size_t i = 0; i + 2 < n; i += 3) {
     double y = v[i], cb = v[i + 1] - half, cr = v[i + 2] - half;
     double r = 0, g = 0, b = 0;
     if (partial) {  // PS3.3 C.7.6.3.1.2, YBR_PARTIAL (ITU-R BT.601 studio range)
@@ -128,12 +137,14 @@ Window defaultWindow(const ScanImage& image) {
   return Window{(s.min + s.max) / 2.0, std::max(1.0, s.max - s.min + 1.0)};
 }
 
-Result<ScanImage> readScanImage(const std::filesystem::path& path) {
-  detail::quietGdcm();
-  const std::string name = path.string();
-  auto fail = [&](const std::string& why) -> Result<ScanImage> { return makeError(name + ": " + why); };
+namespace detail {
 
-  auto pre = detail::preflight(path);
+Result<OpenedImage> openImage(const std::filesystem::path& path) {
+  quietGdcm();
+  const std::string name = path.string();
+  auto fail = [&](const std::string& why) -> Result<OpenedImage> { return makeError(name + ": " + why); };
+
+  auto pre = preflight(path);
   if (!pre) return fail(pre.message());
   if (!pre->deflated && !pre->hasPixelData) {
     // Identify the object for the message (RT plan, SR, ...).
@@ -141,32 +152,29 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
     if (!h) return makeError(h.message());
     return fail("not an image: no Pixel Data");
   }
-
-  gdcm::ImageReader reader;
-  reader.SetFileName(name.c_str());
+  OpenedImage o;
+  o.pre = *pre;
+  o.reader = std::make_unique<gdcm::ImageReader>();
+  o.reader->SetFileName(name.c_str());
   bool readOk = false;
   try {
-    readOk = reader.Read();
+    readOk = o.reader->Read();
   } catch (const std::exception& e) {
     return fail(std::string("GDCM failed to read the file (") + e.what() + ")");
   }
-  const gdcm::File& file = reader.GetFile();
-  auto headerResult = detail::headerFromFile(file, path, file.GetDataSet().FindDataElement(gdcm::Tag(0x7FE0, 0x0010)));
+  const gdcm::File& file = o.reader->GetFile();
+  auto headerResult = headerFromFile(file, path, file.GetDataSet().FindDataElement(gdcm::Tag(0x7FE0, 0x0010)));
   if (!headerResult) return fail(headerResult.message());
   if (!readOk) return fail("GDCM could not read the image (unsupported or corrupt Image Pixel module)");
-
-  ScanImage out;
-  out.header = std::move(headerResult.value());
-  const ScanHeader& h = out.header;
-  const gdcm::Image& image = reader.GetImage();
-  const gdcm::TransferSyntax ts = image.GetTransferSyntax();
+  o.header = std::move(headerResult.value());
+  const ScanHeader& h = o.header;
 
   // Sizes first, before any allocation.
   const std::uint64_t pixels = std::uint64_t{h.rows} * h.columns * h.frames;
-  const unsigned outSamples = h.isColour() ? 3u : 1u;
-  if (pixels * outSamples * sizeof(float) > kMaxDecodedBytes)
+  if (pixels * o.outputSamples() * sizeof(float) > kMaxDecodedBytes)
     return fail("image of " + std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) +
                 " pixels exceeds the 2 GiB limit");
+  const gdcm::TransferSyntax ts = o.reader->GetImage().GetTransferSyntax();
   if (!ts.IsEncapsulated() && !pre->deflated) {
     const std::uint64_t need = storedBytes(h);
     const std::uint64_t have = pre->pixelDataLength;
@@ -177,6 +185,15 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
                   std::to_string(need));
     }
   }
+  return o;
+}
+
+Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeInfo& info) {
+  const ScanHeader& h = o.header;
+  const std::string name = h.path.string();
+  auto fail = [&](const std::string& why) -> Status { return makeError(name + ": " + why); };
+  const gdcm::Image& image = o.reader->GetImage();
+  const gdcm::TransferSyntax ts = image.GetTransferSyntax();
 
   // Decode to native little-endian via GDCM's codecs.
   const gdcm::Image* decoded = &image;
@@ -190,7 +207,9 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
     } catch (const std::exception& e) {
       return fail(std::string("cannot decode ") + h.transferSyntaxName + " (" + e.what() + ")");
     }
-    if (!changed) return fail("cannot decode transfer syntax " + (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) + " (unsupported or corrupt compressed data)");
+    if (!changed)
+      return fail("cannot decode transfer syntax " + (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) +
+                  " (unsupported or corrupt compressed data)");
     decoded = &change.GetOutput();
   }
   gdcm::ImageApplyLookupTable palette;
@@ -202,19 +221,22 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
 
   const gdcm::PixelFormat pf = decoded->GetPixelFormat();
   const unsigned spp = pf.GetSamplesPerPixel();
-  if (spp != 1 && spp != 3) return fail("decoded image has " + std::to_string(spp) + " samples per pixel");
+  if (spp != o.outputSamples()) return fail("decoded image has " + std::to_string(spp) + " samples per pixel, expected " + std::to_string(o.outputSamples()));
   if (pf.GetBitsAllocated() != 1 && pf.GetBitsAllocated() != 8 && pf.GetBitsAllocated() != 16 && pf.GetBitsAllocated() != 32)
     return fail("decoded Bits Allocated " + std::to_string(pf.GetBitsAllocated()) + " is not supported");
   const unsigned dims = decoded->GetNumberOfDimensions();
   const unsigned dFrames = dims >= 3 ? decoded->GetDimension(2) : 1u;
   if (decoded->GetDimension(0) != h.columns || decoded->GetDimension(1) != h.rows || dFrames != h.frames)
     return fail("decoded image size does not match Rows/Columns/Number of Frames");
+  const std::uint64_t pixels = std::uint64_t{h.rows} * h.columns * h.frames;
   const std::uint64_t samples = pixels * spp;
   const std::uint64_t needBytes = (samples * pf.GetBitsAllocated() + 7) / 8;
   const unsigned long bufLen = decoded->GetBufferLength();
   if (bufLen < needBytes) return fail("decoded Pixel Data is " + std::to_string(bufLen) + " bytes, image needs " + std::to_string(needBytes));
   if (bufLen > kMaxDecodedBytes) return fail("decoded Pixel Data exceeds the 2 GiB limit");
-  std::vector<char> buffer(bufLen);
+  // One scratch buffer per thread, reused across files (no page faults per slice).
+  thread_local std::vector<char> buffer;
+  if (buffer.size() < bufLen) buffer.resize(bufLen);
   bool got = false;
   try {
     got = decoded->GetBuffer(buffer.data());
@@ -224,29 +246,43 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
   if (!got) return fail("decoding the Pixel Data failed (corrupt or truncated data)");
 
   const SampleDecoder dec(pf);
-  out.samples = spp;
-  out.sampleBits = pf.GetBitsStored();
-  out.values.resize(static_cast<std::size_t>(samples));
+  info.samples = spp;
+  info.sampleBits = pf.GetBitsStored();
+  info.anyPadding = false;
   const std::size_t perFrame = static_cast<std::size_t>(h.rows) * h.columns;
   const bool planar = spp == 3 && decoded->GetPlanarConfiguration() == 1;
   const bool grey = spp == 1;
   const double slope = grey ? h.rescaleSlope : 1.0;
   const double intercept = grey ? h.rescaleIntercept : 0.0;
-  const bool padded = grey && h.paddingValue.has_value();
+  const bool padded = grey && h.paddingValue.has_value() && padding != nullptr;
   double padLo = 0, padHi = 0;
   if (padded) {
     padLo = std::min(*h.paddingValue, h.paddingRangeLimit.value_or(*h.paddingValue));
     padHi = std::max(*h.paddingValue, h.paddingRangeLimit.value_or(*h.paddingValue));
-    out.padding.assign(static_cast<std::size_t>(pixels), 0);
   }
   const unsigned ba = pf.GetBitsAllocated();
-  for (std::size_t f = 0; f < h.frames; ++f) {
-    for (std::size_t p = 0; p < perFrame; ++p) {
-      for (std::size_t c = 0; c < spp; ++c) {
-        const std::size_t src = planar ? f * perFrame * 3 + c * perFrame + p : (f * perFrame + p) * spp + c;
-        const double stored = dec.decode(rawSample(buffer.data(), src, ba));
-        if (padded && stored >= padLo && stored <= padHi) out.padding[f * perFrame + p] = 1;
-        out.values[(f * perFrame + p) * spp + c] = clampToFloat(stored * slope + intercept);
+  const char* raw = buffer.data();
+  if (grey && !padded && ba == 16 && dec.shift == 0) {
+    // Fast path for the common 16-bit grey case.
+    for (std::size_t i = 0; i < pixels; ++i) {
+      std::uint16_t v;
+      std::memcpy(&v, raw + 2 * i, 2);
+      values[i] = clampToFloat(dec.decode(v) * slope + intercept);
+    }
+  } else {
+    for (std::size_t f = 0; f < h.frames; ++f) {
+      for (std::size_t p = 0; p < perFrame; ++p) {
+        bool isPad = false;
+        for (std::size_t c = 0; c < spp; ++c) {
+          const std::size_t src = planar ? f * perFrame * 3 + c * perFrame + p : (f * perFrame + p) * spp + c;
+          const double stored = dec.decode(rawSample(raw, src, ba));
+          if (padded && stored >= padLo && stored <= padHi) isPad = true;
+          values[(f * perFrame + p) * spp + c] = clampToFloat(stored * slope + intercept);
+        }
+        if (padded) {
+          padding[f * perFrame + p] = isPad ? 1 : 0;
+          info.anyPadding = info.anyPadding || isPad;
+        }
       }
     }
   }
@@ -254,10 +290,28 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
   if (spp == 3 && (pi == gdcm::PhotometricInterpretation::YBR_FULL || pi == gdcm::PhotometricInterpretation::YBR_FULL_422 ||
                    pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420)) {
     const bool partial = pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420;
-    ybrToRgb(out.values, partial, std::ldexp(1.0, static_cast<int>(pf.GetBitsStored())) - 1.0);
+    ybrToRgb(values, static_cast<std::size_t>(samples), partial, std::ldexp(1.0, static_cast<int>(pf.GetBitsStored())) - 1.0);
   }
   ts::log::debug("read " + h.sopInstanceUid + " (" + std::to_string(h.columns) + "x" + std::to_string(h.rows) + "x" +
                  std::to_string(h.frames) + ")");
+  return {};
+}
+
+}  // namespace detail
+
+Result<ScanImage> readScanImage(const std::filesystem::path& path) {
+  auto opened = detail::openImage(path);
+  if (!opened) return opened.error();
+  ScanImage out;
+  const std::size_t pixels = static_cast<std::size_t>(opened->header.rows) * opened->header.columns * opened->header.frames;
+  out.values.resize(pixels * opened->outputSamples());
+  const bool mayPad = opened->outputSamples() == 1 && opened->header.paddingValue.has_value();
+  if (mayPad) out.padding.assign(pixels, 0);
+  detail::DecodeInfo info;
+  if (auto st = detail::decodeInto(*opened, out.values.data(), mayPad ? out.padding.data() : nullptr, info); !st) return st.error();
+  out.samples = info.samples;
+  out.sampleBits = info.sampleBits;
+  out.header = std::move(opened->header);
   return out;
 }
 

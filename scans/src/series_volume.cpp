@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/log.hpp"
+#include "scan_image_decode.hpp"
 
 namespace ts::scans {
 namespace {
@@ -28,7 +29,6 @@ std::string fmt(const Vec3& v) {
   s << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
   return s.str();
 }
-std::string fileName(const ScanImage& im) { return im.header.path.string(); }
 
 constexpr double kDirectionTolerance = 1e-4;
 constexpr double kDuplicateTolerance = 1e-3;  // mm
@@ -41,64 +41,74 @@ std::array<double, 3> SeriesVolume::patientPosition(double i, double j, double k
           m[8] * i + m[9] * j + m[10] * k + m[11]};
 }
 
-Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
-  if (images.empty()) return makeError("series has no images");
-  const ScanImage& first = images.front();
-  const std::string& series = first.header.seriesInstanceUid;
-  for (const ScanImage& im : images) {
-    const ScanHeader& h = im.header;
-    if (im.samples != 1) return makeError(fileName(im) + ": colour images cannot form a volume");
-    if (h.frames != 1) return makeError(fileName(im) + ": multi-frame images are not assembled into volumes (one slice per file expected)");
+namespace {
+
+std::string fileName(const ScanHeader& h) { return h.path.string(); }
+
+// Validates a series' headers and lays out the volume (everything but the
+// voxels): order[s] = index of the header that becomes slice s.
+struct SeriesPlan {
+  SeriesVolume volume;
+  std::vector<std::size_t> order;
+};
+
+Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
+  if (headers.empty()) return makeError("series has no images");
+  const ScanHeader& first = *headers.front();
+  const std::string& series = first.seriesInstanceUid;
+  for (const ScanHeader* hp : headers) {
+    const ScanHeader& h = *hp;
+    if (h.isColour()) return makeError(fileName(h) + ": colour images cannot form a volume");
+    if (h.frames != 1) return makeError(fileName(h) + ": multi-frame images are not assembled into volumes (one slice per file expected)");
     if (!h.geometry.hasPosition || !h.geometry.hasOrientation)
-      return makeError(fileName(im) + ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
-    if (h.seriesInstanceUid != series)
-      return makeError(fileName(im) + ": belongs to another series than " + fileName(first));
-    if (h.rows != first.header.rows || h.columns != first.header.columns)
-      return makeError("series " + series + " mixes image sizes: " + fileName(first) + " is " + std::to_string(first.header.columns) +
-                       "×" + std::to_string(first.header.rows) + ", " + fileName(im) + " is " + std::to_string(h.columns) + "×" +
-                       std::to_string(h.rows));
-    if (maxDiff(h.geometry.rowDirection, first.header.geometry.rowDirection) > kDirectionTolerance ||
-        maxDiff(h.geometry.columnDirection, first.header.geometry.columnDirection) > kDirectionTolerance)
-      return makeError("series " + series + " mixes orientations: " + fileName(first) + " has rows " +
-                       fmt(first.header.geometry.rowDirection) + " columns " + fmt(first.header.geometry.columnDirection) + ", " +
-                       fileName(im) + " has rows " + fmt(h.geometry.rowDirection) + " columns " + fmt(h.geometry.columnDirection));
-    if (std::abs(h.geometry.spacingX - first.header.geometry.spacingX) > 1e-4 ||
-        std::abs(h.geometry.spacingY - first.header.geometry.spacingY) > 1e-4)
-      return makeError("series " + series + " mixes pixel spacings: " + fileName(first) + " and " + fileName(im));
+      return makeError(fileName(h) + ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
+    if (h.seriesInstanceUid != series) return makeError(fileName(h) + ": belongs to another series than " + fileName(first));
+    if (h.rows != first.rows || h.columns != first.columns)
+      return makeError("series " + series + " mixes image sizes: " + fileName(first) + " is " + std::to_string(first.columns) + "×" +
+                       std::to_string(first.rows) + ", " + fileName(h) + " is " + std::to_string(h.columns) + "×" + std::to_string(h.rows));
+    if (maxDiff(h.geometry.rowDirection, first.geometry.rowDirection) > kDirectionTolerance ||
+        maxDiff(h.geometry.columnDirection, first.geometry.columnDirection) > kDirectionTolerance)
+      return makeError("series " + series + " mixes orientations: " + fileName(first) + " has rows " + fmt(first.geometry.rowDirection) +
+                       " columns " + fmt(first.geometry.columnDirection) + ", " + fileName(h) + " has rows " + fmt(h.geometry.rowDirection) +
+                       " columns " + fmt(h.geometry.columnDirection));
+    if (std::abs(h.geometry.spacingX - first.geometry.spacingX) > 1e-4 || std::abs(h.geometry.spacingY - first.geometry.spacingY) > 1e-4)
+      return makeError("series " + series + " mixes pixel spacings: " + fileName(first) + " and " + fileName(h));
   }
-  const std::uint64_t voxelCount = std::uint64_t{first.header.columns} * first.header.rows * images.size();
+  const std::size_t count = headers.size();
+  const std::uint64_t voxelCount = std::uint64_t{first.columns} * first.rows * count;
   if (voxelCount * sizeof(float) > kMaxDecodedBytes)
     return makeError("series " + series + ": volume of " + std::to_string(voxelCount) + " voxels exceeds the 2 GiB limit");
 
-  const Vec3 rowDir = first.header.geometry.rowDirection;
-  const Vec3 colDir = first.header.geometry.columnDirection;
+  const Vec3 rowDir = first.geometry.rowDirection;
+  const Vec3 colDir = first.geometry.columnDirection;
   Vec3 n = cross(rowDir, colDir);
   const double nn = norm(n);
   n = {n[0] / nn, n[1] / nn, n[2] / nn};
 
   // Slice order: position along the normal, never file name or InstanceNumber.
-  std::vector<std::size_t> order(images.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::vector<double> d(images.size());
-  for (std::size_t i = 0; i < images.size(); ++i) d[i] = dot(images[i].header.geometry.position, n);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+  SeriesPlan plan;
+  plan.order.resize(count);
+  std::iota(plan.order.begin(), plan.order.end(), std::size_t{0});
+  std::vector<double> d(count);
+  for (std::size_t i = 0; i < count; ++i) d[i] = dot(headers[i]->geometry.position, n);
+  std::stable_sort(plan.order.begin(), plan.order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+  const auto& order = plan.order;
 
-  SeriesVolume v;
+  SeriesVolume& v = plan.volume;
   v.seriesInstanceUid = series;
-  v.modality = first.header.modality;
-  v.seriesDescription = first.header.seriesDescription;
-  v.columns = first.header.columns;
-  v.rows = first.header.rows;
-  v.slices = static_cast<unsigned>(images.size());
+  v.modality = first.modality;
+  v.seriesDescription = first.seriesDescription;
+  v.columns = first.columns;
+  v.rows = first.rows;
+  v.slices = static_cast<unsigned>(count);
   v.rowDirection = rowDir;
   v.columnDirection = colDir;
   v.normal = n;
-  v.window = first.header.window;
-  v.invertedForDisplay = first.header.invertedForDisplay();
-  const ScanImage& lowest = images[order.front()];
-  v.origin = lowest.header.geometry.position;
+  v.window = first.window;
+  v.invertedForDisplay = first.invertedForDisplay();
+  const ScanHeader& lowest = *headers[order.front()];
+  v.origin = lowest.geometry.position;
 
-  const std::size_t count = images.size();
   double gap = 0.0;
   if (count > 1) {
     double minGap = std::numeric_limits<double>::infinity();
@@ -106,21 +116,21 @@ Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
     for (std::size_t s = 1; s < count; ++s) {
       const double g = d[order[s]] - d[order[s - 1]];
       if (g < kDuplicateTolerance)
-        return makeError("series " + series + ": " + fileName(images[order[s - 1]]) + " and " + fileName(images[order[s]]) +
+        return makeError("series " + series + ": " + fileName(*headers[order[s - 1]]) + " and " + fileName(*headers[order[s]]) +
                          " are at the same position along the slice normal (duplicate slices)");
       minGap = std::min(minGap, g);
       maxGap = std::max(maxGap, g);
     }
     gap = (d[order.back()] - d[order.front()]) / static_cast<double>(count - 1);
-    const Vec3& pl = images[order.back()].header.geometry.position;
-    const Vec3& p0 = lowest.header.geometry.position;
-    v.sliceStep = {(pl[0] - p0[0]) / static_cast<double>(count - 1), (pl[1] - p0[1]) / static_cast<double>(count - 1),
-                   (pl[2] - p0[2]) / static_cast<double>(count - 1)};
+    const Vec3& pl = headers[order.back()]->geometry.position;
+    const Vec3& p0 = lowest.geometry.position;
+    const auto steps = static_cast<double>(count - 1);
+    v.sliceStep = {(pl[0] - p0[0]) / steps, (pl[1] - p0[1]) / steps, (pl[2] - p0[2]) / steps};
     if (maxGap - minGap > 0.01 * gap + 1e-3) {
       std::ostringstream w;
       w.precision(4);
-      w << "series " << series << ": non-uniform slice spacing (gaps " << minGap << " to " << maxGap << " mm; using the mean "
-        << gap << " mm)";
+      w << "series " << series << ": non-uniform slice spacing (gaps " << minGap << " to " << maxGap << " mm; using the mean " << gap
+        << " mm)";
       v.warnings.push_back(w.str());
     }
     const double cosTilt = std::clamp(dot(v.sliceStep, n) / norm(v.sliceStep), -1.0, 1.0);
@@ -132,67 +142,104 @@ Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
       v.warnings.push_back(w.str());
     }
   } else {
-    gap = first.header.geometry.sliceThickness > 0.0 ? first.header.geometry.sliceThickness : 1.0;
+    gap = first.geometry.sliceThickness > 0.0 ? first.geometry.sliceThickness : 1.0;
     v.sliceStep = {n[0] * gap, n[1] * gap, n[2] * gap};
   }
-  v.spacing = {first.header.geometry.spacingX, first.header.geometry.spacingY, gap};
+  v.spacing = {first.geometry.spacingX, first.geometry.spacingY, gap};
   const double sx = v.spacing[0];
   const double sy = v.spacing[1];
   v.indexToPatient = {rowDir[0] * sx, colDir[0] * sy, v.sliceStep[0], v.origin[0],
                       rowDir[1] * sx, colDir[1] * sy, v.sliceStep[1], v.origin[1],
                       rowDir[2] * sx, colDir[2] * sy, v.sliceStep[2], v.origin[2],
                       0.0,            0.0,            0.0,             1.0};
+  for (std::size_t s = 0; s < count; ++s) {
+    v.sopInstanceUids.push_back(headers[order[s]]->sopInstanceUid);
+    v.files.push_back(headers[order[s]]->path);
+  }
+  return plan;
+}
 
+// Padding voxels take the smallest real value (so they read as background).
+void fillPadding(SeriesVolume& v) {
+  if (v.padding.empty()) return;
+  float lowestReal = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < v.voxels.size(); ++i)
+    if (v.padding[i] == 0) lowestReal = std::min(lowestReal, v.voxels[i]);
+  v.paddingFill = std::isfinite(lowestReal) ? lowestReal : 0.0f;
+  for (std::size_t i = 0; i < v.voxels.size(); ++i)
+    if (v.padding[i] != 0) v.voxels[i] = v.paddingFill;
+}
+
+void logWarnings(const SeriesVolume& v) {
+  for (const std::string& w : v.warnings) ts::log::warn(w);
+}
+
+}  // namespace
+
+Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
+  std::vector<const ScanHeader*> headers;
+  for (const ScanImage& im : images) {
+    if (im.samples != 1) return makeError(im.header.path.string() + ": colour images cannot form a volume");
+    headers.push_back(&im.header);
+  }
+  auto plan = planSeries(headers);
+  if (!plan) return plan.error();
+  SeriesVolume v = std::move(plan->volume);
   const std::size_t perSlice = static_cast<std::size_t>(v.columns) * v.rows;
-  v.voxels.resize(perSlice * count);
+  v.voxels.resize(perSlice * images.size());
   bool anyPadding = false;
   for (const ScanImage& im : images) anyPadding = anyPadding || !im.padding.empty();
-  if (anyPadding) v.padding.assign(perSlice * count, 0);
-  float lowestReal = std::numeric_limits<float>::infinity();
-  for (std::size_t s = 0; s < count; ++s) {
-    ScanImage& im = images[order[s]];
+  if (anyPadding) v.padding.assign(perSlice * images.size(), 0);
+  for (std::size_t s = 0; s < images.size(); ++s) {
+    ScanImage& im = images[plan->order[s]];
     std::copy(im.values.begin(), im.values.end(), v.voxels.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
-    for (std::size_t p = 0; p < perSlice; ++p) {
-      if (im.isPadding(p)) {
-        v.padding[s * perSlice + p] = 1;
-      } else {
-        lowestReal = std::min(lowestReal, im.values[p]);
-      }
-    }
-    v.sopInstanceUids.push_back(im.header.sopInstanceUid);
-    v.files.push_back(im.header.path);
+    if (!im.padding.empty()) std::copy(im.padding.begin(), im.padding.end(), v.padding.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
     std::vector<float>().swap(im.values);
   }
-  if (anyPadding) {
-    v.paddingFill = std::isfinite(lowestReal) ? lowestReal : 0.0f;
-    for (std::size_t i = 0; i < v.voxels.size(); ++i)
-      if (v.padding[i] != 0) v.voxels[i] = v.paddingFill;
-  }
-  for (const std::string& w : v.warnings) ts::log::warn(w);
+  fillPadding(v);
+  logWarnings(v);
   return v;
 }
 
 Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& files) {
   if (files.empty()) return makeError("no files for the series");
+  // Pass 1: headers only; sizes and geometry checked before any pixel is decoded.
+  std::vector<ScanHeader> headers;
+  headers.reserve(files.size());
   std::uint64_t bytes = 0;
-  std::string series;
   for (const auto& f : files) {
     auto h = readScanHeader(f);
     if (!h) return makeError(h.message());
-    if (series.empty()) series = h->seriesInstanceUid;
-    if (h->seriesInstanceUid != series)
-      return makeError(f.string() + ": belongs to series " + h->seriesInstanceUid + ", not " + series);
+    if (!headers.empty() && h->seriesInstanceUid != headers.front().seriesInstanceUid)
+      return makeError(f.string() + ": belongs to series " + h->seriesInstanceUid + ", not " + headers.front().seriesInstanceUid);
     bytes += std::uint64_t{h->rows} * h->columns * h->frames * sizeof(float);
-    if (bytes > kMaxDecodedBytes) return makeError("series " + series + ": volume exceeds the 2 GiB limit");
+    if (bytes > kMaxDecodedBytes) return makeError("series " + h->seriesInstanceUid + ": volume exceeds the 2 GiB limit");
+    headers.push_back(std::move(h.value()));
   }
-  std::vector<ScanImage> images;
-  images.reserve(files.size());
-  for (const auto& f : files) {
-    auto im = readScanImage(f);
-    if (!im) return makeError(im.message());
-    images.push_back(std::move(im.value()));
+  std::vector<const ScanHeader*> ptrs;
+  for (const auto& h : headers) ptrs.push_back(&h);
+  auto plan = planSeries(ptrs);
+  if (!plan) return plan.error();
+  SeriesVolume v = std::move(plan->volume);
+  // Pass 2: decode each slice straight into the volume.
+  const std::size_t perSlice = static_cast<std::size_t>(v.columns) * v.rows;
+  v.voxels.resize(perSlice * files.size());
+  const bool mayPad = std::any_of(headers.begin(), headers.end(), [](const ScanHeader& h) { return h.paddingValue.has_value(); });
+  if (mayPad) v.padding.assign(perSlice * files.size(), 0);
+  for (std::size_t s = 0; s < files.size(); ++s) {
+    const ScanHeader& planned = headers[plan->order[s]];
+    auto opened = detail::openImage(planned.path);
+    if (!opened) return opened.error();
+    if (opened->header.rows != planned.rows || opened->header.columns != planned.columns || opened->header.frames != 1 ||
+        opened->outputSamples() != 1 || opened->header.seriesInstanceUid != planned.seriesInstanceUid)
+      return makeError(planned.path.string() + ": changed while the series was being read");
+    detail::DecodeInfo info;
+    if (auto st = detail::decodeInto(*opened, v.voxels.data() + s * perSlice, mayPad ? v.padding.data() + s * perSlice : nullptr, info); !st)
+      return st.error();
   }
-  return buildSeriesVolume(std::move(images));
+  fillPadding(v);
+  logWarnings(v);
+  return v;
 }
 
 Volume16 toUint16(const SeriesVolume& volume) {
