@@ -137,6 +137,7 @@ Result<Catalogue> scanFolder(const std::filesystem::path& path) {
     return makeError(path.string() + ": no such file or folder");
   }
   std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());  // a DICOMDIR may list a file twice
 
   std::map<std::string, CatalogueStudy> studies;
   std::map<std::string, CatalogueSeries> series;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
 #include "scan_test_support.hpp"
@@ -184,6 +185,37 @@ TEST(Phantom, DcmdumpReadsEveryFileWithoutComplaint) {
   ASSERT_EQ(test::runCommand("dcmdump +P PixelData '" + (test::phantomDir() / "CT" / "CT0001").string() + "'", out), 0);
   EXPECT_NE(out.find("OW"), std::string::npos) << out;
   EXPECT_NE(out.find("131072"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace ts::scans
+
+namespace ts::scans {
+namespace {
+
+// A DICOMDIR written by dcmtk's dcmmkdir (which also checks the files
+// against the General Purpose profile and says nothing): only the files it
+// references are catalogued (a stray file next to them is not read).
+// (GDCM 3.0.21's gdcmgendir lists some files twice and drops others.)
+TEST(Phantom, CatalogueFromDicomdir) {
+  const fs::path dir = test::tempDir("dicomdir");
+  fs::copy(test::phantomDir(), dir, fs::copy_options::recursive);
+  std::string out;
+  ASSERT_EQ(test::runCommand("cd '" + dir.string() + "' && dcmmkdir +r", out), 0) << out;
+  EXPECT_EQ(out, "");
+  std::ofstream(dir / "CT" / "STRAY") << "not listed, not DICOM";
+  for (const fs::path& p : {dir / "DICOMDIR", dir}) {
+    auto cat = scanFolder(p);
+    ASSERT_TRUE(cat.ok()) << cat.message();
+    EXPECT_TRUE(cat->fromDicomdir);
+    EXPECT_TRUE(cat->errors.empty()) << cat->errors.front().file << ": " << cat->errors.front().reason;
+    ASSERT_EQ(cat->entries(Category::Ct).size(), 1u);
+    EXPECT_EQ(cat->entries(Category::Ct)[0]->imageCount, 96u);
+    EXPECT_EQ(cat->entries(Category::Mri)[0]->imageCount, 48u);
+    EXPECT_EQ(cat->entries(Category::XRay).size(), 2u);
+    auto v = loadSeriesVolume(cat->entries(Category::Ct)[0]->files);
+    ASSERT_TRUE(v.ok()) << v.message();
+  }
 }
 
 }  // namespace
