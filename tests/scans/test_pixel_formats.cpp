@@ -195,6 +195,51 @@ TEST(PixelFormats, Rgb) {
   EXPECT_EQ(shown->pixels[9], 200);
 }
 
+TEST(PixelFormats, RgbPlanarConfiguration1) {
+  const ScanImage rgb = rgbImage();
+  const fs::path f = test::tempDir("planar") / "image";
+  ASSERT_TRUE(writeScanImage(rgb, f).ok());
+  std::string planes;
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t p = 0; p < 4; ++p) planes.push_back(static_cast<char>(static_cast<unsigned char>(rgb.values[3 * p + c])));
+  ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
+    test::putElement(ds, 0x0028, 0x0006, "US", test::u16s({1}));
+    test::putElement(ds, 0x7FE0, 0x0010, "OB", planes);
+  }));
+  auto back = readScanImage(f);
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back->values, rgb.values);
+}
+
+// GDCM 3.0's (experimental) lossy JPEG encoder converts colour to YCbCr
+// inside the stream but leaves Photometric Interpretation RGB (dcmtk's
+// dcmdjpeg decodes such a file to YCbCr too). Label the file with what the
+// stream holds, YBR_FULL_422, as a conformant encoder would; reading it
+// back must then give RGB close to the original.
+TEST(PixelFormats, JpegBaselineColourReadsBackAsRgb) {
+  ScanImage im = rgbImage();
+  im.header.rows = im.header.columns = 32;
+  im.values.resize(32 * 32 * 3);
+  for (unsigned j = 0; j < 32; ++j)
+    for (unsigned i = 0; i < 32; ++i) {
+      float* px = &im.values[(j * 32 + i) * 3];
+      px[0] = static_cast<float>(40 + 6 * i);
+      px[1] = static_cast<float>(200 - 4 * j);
+      px[2] = 90.0f;
+    }
+  const fs::path dir = test::tempDir("jpegrgb");
+  ASSERT_TRUE(writeScanImage(im, dir / "rgb").ok());
+  ASSERT_EQ(test::reencode(dir / "rgb", dir / "jpeg", "1.2.840.10008.1.2.4.50"), "");
+  ASSERT_TRUE(test::editDataSet(dir / "jpeg", [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL_422"); }));
+  auto back = readScanImage(dir / "jpeg");
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back->header.transferSyntaxUid, "1.2.840.10008.1.2.4.50");
+  ASSERT_EQ(back->samples, 3u);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < im.values.size(); ++i) worst = std::max(worst, std::abs(double{back->values[i]} - im.values[i]));
+  EXPECT_LE(worst, 16.0) << "photometric in file: " << back->header.photometric;
+}
+
 TEST(PixelFormats, YbrFullIsConvertedToRgb) {
   const ScanImage rgb = rgbImage();
   const fs::path f = test::tempDir("ybr") / "image";
