@@ -246,3 +246,50 @@ TEST(BadInput, FolderWithBadFilesStillLoadsTheGoodSeries) {
 
 }  // namespace
 }  // namespace ts::scans
+
+namespace ts::scans {
+namespace {
+
+// Compressed streams cut short or overwritten: refused with a reason (or,
+// where a codec tolerates it, decoded to the full size), never a crash.
+TEST(BadInput, CorruptAndTruncatedCompressedFiles) {
+  const fs::path dir = test::tempDir("bad-compressed");
+  const fs::path good = goodFile(dir);
+  for (const char* uid : {"1.2.840.10008.1.2.1.99", "1.2.840.10008.1.2.5", "1.2.840.10008.1.2.4.70", "1.2.840.10008.1.2.4.90"}) {
+    const fs::path enc = dir / (std::string("enc-") + uid);
+    ASSERT_EQ(test::reencode(good, enc, uid), "");
+    const auto bytes = test::readBytes(enc);
+    ASSERT_GT(bytes.size(), 400u);
+    // Cut at 70 %.
+    const fs::path cut = dir / (std::string("cut-") + uid);
+    test::writeBytes(cut, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() * 7 / 10)));
+    auto a = readScanImage(cut);
+    EXPECT_FALSE(a.ok()) << uid << " truncated file was accepted";
+    if (!a.ok()) {
+      EXPECT_EQ(a.message().rfind(cut.string() + ": ", 0), 0u) << a.message();
+    }
+    (void)readScanHeader(cut);
+    // Overwrite the last 60 % with a byte pattern.
+    auto junk = bytes;
+    for (std::size_t i = junk.size() * 4 / 10; i < junk.size(); ++i) junk[i] = static_cast<unsigned char>(i * 37);
+    const fs::path bad = dir / (std::string("junk-") + uid);
+    test::writeBytes(bad, junk);
+    auto b = readScanImage(bad);
+    if (!b.ok()) {
+      EXPECT_EQ(b.message().rfind(bad.string() + ": ", 0), 0u) << b.message();
+    } else {
+      EXPECT_EQ(b->values.size(), 64u * 64u) << uid;
+    }
+    (void)readScanHeader(bad);
+  }
+}
+
+TEST(BadInput, HugeFrameCountIsRefusedBeforeAllocating) {
+  const fs::path dir = test::tempDir("bad-frames");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "900000"); }));
+  expectError(f, "2 GiB");
+}
+
+}  // namespace
+}  // namespace ts::scans
