@@ -1,6 +1,11 @@
-# toolsight-bench: Google Benchmark programs (not part of ctest pass/fail).
-# Build with the release preset when measuring: cmake --workflow / --preset release.
+# toolsight-bench: Google Benchmark programs (medians; baselines in the same binary; not part of ctest).
+# Build with the release preset when measuring. Every bench_*.cpp here joins the one binary.
+if(NOT TOOLSIGHT_BUILD_BENCH)
+  return()
+endif()
 find_package(benchmark REQUIRED)
-add_executable(toolsight-bench bench_render.cpp)
-target_link_libraries(toolsight-bench PRIVATE toolsight_app benchmark::benchmark benchmark::benchmark_main toolsight_warnings)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(toolsight-bench ${bench_sources})
+target_link_libraries(toolsight-bench PRIVATE toolsight_app toolsight_scans toolsight_gdcm
+  benchmark::benchmark benchmark::benchmark_main toolsight_warnings)
 target_compile_definitions(toolsight-bench PRIVATE TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
