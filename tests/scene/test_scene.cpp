@@ -302,7 +302,7 @@ TEST_F(SceneParse, TopLevelShape) {
             "scene.json: /a\\u000ab: unknown key \"a\\nb\" (expected width, height, camera, background, layers)");
   EXPECT_EQ(errorOf(withLayers(R"({"type": "me\"sh"})")),
             "scene.json: /layers/0/type: unknown layer type \"me\\\"sh\" (expected mesh, lines, polygon, marker, arc, "
-            "sector, text)");
+            "sector, text, volume)");
   EXPECT_EQ(errorOf("{" + kCamera + R"(, "layers": [], "width": 640, "width": 320})"),
             "scene.json: /width: duplicate key");
   EXPECT_EQ(errorOf(withLayers(R"({"type": "lines", "points": [[0, 0], [1, 1]]},
@@ -375,7 +375,7 @@ TEST_F(SceneParse, BackgroundErrors) {
 TEST_F(SceneParse, LayerTypeErrors) {
   EXPECT_EQ(errorOf(withLayers(R"({"type": "meshh", "shape": "box"})")),
             "scene.json: /layers/0/type: unknown layer type \"meshh\" (expected mesh, lines, polygon, marker, arc, "
-            "sector, text)");
+            "sector, text, volume)");
   EXPECT_EQ(errorOf(withLayers(R"({"shape": "box"})")), "scene.json: /layers/0/type: required key is missing");
   EXPECT_EQ(errorOf(withLayers(R"({"type": 1})")), "scene.json: /layers/0/type: expected a string, got a number");
 }

@@ -2,6 +2,7 @@
 
 #include <variant>
 
+#include "app/render/volume_source.hpp"
 #include "engine/image_io.hpp"
 #include "engine/offscreen_target.hpp"
 
@@ -128,6 +129,31 @@ Status buildFrame(gfx::Renderer& renderer, const scene::Scene& s, gfx::FrameCont
             frame.overlay.arc(ps(l.center), ps.radius(l.radius), l.startDeg, l.endDeg, static_cast<float>(l.width), rgba(l.color));
           } else if constexpr (std::is_same_v<T, scene::SectorLayer>) {
             frame.overlay.sector(ps(l.center), ps.radius(l.innerRadius), ps.radius(l.outerRadius), l.startDeg, l.endDeg, rgba(l.color));
+          } else if constexpr (std::is_same_v<T, scene::VolumeLayer>) {
+            auto vol = loadVolumeSource(l.source);
+            if (!vol) {
+              st = vol.error();
+              return;
+            }
+            auto handle = renderer.addVolume(toVolumeData(*vol));
+            if (!handle) {
+              st = handle.error();
+              return;
+            }
+            gfx::VolumeDraw d;
+            d.volume = *handle;
+            const glm::dvec3 size = l.sizeMm ? *l.sizeMm : physicalExtent(*vol);
+            d.boxToCamera = glm::mat4(gfx::poseMatrix(l.pose.translation, l.pose.rotationDeg) *
+                                      glm::dmat4(glm::dvec4(size.x, 0, 0, 0), glm::dvec4(0, size.y, 0, 0),
+                                                 glm::dvec4(0, 0, size.z, 0), glm::dvec4(0, 0, 0, 1)));
+            d.mode = static_cast<gfx::VolumeMode>(static_cast<int>(l.mode));
+            d.preset = static_cast<gfx::VolumePreset>(static_cast<int>(l.preset));
+            d.opacity = static_cast<float>(l.opacity);
+            d.isoValue = static_cast<float>(l.iso);
+            d.windowCenter = static_cast<float>(l.windowCenter);
+            d.windowWidth = static_cast<float>(l.windowWidth);
+            d.steps = l.steps;
+            frame.volumes.push_back(d);
           } else if constexpr (std::is_same_v<T, scene::TextLayer>) {
             frame.overlay.text(l.text, glm::vec2(ps(l.at)), static_cast<float>(l.size), rgba(l.color));
           }

@@ -233,7 +233,60 @@ TextLayer readText(const Node& n) {
   return t;
 }
 
-Layer readLayer(const Node& n) {
+VolumeLayer readVolume(const Node& n, const std::filesystem::path& baseDir) {
+  n.allowOnlyKeys({"type", "source", "size", "pose", "mode", "preset", "opacity", "iso", "window", "steps"});
+  VolumeLayer v;
+  const Node src = n.member("source");
+  v.source = src.nonEmptyString();
+  if (v.source.rfind("phantom:", 0) == 0) {
+    if (v.source != "phantom:ct" && v.source != "phantom:mr") src.fail("unknown phantom " + detail::quoted(v.source) + " (expected phantom:ct, phantom:mr)");
+  } else {
+    const std::filesystem::path p = std::filesystem::path(v.source).is_absolute() ? std::filesystem::path(v.source) : baseDir / v.source;
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) src.fail("cannot read " + detail::quoted(v.source));
+    v.source = p.string();
+  }
+  if (auto sz = n.optionalMember("size")) {
+    const glm::dvec3 s = readVec3(*sz);
+    if (!(s.x > 0 && s.y > 0 && s.z > 0)) sz->fail("edge lengths must be > 0");
+    v.sizeMm = s;
+  }
+  if (auto pose = n.optionalMember("pose")) {
+    pose->expectObject();
+    pose->allowOnlyKeys({"translation", "rotation_deg"});
+    if (auto t = pose->optionalMember("translation")) v.pose.translation = readVec3(*t);
+    if (auto r = pose->optionalMember("rotation_deg")) v.pose.rotationDeg = readVec3(*r);
+  }
+  if (auto m = n.optionalMember("mode")) {
+    const std::string name = m->string();
+    if (name == "mip") v.mode = VolumeLayer::Mode::Mip;
+    else if (name == "dvr") v.mode = VolumeLayer::Mode::Direct;
+    else if (name == "iso") v.mode = VolumeLayer::Mode::Iso;
+    else m->fail("unknown volume mode " + quoted(name) + " (expected mip, dvr, iso)");
+  }
+  if (auto p = n.optionalMember("preset")) {
+    const std::string name = p->string();
+    if (name == "ct-bone") v.preset = VolumeLayer::Preset::CtBone;
+    else if (name == "ct-soft-tissue") v.preset = VolumeLayer::Preset::CtSoftTissue;
+    else if (name == "mr") v.preset = VolumeLayer::Preset::Mr;
+    else p->fail("unknown preset " + quoted(name) + " (expected ct-bone, ct-soft-tissue, mr)");
+  }
+  if (auto o = n.optionalMember("opacity")) {
+    v.opacity = o->nonNegativeNumber();
+    if (v.opacity > 1.0) o->fail("opacity must be within 0..1");
+  }
+  if (auto i = n.optionalMember("iso")) v.iso = i->number();
+  if (auto w = n.optionalMember("window")) {
+    const glm::dvec2 cw = readVec2(*w);
+    if (!(cw.y > 0)) w->fail("window width must be > 0");
+    v.windowCenter = cw.x;
+    v.windowWidth = cw.y;
+  }
+  if (auto st = n.optionalMember("steps")) v.steps = st->integerInRange(8, 2048);
+  return v;
+}
+
+Layer readLayer(const Node& n, const std::filesystem::path& baseDir) {
   n.expectObject();
   const Node type = n.member("type");
   const std::string name = type.string();
@@ -244,7 +297,8 @@ Layer readLayer(const Node& n) {
   if (name == "arc") return readArc(n);
   if (name == "sector") return readSector(n);
   if (name == "text") return readText(n);
-  type.fail("unknown layer type " + quoted(name) + " (expected mesh, lines, polygon, marker, arc, sector, text)");
+  if (name == "volume") return readVolume(n, baseDir);
+  type.fail("unknown layer type " + quoted(name) + " (expected mesh, lines, polygon, marker, arc, sector, text, volume)");
 }
 
 Camera readCamera(const Node& n) {
@@ -314,7 +368,7 @@ Scene readScene(const detail::json& doc, const std::string& name, const std::fil
   const Node layers = root.member("layers");
   layers.expectArray();
   s.layers.reserve(layers.size());
-  for (std::size_t i = 0; i < layers.size(); ++i) s.layers.push_back(readLayer(layers.element(i)));
+  for (std::size_t i = 0; i < layers.size(); ++i) s.layers.push_back(readLayer(layers.element(i), baseDir));
   return s;
 }
 

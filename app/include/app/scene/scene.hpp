@@ -99,7 +99,22 @@ struct TextLayer {
   Rgba color{255, 255, 255, 255};
 };
 
-using Layer = std::variant<MeshLayer, LinesLayer, PolygonLayer, MarkerLayer, ArcLayer, SectorLayer, TextLayer>;
+// "volume": a CT/MR series ray-marched inside an oriented box (the cube).
+struct VolumeLayer {
+  enum class Mode { Mip, Direct, Iso };
+  enum class Preset { CtBone, CtSoftTissue, Mr };
+  std::string source;                  // "phantom:ct", "phantom:mr", or a series folder (resolved against the scene's folder)
+  std::optional<glm::dvec3> sizeMm;    // box edge lengths; default: the volume's physical extent
+  Pose pose;                           // box centre and orientation in the camera frame
+  Mode mode = Mode::Mip;
+  Preset preset = Preset::CtBone;
+  double opacity = 1.0;                // 0..1
+  double iso = 300.0;                  // iso-surface value (HU for CT)
+  double windowCenter = 400.0, windowWidth = 1800.0;  // MIP grey window
+  int steps = 128;                     // samples along the box diagonal
+};
+
+using Layer = std::variant<MeshLayer, LinesLayer, PolygonLayer, MarkerLayer, ArcLayer, SectorLayer, TextLayer, VolumeLayer>;
 
 struct Scene {
   int width = 640, height = 480;
