@@ -11,6 +11,7 @@ int fail(const std::string& message) {
 
 void registerAll(CLI::App& app, Outcome& outcome) {
   (void)app; (void)outcome;
+  registerCalibrate(app, outcome);
 }
 
 }  // namespace ts::cli

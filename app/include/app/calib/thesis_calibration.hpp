@@ -1,0 +1,45 @@
+#pragma once
+// The thesis's calibration (§2.2, figures 2.12 / 2.13): a pinhole camera without
+// distortion whose
+//   image centre  is the centre of the scope's bright disc (the FOV circle of
+//                 the frames' mean; the image centre when there is no circle),
+//   focal length  f = Δpx · Z / Δmm (thesis eq. 1) from the on-screen spacing
+//                 Δpx of adjacent grid points Δmm apart, with the grid facing
+//                 the scope at the known depth Z; the mean over the depths,
+//   pixel→mm      the factor Δmm / Δpx at each depth (figure 2.13), linearly
+//                 interpolated between depths.
+// Δpx is the mean spacing of the (up to) 4 adjacent pairs nearest the image
+// centre, where the thesis's undistorted model holds best.
+#include <string>
+#include <vector>
+
+#include "app/calib/calibration.hpp"
+#include "app/calib/camera_model.hpp"
+#include "core/result.hpp"
+
+namespace ts::calib {
+
+struct DepthScale {
+  std::string view;
+  double depth_mm = 0.0;
+  double spacing_px = 0.0;  // Δpx for spacing_mm
+  double spacing_mm = 0.0;  // Δmm
+  double mm_per_px = 0.0;   // figure 2.13
+  double focal_px = 0.0;    // Δpx · Z / Δmm
+};
+
+struct ThesisCalibration {
+  CameraModel model;                // fx = fy = f, no distortion, rms from solvePnP per view
+  std::vector<DepthScale> table;    // sorted by depth
+  bool centre_from_fov = false;     // false: no FOV circle, the image centre was used
+};
+
+// depths_mm: one per frame added to `views` (skipped frames included), the
+// distance from the scope to the grid along the optical axis.
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm);
+
+// mm per pixel at `depth_mm`, linear between the table's depths and linear
+// extrapolation outside them (the thesis's "appropriate conversion factor").
+double mmPerPixelAt(const std::vector<DepthScale>& table, double depth_mm);
+
+}  // namespace ts::calib

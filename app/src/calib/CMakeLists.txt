@@ -1,0 +1,13 @@
+# calib: the camera model every --calibration reads, board detection and
+# calibration (OpenCV's and the thesis's §2.2), the FOV circle, and a CPU board
+# renderer for tests and the simulator.
+target_sources(toolsight_app PRIVATE
+  atomic_file.cpp
+  board.cpp
+  board_renderer.cpp
+  calibration.cpp
+  camera_model.cpp
+  fov_circle.cpp
+  frame_source.cpp
+  thesis_calibration.cpp)
+target_sources(toolsight PRIVATE ../cli/calibrate.cpp)

@@ -1,0 +1,211 @@
+#include "app/calib/board_renderer.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace ts::calib {
+namespace {
+
+double coeff(const std::vector<double>& d, std::size_t i) { return i < d.size() ? d[i] : 0.0; }
+
+// Inverts distortNormalized by Newton's method with a central-difference
+// Jacobian; the residual is evaluated exactly, so the root is exact to `tol`.
+bool undistortNewton(const std::vector<double>& dist, cv::Point2d target, cv::Point2d& out) {
+  cv::Point2d p = target;
+  constexpr double kH = 1e-7;
+  for (int iter = 0; iter < 50; ++iter) {
+    const cv::Point2d f = distortNormalized(dist, p) - target;
+    if (std::abs(f.x) < 1e-13 && std::abs(f.y) < 1e-13) {
+      out = p;
+      return true;
+    }
+    const cv::Point2d dx = (distortNormalized(dist, {p.x + kH, p.y}) - distortNormalized(dist, {p.x - kH, p.y})) / (2 * kH);
+    const cv::Point2d dy = (distortNormalized(dist, {p.x, p.y + kH}) - distortNormalized(dist, {p.x, p.y - kH})) / (2 * kH);
+    const double det = dx.x * dy.y - dy.x * dx.y;
+    if (!(std::abs(det) > 1e-12)) return false;
+    cv::Point2d step{(dy.y * f.x - dy.x * f.y) / det, (-dx.y * f.x + dx.x * f.y) / det};
+    // Damp steps that would jump far: the model folds back beyond its valid radius.
+    const double n = std::hypot(step.x, step.y);
+    if (n > 0.5) step *= 0.5 / n;
+    p -= step;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  }
+  const cv::Point2d f = distortNormalized(dist, p) - target;
+  if (std::abs(f.x) < 1e-10 && std::abs(f.y) < 1e-10) {
+    out = p;
+    return true;
+  }
+  return false;
+}
+
+// Pattern reflectance at board point (x, y) mm: 0 black, 1 white.
+double shade(const BoardSpec& b, double x, double y) {
+  const double s = b.square_mm;
+  switch (b.kind) {
+    case PatternKind::Chessboard: {
+      // cols x rows inner corners → (cols+1) x (rows+1) squares from (-s, -s); top-left square black.
+      const auto ix = static_cast<long>(std::floor(x / s));
+      const auto iy = static_cast<long>(std::floor(y / s));
+      if (ix < -1 || iy < -1 || ix >= b.cols || iy >= b.rows) return 1.0;
+      return ((ix + iy) % 2 == 0) ? 0.0 : 1.0;
+    }
+    case PatternKind::Circles:
+    case PatternKind::AsymmetricCircles: {
+      const double r = b.dot_radius_fraction * s;
+      const auto i = static_cast<long>(std::lround(y / s));
+      if (i < 0 || i >= b.rows) return 1.0;
+      const double offset = b.kind == PatternKind::AsymmetricCircles ? static_cast<double>(i % 2) : 0.0;
+      const double pitch = b.kind == PatternKind::AsymmetricCircles ? 2.0 : 1.0;
+      const auto j = static_cast<long>(std::lround((x / s - offset) / pitch));
+      if (j < 0 || j >= b.cols) return 1.0;
+      const double cxm = (static_cast<double>(j) * pitch + offset) * s;
+      const double cym = static_cast<double>(i) * s;
+      const double dx = x - cxm;
+      const double dy = y - cym;
+      return dx * dx + dy * dy < r * r ? 0.0 : 1.0;
+    }
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+cv::Point2d distortNormalized(const std::vector<double>& d, cv::Point2d p) {
+  const double x = p.x;
+  const double y = p.y;
+  const double r2 = x * x + y * y;
+  const double r4 = r2 * r2;
+  const double r6 = r4 * r2;
+  const double k1 = coeff(d, 0), k2 = coeff(d, 1), p1 = coeff(d, 2), p2 = coeff(d, 3), k3 = coeff(d, 4);
+  const double k4 = coeff(d, 5), k5 = coeff(d, 6), k6 = coeff(d, 7);
+  const double s1 = coeff(d, 8), s2 = coeff(d, 9), s3 = coeff(d, 10), s4 = coeff(d, 11);
+  const double radial = (1.0 + k1 * r2 + k2 * r4 + k3 * r6) / (1.0 + k4 * r2 + k5 * r4 + k6 * r6);
+  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x) + s1 * r2 + s2 * r4,
+          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y + s3 * r2 + s4 * r4};
+}
+
+BoardPose poseFromRodrigues(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+  BoardPose pose;
+  cv::Rodrigues(rvec, pose.rotation);
+  pose.translation = tvec;
+  return pose;
+}
+
+Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supersample) {
+  if (model.image_width <= 0 || model.image_height <= 0)
+    return makeError("board renderer: the camera model has no image size");
+  if (supersample < 1 || supersample > 16) return makeError("board renderer: supersample must be 1..16");
+  if (model.distortion.size() == 14 && (model.distortion[12] != 0.0 || model.distortion[13] != 0.0))
+    return makeError("board renderer: the tilted-sensor distortion terms (tx, ty) are not supported");
+  BoardRenderer r;
+  r.model_ = model;
+  r.supersample_ = supersample;
+  const int w = model.image_width;
+  const int h = model.image_height;
+  const int ss = supersample;
+  r.rays_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(ss * ss));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
+    cv::Point2d guess;
+    for (int v = range.start; v < range.end; ++v) {
+      for (int u = 0; u < w; ++u) {
+        cv::Vec2f* out = &r.rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u)) *
+                                  static_cast<std::size_t>(ss * ss)];
+        for (int a = 0; a < ss; ++a) {
+          for (int b = 0; b < ss; ++b) {
+            const double px = u + (b + 0.5) / ss - 0.5;
+            const double py = v + (a + 0.5) / ss - 0.5;
+            const cv::Point2d target{(px - model.cx) / model.fx, (py - model.cy) / model.fy};
+            out[a * ss + b] = undistortNewton(model.distortion, target, guess)
+                                  ? cv::Vec2f(static_cast<float>(guess.x), static_cast<float>(guess.y))
+                                  : cv::Vec2f(nan, nan);
+          }
+        }
+      }
+    }
+  });
+  return r;
+}
+
+cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, const BoardRenderOptions& o) const {
+  const int w = model_.image_width;
+  const int h = model_.image_height;
+  const int ss = supersample_;
+  const int n = ss * ss;
+  // Camera ray (x, y, 1) → board homogeneous point: H^-1 with H = [r1 r2 t].
+  const cv::Matx33d hmat(pose.rotation(0, 0), pose.rotation(0, 1), pose.translation[0],  //
+                         pose.rotation(1, 0), pose.rotation(1, 1), pose.translation[1],  //
+                         pose.rotation(2, 0), pose.rotation(2, 1), pose.translation[2]);
+  const cv::Matx33d hinv = hmat.inv();
+  const bool has_fov = o.fov.has_value();
+  const cv::Point2d vc = has_fov ? o.fov->center : cv::Point2d(model_.cx, model_.cy);
+  const double vr = has_fov ? o.fov->radius : 0.5 * std::hypot(w, h);
+  cv::Mat1f img(h, w);
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
+    for (int v = range.start; v < range.end; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const cv::Vec2f* rays = &rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
+                                        static_cast<std::size_t>(u)) * static_cast<std::size_t>(n)];
+        double sum = 0.0;
+        for (int a = 0; a < ss; ++a) {
+          for (int b = 0; b < ss; ++b) {
+            if (has_fov) {
+              const double dx = u + (b + 0.5) / ss - 0.5 - o.fov->center.x;
+              const double dy = v + (a + 0.5) / ss - 0.5 - o.fov->center.y;
+              if (dx * dx + dy * dy > o.fov->radius * o.fov->radius) {
+                sum += o.fov_outside;
+                continue;
+              }
+            }
+            const cv::Vec2f ray = rays[a * ss + b];
+            if (std::isnan(ray[0])) {
+              sum += o.background;
+              continue;
+            }
+            const cv::Vec3d q = hinv * cv::Vec3d(ray[0], ray[1], 1.0);
+            if (!(q[2] > 0.0)) {
+              sum += o.background;
+              continue;
+            }
+            const double reflect = shade(board, q[0] / q[2], q[1] / q[2]);
+            const double lit = o.black + (o.white - o.black) * reflect;
+            double gain = 1.0;
+            if (o.vignetting != 0.0) {
+              const double dx = u + (b + 0.5) / ss - 0.5 - vc.x;
+              const double dy = v + (a + 0.5) / ss - 0.5 - vc.y;
+              gain = 1.0 - o.vignetting * (dx * dx + dy * dy) / (vr * vr);
+            }
+            sum += lit * gain;
+          }
+        }
+        img(v, u) = static_cast<float>(sum / n);
+      }
+    }
+  });
+  if (o.noise_sigma > 0.0) {
+    cv::Mat1f noise(h, w);
+    cv::RNG rng(o.seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, o.noise_sigma);
+    img += noise;
+  }
+  cv::Mat out;
+  img.convertTo(out, CV_8U);  // rounds and saturates
+  if (o.bgr) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
+  return out;
+}
+
+cv::Mat BoardRenderer::renderWhite(const BoardRenderOptions& options) const {
+  BoardSpec blank;
+  blank.kind = PatternKind::Circles;
+  blank.cols = 0;
+  blank.rows = 0;
+  BoardPose facing;
+  facing.translation = {0.0, 0.0, 100.0};
+  return render(blank, facing, options);
+}
+
+}  // namespace ts::calib

@@ -1,0 +1,98 @@
+#include "app/calib/thesis_calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/calib/fov_circle.hpp"
+
+namespace ts::calib {
+namespace {
+
+struct Pair {
+  double dist_to_centre;
+  double spacing_px;
+  double spacing_mm;
+};
+
+}  // namespace
+
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm) {
+  const auto& board = views.board();
+  if (static_cast<int>(depths_mm.size()) != views.frameCount())
+    return makeError("--depths: got " + std::to_string(depths_mm.size()) + " depths for " +
+                     std::to_string(views.frameCount()) + " images (one per image, in input order)");
+  for (double z : depths_mm)
+    if (!(z > 0.0)) return makeError("--depths: every depth must be positive (mm)");
+  const int n = static_cast<int>(views.views().size());
+  if (n < kMinViews)
+    return makeError("only " + std::to_string(n) + " of " + std::to_string(views.frameCount()) + " images show the " +
+                     std::string(patternName(board.kind)) + " " + std::to_string(board.cols) + "x" +
+                     std::to_string(board.rows) + "; calibration needs at least " + std::to_string(kMinViews));
+
+  ThesisCalibration out;
+  const cv::Size size = views.imageSize();
+  const auto fov = detectFovCircle(views.meanImage());
+  cv::Point2d centre{(size.width - 1) / 2.0, (size.height - 1) / 2.0};
+  if (fov) {
+    centre = fov->center;
+    out.centre_from_fov = true;
+  }
+
+  const auto object = boardPoints(board);
+  const bool columns_adjacent = board.kind != PatternKind::AsymmetricCircles;
+  for (const auto& v : views.views()) {
+    std::vector<Pair> pairs;
+    const auto consider = [&](std::size_t a, std::size_t b) {
+      const cv::Point2f mid = 0.5F * (v.image_points[a] + v.image_points[b]);
+      pairs.push_back({std::hypot(mid.x - centre.x, mid.y - centre.y), cv::norm(v.image_points[a] - v.image_points[b]),
+                       static_cast<double>(cv::norm(object[a] - object[b]))});
+    };
+    for (int i = 0; i < board.rows; ++i) {
+      for (int j = 0; j < board.cols; ++j) {
+        const auto a = static_cast<std::size_t>(i * board.cols + j);
+        if (j + 1 < board.cols) consider(a, a + 1);
+        if (columns_adjacent && i + 1 < board.rows) consider(a, a + static_cast<std::size_t>(board.cols));
+      }
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.dist_to_centre < y.dist_to_centre; });
+    const std::size_t use = std::min<std::size_t>(4, pairs.size());
+    double px = 0.0;
+    double mm = 0.0;
+    for (std::size_t k = 0; k < use; ++k) {
+      px += pairs[k].spacing_px / static_cast<double>(use);
+      mm += pairs[k].spacing_mm / static_cast<double>(use);
+    }
+    const double z = depths_mm[static_cast<std::size_t>(v.frame_index)];
+    out.table.push_back(DepthScale{v.name, z, px, mm, mm / px, px * z / mm});
+  }
+  std::sort(out.table.begin(), out.table.end(),
+            [](const DepthScale& a, const DepthScale& b) { return a.depth_mm < b.depth_mm; });
+
+  double f = 0.0;
+  for (const auto& row : out.table) f += row.focal_px / static_cast<double>(out.table.size());
+  out.model.image_width = size.width;
+  out.model.image_height = size.height;
+  out.model.fx = f;
+  out.model.fy = f;
+  out.model.cx = centre.x;
+  out.model.cy = centre.y;
+  out.model.distortion.assign(5, 0.0);
+  out.model.views = n;
+  out.model.fov = fov;
+  out.model.rms = reprojectionRms(views, out.model);
+  return out;
+}
+
+double mmPerPixelAt(const std::vector<DepthScale>& table, double depth_mm) {
+  if (table.empty()) return 0.0;
+  if (table.size() == 1) return table.front().mm_per_px * depth_mm / table.front().depth_mm;
+  std::size_t hi = 1;
+  while (hi + 1 < table.size() && table[hi].depth_mm < depth_mm) ++hi;
+  const auto& a = table[hi - 1];
+  const auto& b = table[hi];
+  if (b.depth_mm == a.depth_mm) return a.mm_per_px;
+  const double t = (depth_mm - a.depth_mm) / (b.depth_mm - a.depth_mm);
+  return a.mm_per_px + t * (b.mm_per_px - a.mm_per_px);
+}
+
+}  // namespace ts::calib

@@ -1,0 +1,150 @@
+// toolsight calibrate: camera intrinsics from images of a calibration board.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
+#include "app/calib/calibration.hpp"
+#include "app/calib/camera_model.hpp"
+#include "app/calib/frame_source.hpp"
+#include "app/calib/thesis_calibration.hpp"
+#include "app/cli.hpp"
+#include "core/log.hpp"
+
+namespace ts::cli {
+namespace {
+
+struct CalibrateArgs {
+  std::string pattern = "chessboard";
+  std::string board = "9x6";
+  double square_mm = 0.0;
+  std::string method = "opencv";
+  std::string out;
+  std::vector<double> depths;
+  int every = 1;
+  bool fix_k3 = false;
+  std::vector<std::string> inputs;
+};
+
+std::string num(double v, int precision, int width = 0, bool plus = false) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision);
+  if (plus) s << std::showpos;
+  s << std::setw(width) << v;
+  return s.str();
+}
+
+void printModel(const std::string& title, const calib::CameraModel& m) {
+  std::cout << title << ": fx " << num(m.fx, 2) << "  fy " << num(m.fy, 2) << "  cx " << num(m.cx, 2)
+            << "  cy " << num(m.cy, 2);
+  if (!m.distortion.empty()) std::cout << "  k1 " << num(m.distortion[0], 4) << "  k2 " << num(m.distortion[1], 4);
+  if (m.rms) std::cout << "  rms " << num(*m.rms, 3) << " px";
+  if (m.views) std::cout << "  views " << *m.views;
+  std::cout << '\n';
+  if (m.fov)
+    std::cout << "  field of view: circle centre (" << num(m.fov->center.x, 2) << ", " << num(m.fov->center.y, 2)
+              << ") radius " << num(m.fov->radius, 2) << " px\n";
+}
+
+int run(const CalibrateArgs& args) {
+  auto kind = calib::parsePatternKind(args.pattern);
+  if (!kind) return fail(kind.message());
+  auto size = calib::parseBoardSize(args.board);
+  if (!size) return fail(size.message());
+  if (!(args.square_mm > 0.0)) return fail("--square: expected a positive size in mm");
+  const bool thesis = args.method == "thesis";
+  if (thesis && args.depths.empty()) return fail("--method thesis needs --depths (one depth in mm per image)");
+  if (!thesis && !args.depths.empty()) return fail("--depths is only used by --method thesis");
+
+  calib::BoardSpec board;
+  board.kind = *kind;
+  board.cols = size->width;
+  board.rows = size->height;
+  board.square_mm = args.square_mm;
+  calib::CalibrationViews views(board);
+  const std::string pattern_text = std::string(calib::patternName(board.kind)) + " " + args.board;
+  auto status = calib::forEachInputFrame(args.inputs, args.every, [&](const std::string& name, const cv::Mat& image) {
+    const std::size_t before = views.skipped().size();
+    auto s = views.add(name, image);
+    if (s && views.skipped().size() > before) log::warn(name + ": " + pattern_text + " not found, skipped");
+    return s;
+  });
+  if (!status) return fail(status.message());
+
+  calib::OpenCvCalibrationOptions options;
+  if (args.fix_k3) options.flags |= cv::CALIB_FIX_K3;
+  if (!thesis) {
+    auto model = calib::calibrateOpenCv(views, options);
+    if (!model) return fail(model.message());
+    if (auto s = calib::saveCameraModel(*model, args.out); !s) return fail(s.message());
+    printModel("opencv", *model);
+    std::cout << "wrote " << args.out << " (" << views.views().size() << " of " << views.frameCount()
+              << " images used)\n";
+    return 0;
+  }
+
+  auto result = calib::calibrateThesis(views, args.depths);
+  if (!result) return fail(result.message());
+  const auto& table = result->table;
+  auto s = calib::saveCameraModel(result->model, args.out, [&](cv::FileStorage& fs) {
+    // Figure 2.13: the pixel → mm factor per depth.
+    std::vector<double> depth;
+    std::vector<double> mm_per_px;
+    for (const auto& row : table) {
+      depth.push_back(row.depth_mm);
+      mm_per_px.push_back(row.mm_per_px);
+    }
+    fs << "thesis_depth_mm" << depth;
+    fs << "thesis_mm_per_px" << mm_per_px;
+  });
+  if (!s) return fail(s.message());
+  if (!result->centre_from_fov)
+    log::warn("no circular field of view found; the thesis method used the image centre as the principal point");
+  std::cout << "depth_mm  spacing_px  spacing_mm  mm_per_px  focal_px  view\n";
+  for (const auto& row : table)
+    std::cout << num(row.depth_mm, 1, 8) << "  " << num(row.spacing_px, 3, 10) << "  " << num(row.spacing_mm, 3, 10)
+              << "  " << num(row.mm_per_px, 5, 9) << "  " << num(row.focal_px, 2, 8) << "  " << row.view << '\n';
+  printModel("thesis", result->model);
+  // The same images through OpenCV's method, for comparison (not written).
+  options.detect_fov = false;
+  auto cv_model = calib::calibrateOpenCv(views, options);
+  if (cv_model) {
+    printModel("opencv", *cv_model);
+    const auto& t = result->model;
+    std::cout << "thesis - opencv: fx " << num(t.fx - cv_model->fx, 2, 0, true) << " (" << num(100.0 * (t.fx - cv_model->fx) / cv_model->fx, 2, 0, true)
+              << " %)  fy " << num(t.fy - cv_model->fy, 2, 0, true) << " (" << num(100.0 * (t.fy - cv_model->fy) / cv_model->fy, 2, 0, true)
+              << " %)  cx " << num(t.cx - cv_model->cx, 2, 0, true) << "  cy " << num(t.cy - cv_model->cy, 2, 0, true) << " px\n";
+  } else {
+    std::cout << "opencv: not comparable on these images (" << cv_model.message() << ")\n";
+  }
+  std::cout << "wrote " << args.out << " (thesis method, " << views.views().size() << " of " << views.frameCount()
+            << " images used)\n";
+  return 0;
+}
+
+}  // namespace
+
+void registerCalibrate(CLI::App& app, Outcome& outcome) {
+  auto args = std::make_shared<CalibrateArgs>();
+  auto* sub = app.add_subcommand("calibrate", "Camera intrinsics (and the scope's FOV circle) from images of a board");
+  sub->add_option("--pattern", args->pattern, "chessboard | circles | asymmetric-circles")
+      ->check(CLI::IsMember({"chessboard", "circles", "asymmetric-circles"}))
+      ->required();
+  sub->add_option("--board", args->board, "COLSxROWS: inner corners (chessboard) or dots (circle grids)")->required();
+  sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")->required();
+  sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)")
+      ->check(CLI::IsMember({"opencv", "thesis"}));
+  sub->add_option("--depths", args->depths, "thesis method: depth in mm of the grid in each image, e.g. 30,40,50")
+      ->delimiter(',');
+  sub->add_option("--every", args->every, "videos: use every n-th frame")->check(CLI::PositiveNumber);
+  sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
+  sub->add_option("--out", args->out, "output calibration file (OpenCV YAML)")->required();
+  sub->add_option("images", args->inputs, "image files, directories (sorted by name) or video files")->required();
+  sub->callback([&outcome, args] { outcome.status = run(*args); });
+}
+
+}  // namespace ts::cli
