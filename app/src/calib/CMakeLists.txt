@@ -11,3 +11,6 @@ target_sources(toolsight_app PRIVATE
   frame_source.cpp
   thesis_calibration.cpp)
 target_sources(toolsight PRIVATE ../cli/calibrate.cpp)
+# The board renderer generates the test suites' images (millions of samples per
+# frame); unoptimised it makes the Debug test run several times slower.
+set_source_files_properties(board_renderer.cpp TARGET_DIRECTORY toolsight_app PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")

@@ -12,34 +12,66 @@ namespace {
 
 double coeff(const std::vector<double>& d, std::size_t i) { return i < d.size() ? d[i] : 0.0; }
 
-// Inverts distortNormalized by Newton's method with a central-difference
-// Jacobian; the residual is evaluated exactly, so the root is exact to `tol`.
-bool undistortNewton(const std::vector<double>& dist, cv::Point2d target, cv::Point2d& out) {
-  cv::Point2d p = target;
-  constexpr double kH = 1e-7;
+// distortNormalized and its Jacobian d(xd, yd)/d(x, y).
+struct Distorted {
+  cv::Point2d p;
+  cv::Matx22d jacobian;
+};
+
+Distorted distortWithJacobian(const std::vector<double>& d, cv::Point2d in) {
+  const double x = in.x;
+  const double y = in.y;
+  const double k1 = coeff(d, 0), k2 = coeff(d, 1), p1 = coeff(d, 2), p2 = coeff(d, 3), k3 = coeff(d, 4);
+  const double k4 = coeff(d, 5), k5 = coeff(d, 6), k6 = coeff(d, 7);
+  const double s1 = coeff(d, 8), s2 = coeff(d, 9), s3 = coeff(d, 10), s4 = coeff(d, 11);
+  const double r2 = x * x + y * y;
+  const double num = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double den = 1.0 + r2 * (k4 + r2 * (k5 + r2 * k6));
+  const double dnum = k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2);
+  const double dden = k4 + r2 * (2.0 * k5 + 3.0 * k6 * r2);
+  const double rad = num / den;
+  const double drad = (dnum * den - num * dden) / (den * den);  // d rad / d r2
+  Distorted out;
+  out.p = {x * rad + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x) + s1 * r2 + s2 * r2 * r2,
+           y * rad + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y + s3 * r2 + s4 * r2 * r2};
+  out.jacobian = {rad + 2.0 * x * x * drad + 2.0 * p1 * y + 6.0 * p2 * x + 2.0 * s1 * x + 4.0 * s2 * r2 * x,
+                  2.0 * x * y * drad + 2.0 * p1 * x + 2.0 * p2 * y + 2.0 * s1 * y + 4.0 * s2 * r2 * y,
+                  2.0 * x * y * drad + 2.0 * p1 * x + 2.0 * p2 * y + 2.0 * s3 * x + 4.0 * s4 * r2 * x,
+                  rad + 2.0 * y * y * drad + 6.0 * p1 * y + 2.0 * p2 * x + 2.0 * s3 * y + 4.0 * s4 * r2 * y};
+  return out;
+}
+
+// Inverts distortNormalized by Newton's method from `start`; exact to 1e-13
+// (normalised units, ~1e-10 px) or false where the model folds over.
+bool undistortNewton(const std::vector<double>& dist, cv::Point2d target, cv::Point2d start, cv::Point2d& out) {
+  cv::Point2d p = start;
   for (int iter = 0; iter < 50; ++iter) {
-    const cv::Point2d f = distortNormalized(dist, p) - target;
-    if (std::abs(f.x) < 1e-13 && std::abs(f.y) < 1e-13) {
+    const Distorted f = distortWithJacobian(dist, p);
+    const cv::Point2d e = f.p - target;
+    if (std::abs(e.x) < 1e-13 && std::abs(e.y) < 1e-13) {
       out = p;
       return true;
     }
-    const cv::Point2d dx = (distortNormalized(dist, {p.x + kH, p.y}) - distortNormalized(dist, {p.x - kH, p.y})) / (2 * kH);
-    const cv::Point2d dy = (distortNormalized(dist, {p.x, p.y + kH}) - distortNormalized(dist, {p.x, p.y - kH})) / (2 * kH);
-    const double det = dx.x * dy.y - dy.x * dx.y;
+    const cv::Matx22d& j = f.jacobian;
+    const double det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
     if (!(std::abs(det) > 1e-12)) return false;
-    cv::Point2d step{(dy.y * f.x - dy.x * f.y) / det, (-dx.y * f.x + dx.x * f.y) / det};
+    cv::Point2d step{(j(1, 1) * e.x - j(0, 1) * e.y) / det, (-j(1, 0) * e.x + j(0, 0) * e.y) / det};
     // Damp steps that would jump far: the model folds back beyond its valid radius.
     const double n = std::hypot(step.x, step.y);
     if (n > 0.5) step *= 0.5 / n;
     p -= step;
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
   }
-  const cv::Point2d f = distortNormalized(dist, p) - target;
-  if (std::abs(f.x) < 1e-10 && std::abs(f.y) < 1e-10) {
-    out = p;
-    return true;
-  }
   return false;
+}
+
+// Sample (a, b) of an ss x ss pixel: a sheared ("n-rooks") grid, so every one
+// of the ss² samples has its own x and its own y. A plain grid would put an
+// axis-aligned edge at only ss distinct sub-pixel positions (0.25 px for 4x4),
+// which biases corner detection; this one resolves 1/ss² px.
+cv::Point2d sampleOffset(int a, int b, int ss) {
+  const double n = ss;
+  return {(b + (a + 0.5) / n) / n - 0.5, (a + (b + 0.5) / n) / n - 0.5};
 }
 
 // Pattern reflectance at board point (x, y) mm: 0 black, 1 white.
@@ -110,19 +142,28 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
   r.rays_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(ss * ss));
   const float nan = std::numeric_limits<float>::quiet_NaN();
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
-    cv::Point2d guess;
     for (int v = range.start; v < range.end; ++v) {
+      // Warm start: the previous sample's solution moved by the change of target.
+      cv::Point2d last_target{(-0.5 - model.cx) / model.fx, (v - model.cy) / model.fy};
+      cv::Point2d last = last_target;
       for (int u = 0; u < w; ++u) {
         cv::Vec2f* out = &r.rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u)) *
                                   static_cast<std::size_t>(ss * ss)];
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {
-            const double px = u + (b + 0.5) / ss - 0.5;
-            const double py = v + (a + 0.5) / ss - 0.5;
+            const cv::Point2d o = sampleOffset(a, b, ss);
+            const double px = u + o.x;
+            const double py = v + o.y;
             const cv::Point2d target{(px - model.cx) / model.fx, (py - model.cy) / model.fy};
-            out[a * ss + b] = undistortNewton(model.distortion, target, guess)
-                                  ? cv::Vec2f(static_cast<float>(guess.x), static_cast<float>(guess.y))
-                                  : cv::Vec2f(nan, nan);
+            cv::Point2d ray;
+            if (undistortNewton(model.distortion, target, last + (target - last_target), ray) ||
+                undistortNewton(model.distortion, target, target, ray)) {
+              out[a * ss + b] = cv::Vec2f(static_cast<float>(ray.x), static_cast<float>(ray.y));
+              last = ray;
+              last_target = target;
+            } else {
+              out[a * ss + b] = cv::Vec2f(nan, nan);
+            }
           }
         }
       }
@@ -144,6 +185,9 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, con
   const bool has_fov = o.fov.has_value();
   const cv::Point2d vc = has_fov ? o.fov->center : cv::Point2d(model_.cx, model_.cy);
   const double vr = has_fov ? o.fov->radius : 0.5 * std::hypot(w, h);
+  std::vector<cv::Point2d> offsets;
+  for (int a = 0; a < ss; ++a)
+    for (int b = 0; b < ss; ++b) offsets.push_back(sampleOffset(a, b, ss));
   cv::Mat1f img(h, w);
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
     for (int v = range.start; v < range.end; ++v) {
@@ -154,8 +198,8 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, con
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {
             if (has_fov) {
-              const double dx = u + (b + 0.5) / ss - 0.5 - o.fov->center.x;
-              const double dy = v + (a + 0.5) / ss - 0.5 - o.fov->center.y;
+              const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - o.fov->center.x;
+              const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - o.fov->center.y;
               if (dx * dx + dy * dy > o.fov->radius * o.fov->radius) {
                 sum += o.fov_outside;
                 continue;
@@ -175,8 +219,8 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, con
             const double lit = o.black + (o.white - o.black) * reflect;
             double gain = 1.0;
             if (o.vignetting != 0.0) {
-              const double dx = u + (b + 0.5) / ss - 0.5 - vc.x;
-              const double dy = v + (a + 0.5) / ss - 0.5 - vc.y;
+              const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - vc.x;
+              const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - vc.y;
               gain = 1.0 - o.vignetting * (dx * dx + dy * dy) / (vr * vr);
             }
             sum += lit * gain;

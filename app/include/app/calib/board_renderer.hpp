@@ -3,7 +3,8 @@
 // the simulator: inverse mapping, so distortion is exact. For every output
 // sample the distorted pixel is undistorted (Newton iteration on the model's
 // own distortion function, converged to 1e-12), the ray meets the board plane
-// and the pattern is shaded; an n x n box of samples per pixel anti-aliases.
+// and the pattern is shaded; n x n samples per pixel (a sheared grid, box
+// filter) anti-alias.
 // Pixel (0,0) is the centre of the top-left pixel.
 #include <cstdint>
 #include <optional>
