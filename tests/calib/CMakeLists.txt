@@ -8,3 +8,11 @@ toolsight_test(NAME test_calib_camera_model SOURCES test_camera_model.cpp
   LIBS toolsight_calib_testdata LABELS unit)
 toolsight_test(NAME test_calib_renderer SOURCES test_board_renderer.cpp
   LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_thesis SOURCES test_thesis_calibration.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_frames SOURCES test_frame_source.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_cli SOURCES test_calibrate_cli.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+target_compile_definitions(test_calib_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
+add_dependencies(test_calib_cli toolsight)

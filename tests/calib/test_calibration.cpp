@@ -67,3 +67,50 @@ TEST(Calibration, AsymmetricGridRecoversTruthIntrinsics) {
 
 }  // namespace
 }  // namespace ts::calib
+
+namespace ts::calib {
+namespace {
+
+cv::Mat blankImage() {
+  BoardRenderOptions o = testing::noisyOptions(77);
+  return truthRenderer().renderWhite(o);
+}
+
+TEST(CalibrationInput, PatternNotFoundIsListedAndSkipped) {
+  const auto board = testing::chessboard9x6();
+  CalibrationViews views(board);
+  const auto poses = testing::coveragePoses(board, truthCamera(), 1.0);
+  for (std::size_t i = 0; i < 6; ++i)
+    ASSERT_TRUE(views.add("good" + std::to_string(i), truthRenderer().render(board, poses[i], testing::noisyOptions(1))).ok());
+  ASSERT_TRUE(views.add("white.png", blankImage()).ok());
+  ASSERT_TRUE(views.add("dots.png", truthRenderer().render(testing::dotGrid7x5(), poses[0], {})).ok());
+  EXPECT_EQ(views.views().size(), 6U);
+  EXPECT_EQ(views.skipped(), (std::vector<std::string>{"white.png", "dots.png"}));
+  EXPECT_EQ(views.frameCount(), 8);
+  auto model = calibrateOpenCv(views);
+  ASSERT_TRUE(model.ok()) << model.message();
+  EXPECT_EQ(model->views.value(), 6);
+}
+
+TEST(CalibrationInput, FewerThanFiveViewsIsAnError) {
+  const auto board = testing::chessboard9x6();
+  CalibrationViews views(board);
+  const auto poses = testing::coveragePoses(board, truthCamera(), 1.0);
+  for (std::size_t i = 0; i < 4; ++i)
+    ASSERT_TRUE(views.add("good" + std::to_string(i), truthRenderer().render(board, poses[i], {})).ok());
+  ASSERT_TRUE(views.add("white.png", blankImage()).ok());
+  auto model = calibrateOpenCv(views);
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.message(), "only 4 of 5 images show the chessboard 9x6; calibration needs at least 5");
+}
+
+TEST(CalibrationInput, ImagesOfDifferentSizesAreAnError) {
+  CalibrationViews views(testing::chessboard9x6());
+  ASSERT_TRUE(views.add("a.png", cv::Mat(480, 640, CV_8UC1, cv::Scalar(128))).ok());
+  auto s = views.add("b.png", cv::Mat(240, 320, CV_8UC1, cv::Scalar(128)));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "b.png: image is 320x240 but a.png is 640x480 (all images must have one size)");
+}
+
+}  // namespace
+}  // namespace ts::calib

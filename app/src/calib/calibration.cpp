@@ -43,7 +43,7 @@ std::vector<cv::Point2f> detectBoard(const cv::Mat& image, const BoardSpec& boar
   try {
     switch (board.kind) {
       case PatternKind::Chessboard:
-        found = cv::findChessboardCorners(grey, pattern, pts, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+        found = cv::findChessboardCorners(grey, pattern, pts, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
         if (found) {
           // cornerSubPix on a slightly blurred copy: on a sharp image its
           // gradient-weighted solution locks towards pixel centres (0.07 px bias

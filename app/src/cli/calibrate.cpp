@@ -24,7 +24,7 @@ struct CalibrateArgs {
   double square_mm = 0.0;
   std::string method = "opencv";
   std::string out;
-  std::vector<double> depths;
+  std::string depths;  // comma-separated mm, one per image
   int every = 1;
   bool fix_k3 = false;
   std::vector<std::string> inputs;
@@ -48,6 +48,24 @@ void printModel(const std::string& title, const calib::CameraModel& m) {
   if (m.fov)
     std::cout << "  field of view: circle centre (" << num(m.fov->center.x, 2) << ", " << num(m.fov->center.y, 2)
               << ") radius " << num(m.fov->radius, 2) << " px\n";
+}
+
+Result<std::vector<double>> parseDepths(const std::string& text) {
+  std::vector<double> depths;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double z = 0.0;
+    try {
+      z = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) return makeError("--depths: '" + item + "' is not a depth in mm");
+    depths.push_back(z);
+  }
+  return depths;
 }
 
 int run(const CalibrateArgs& args) {
@@ -87,7 +105,9 @@ int run(const CalibrateArgs& args) {
     return 0;
   }
 
-  auto result = calib::calibrateThesis(views, args.depths);
+  auto depths = parseDepths(args.depths);
+  if (!depths) return fail(depths.message());
+  auto result = calib::calibrateThesis(views, *depths);
   if (!result) return fail(result.message());
   const auto& table = result->table;
   auto s = calib::saveCameraModel(result->model, args.out, [&](cv::FileStorage& fs) {
@@ -138,8 +158,7 @@ void registerCalibrate(CLI::App& app, Outcome& outcome) {
   sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")->required();
   sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)")
       ->check(CLI::IsMember({"opencv", "thesis"}));
-  sub->add_option("--depths", args->depths, "thesis method: depth in mm of the grid in each image, e.g. 30,40,50")
-      ->delimiter(',');
+  sub->add_option("--depths", args->depths, "thesis method: depth in mm of the grid in each image, e.g. 30,40,50");
   sub->add_option("--every", args->every, "videos: use every n-th frame")->check(CLI::PositiveNumber);
   sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
   sub->add_option("--out", args->out, "output calibration file (OpenCV YAML)")->required();
