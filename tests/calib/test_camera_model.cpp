@@ -163,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"fov_no_radius", kFovNoRadius.c_str(), "fov_radius: missing"},
                       BadFile{"bad_rms", kBadRms.c_str(), "rms: expected a number"},
                       BadFile{"not_yaml", "this is: [not closed\n", "not a valid OpenCV FileStorage file"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(CameraModel, MissingFileIsNamed) {
   auto m = loadCameraModel("/nonexistent/cam.yml");
