@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "app/calib/camera_model.hpp"
 #include "synthetic_views.hpp"
@@ -96,6 +97,36 @@ TEST_F(CalibrateCli, DirectoryOfChessboardImages) {
   EXPECT_LT(m->rms.value(), 0.3);
   EXPECT_EQ(m->views.value(), 12);
   EXPECT_EQ(m->image_width, 640);
+}
+
+TEST_F(CalibrateCli, VideoFile) {
+  const auto dir = testing::scratchDir("cli_video");
+  const auto clip = dir / "sweep.avi";
+  {
+    cv::VideoWriter writer(clip.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                           cv::Size(640, 480));
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 12; ++i) {
+      const cv::Mat frame = cv::imread((*images_ / ("view" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png")).string(),
+                                       cv::IMREAD_COLOR);
+      ASSERT_FALSE(frame.empty());
+      writer.write(frame);
+      writer.write(frame);  // every other frame is a duplicate, dropped by --every 2
+    }
+  }
+  const auto cam = dir / "cam.yml";
+  const CliRun r = runToolsight(dir, "calibrate --pattern chessboard --board 9x6 --square 10 --every 2 --out '" +
+                                         cam.string() + "' '" + clip.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto m = loadCameraModel(cam);
+  ASSERT_TRUE(m.ok()) << m.message();
+  EXPECT_EQ(m->views.value(), 12);
+  std::cout << "from MJPEG video: fx " << m->fx << " fy " << m->fy << " cx " << m->cx << " cy " << m->cy << " rms "
+            << m->rms.value() << '\n';
+  const CameraModel t = truthCamera();
+  EXPECT_NEAR(m->fx, t.fx, 0.005 * t.fx);
+  EXPECT_NEAR(m->cx, t.cx, 1.0);
+  EXPECT_NEAR(m->cy, t.cy, 1.0);
 }
 
 TEST_F(CalibrateCli, FewerThanFiveViewsFailsAndWritesNothing) {
