@@ -176,6 +176,13 @@ TEST_F(CalibrateCli, BadArgumentsFail) {
   EXPECT_EQ(r.err, "error: --method thesis needs --depths (one depth in mm per image)\n");
   r = runToolsight(dir, "calibrate --pattern hexagons --board 7x5 --square 15 --out '" + cam.string() + "' " + image(0));
   EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --pattern: expected chessboard, circles or asymmetric-circles, got 'hexagons'\n");
+  r = runToolsight(dir, "calibrate --pattern circles --board 7x5 --square 15 --method zhang --out '" + cam.string() + "' " + image(0));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --method: expected opencv or thesis, got 'zhang'\n");
+  r = runToolsight(dir, "calibrate --pattern circles --board 7x5 --square 15 --method thesis --depths 30,x --out '" + cam.string() + "' " + image(0));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: --depths: 'x' is not a depth in mm\n");
   EXPECT_FALSE(std::filesystem::exists(cam));
 }
 

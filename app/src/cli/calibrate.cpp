@@ -68,49 +68,14 @@ Result<std::vector<double>> parseDepths(const std::string& text) {
   return depths;
 }
 
-int run(const CalibrateArgs& args) {
-  auto kind = calib::parsePatternKind(args.pattern);
-  if (!kind) return fail(kind.message());
-  auto size = calib::parseBoardSize(args.board);
-  if (!size) return fail(size.message());
-  if (!(args.square_mm > 0.0)) return fail("--square: expected a positive size in mm");
-  const bool thesis = args.method == "thesis";
-  if (thesis && args.depths.empty()) return fail("--method thesis needs --depths (one depth in mm per image)");
-  if (!thesis && !args.depths.empty()) return fail("--depths is only used by --method thesis");
-
-  calib::BoardSpec board;
-  board.kind = *kind;
-  board.cols = size->width;
-  board.rows = size->height;
-  board.square_mm = args.square_mm;
-  calib::CalibrationViews views(board);
-  const std::string pattern_text = std::string(calib::patternName(board.kind)) + " " + args.board;
-  auto status = calib::forEachInputFrame(args.inputs, args.every, [&](const std::string& name, const cv::Mat& image) {
-    const std::size_t before = views.skipped().size();
-    auto s = views.add(name, image);
-    if (s && views.skipped().size() > before) log::warn(name + ": " + pattern_text + " not found, skipped");
-    return s;
-  });
-  if (!status) return fail(status.message());
-
-  calib::OpenCvCalibrationOptions options;
-  if (args.fix_k3) options.flags |= cv::CALIB_FIX_K3;
-  if (!thesis) {
-    auto model = calib::calibrateOpenCv(views, options);
-    if (!model) return fail(model.message());
-    if (auto s = calib::saveCameraModel(*model, args.out); !s) return fail(s.message());
-    printModel("opencv", *model);
-    std::cout << "wrote " << args.out << " (" << views.views().size() << " of " << views.frameCount()
-              << " images used)\n";
-    return 0;
-  }
-
-  auto depths = parseDepths(args.depths);
-  if (!depths) return fail(depths.message());
-  auto result = calib::calibrateThesis(views, *depths);
+// --method thesis: writes the thesis's model, prints its pixel→mm table and
+// OpenCV's result on the same images beside it.
+int runThesis(const calib::CalibrationViews& views, const std::vector<double>& depths,
+              calib::OpenCvCalibrationOptions options, const std::string& out) {
+  auto result = calib::calibrateThesis(views, depths);
   if (!result) return fail(result.message());
   const auto& table = result->table;
-  auto s = calib::saveCameraModel(result->model, args.out, [&](cv::FileStorage& fs) {
+  auto s = calib::saveCameraModel(result->model, out, [&](cv::FileStorage& fs) {
     // Figure 2.13: the pixel → mm factor per depth.
     std::vector<double> depth;
     std::vector<double> mm_per_px;
@@ -141,9 +106,53 @@ int run(const CalibrateArgs& args) {
   } else {
     std::cout << "opencv: not comparable on these images (" << cv_model.message() << ")\n";
   }
-  std::cout << "wrote " << args.out << " (thesis method, " << views.views().size() << " of " << views.frameCount()
+  std::cout << "wrote " << out << " (thesis method, " << views.views().size() << " of " << views.frameCount()
             << " images used)\n";
   return 0;
+}
+
+int run(const CalibrateArgs& args) {
+  auto kind = calib::parsePatternKind(args.pattern);
+  if (!kind) return fail(kind.message());
+  auto size = calib::parseBoardSize(args.board);
+  if (!size) return fail(size.message());
+  if (!(args.square_mm > 0.0)) return fail("--square: expected a positive size in mm");
+  if (args.method != "opencv" && args.method != "thesis")
+    return fail("--method: expected opencv or thesis, got '" + args.method + "'");
+  const bool thesis = args.method == "thesis";
+  if (thesis && args.depths.empty()) return fail("--method thesis needs --depths (one depth in mm per image)");
+  if (!thesis && !args.depths.empty()) return fail("--depths is only used by --method thesis");
+  auto depths = parseDepths(args.depths);
+  if (!depths) return fail(depths.message());
+
+  calib::BoardSpec board;
+  board.kind = *kind;
+  board.cols = size->width;
+  board.rows = size->height;
+  board.square_mm = args.square_mm;
+  calib::CalibrationViews views(board);
+  const std::string pattern_text = std::string(calib::patternName(board.kind)) + " " + args.board;
+  auto status = calib::forEachInputFrame(args.inputs, args.every, [&](const std::string& name, const cv::Mat& image) {
+    const std::size_t before = views.skipped().size();
+    auto s = views.add(name, image);
+    if (s && views.skipped().size() > before) log::warn(name + ": " + pattern_text + " not found, skipped");
+    return s;
+  });
+  if (!status) return fail(status.message());
+
+  calib::OpenCvCalibrationOptions options;
+  if (args.fix_k3) options.flags |= cv::CALIB_FIX_K3;
+  if (!thesis) {
+    auto model = calib::calibrateOpenCv(views, options);
+    if (!model) return fail(model.message());
+    if (auto s = calib::saveCameraModel(*model, args.out); !s) return fail(s.message());
+    printModel("opencv", *model);
+    std::cout << "wrote " << args.out << " (" << views.views().size() << " of " << views.frameCount()
+              << " images used)\n";
+    return 0;
+  }
+
+  return runThesis(views, *depths, options, args.out);
 }
 
 }  // namespace
@@ -151,13 +160,11 @@ int run(const CalibrateArgs& args) {
 void registerCalibrate(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<CalibrateArgs>();
   auto* sub = app.add_subcommand("calibrate", "Camera intrinsics (and the scope's FOV circle) from images of a board");
-  sub->add_option("--pattern", args->pattern, "chessboard | circles | asymmetric-circles")
-      ->check(CLI::IsMember({"chessboard", "circles", "asymmetric-circles"}))
-      ->required();
+  // Values are checked in run() so that a bad one is a single "error:" line like every other failure.
+  sub->add_option("--pattern", args->pattern, "chessboard | circles | asymmetric-circles")->required();
   sub->add_option("--board", args->board, "COLSxROWS: inner corners (chessboard) or dots (circle grids)")->required();
   sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")->required();
-  sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)")
-      ->check(CLI::IsMember({"opencv", "thesis"}));
+  sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)");
   sub->add_option("--depths", args->depths, "thesis method: depth in mm of the grid in each image, e.g. 30,40,50");
   sub->add_option("--every", args->every, "videos: use every n-th frame")->check(CLI::PositiveNumber);
   sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
