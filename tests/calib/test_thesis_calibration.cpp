@@ -76,6 +76,20 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
   EXPECT_LT(cv_model->rms.value(), m.rms.value());
 }
 
+TEST(ThesisCalibration, CentreFromAWhiteBackgroundShot) {
+  const ThesisData d = renderThesisViews();
+  BoardRenderOptions o = testing::noisyOptions(9);
+  o.fov = FovCircle{{330.6, 241.1}, 280.0};  // the disc of this shot, not the grid frames' one
+  o.vignetting = 0.3;
+  auto r = calibrateThesis(d.views, d.depths, truthRenderer().renderWhite(o));
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_NEAR(r->model.cx, 330.6, 0.1);
+  EXPECT_NEAR(r->model.cy, 241.1, 0.1);
+  auto none = calibrateThesis(d.views, d.depths, truthRenderer().renderWhite(testing::noisyOptions(9)));
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.message(), "the white-background image shows no circular field of view");
+}
+
 TEST(ThesisCalibration, NeedsOneDepthPerImage) {
   const ThesisData d = renderThesisViews();
   auto r = calibrateThesis(d.views, {30, 40, 50});

@@ -16,7 +16,8 @@ struct Pair {
 
 }  // namespace
 
-Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm) {
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm,
+                                          const cv::Mat& white_background) {
   const auto& board = views.board();
   if (static_cast<int>(depths_mm.size()) != views.frameCount())
     return makeError("--depths: got " + std::to_string(depths_mm.size()) + " depths for " +
@@ -31,7 +32,12 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
 
   ThesisCalibration out;
   const cv::Size size = views.imageSize();
-  const auto fov = detectFovCircle(views.meanImage());
+  if (!white_background.empty() && white_background.size() != size)
+    return makeError("the white-background image is " + std::to_string(white_background.cols) + "x" +
+                     std::to_string(white_background.rows) + " but the grid images are " + std::to_string(size.width) +
+                     "x" + std::to_string(size.height));
+  const auto fov = detectFovCircle(white_background.empty() ? views.meanImage() : white_background);
+  if (!white_background.empty() && !fov) return makeError("the white-background image shows no circular field of view");
   cv::Point2d centre{(size.width - 1) / 2.0, (size.height - 1) / 2.0};
   if (fov) {
     centre = fov->center;

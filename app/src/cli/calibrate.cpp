@@ -25,6 +25,7 @@ struct CalibrateArgs {
   std::string method = "opencv";
   std::string out;
   std::string depths;  // comma-separated mm, one per image
+  std::string white;   // thesis: white-background shot for the image centre
   int every = 1;
   bool fix_k3 = false;
   std::vector<std::string> inputs;
@@ -70,9 +71,9 @@ Result<std::vector<double>> parseDepths(const std::string& text) {
 
 // --method thesis: writes the thesis's model, prints its pixel→mm table and
 // OpenCV's result on the same images beside it.
-int runThesis(const calib::CalibrationViews& views, const std::vector<double>& depths,
+int runThesis(const calib::CalibrationViews& views, const std::vector<double>& depths, const cv::Mat& white,
               calib::OpenCvCalibrationOptions options, const std::string& out) {
-  auto result = calib::calibrateThesis(views, depths);
+  auto result = calib::calibrateThesis(views, depths, white);
   if (!result) return fail(result.message());
   const auto& table = result->table;
   auto s = calib::saveCameraModel(result->model, out, [&](cv::FileStorage& fs) {
@@ -116,12 +117,15 @@ int run(const CalibrateArgs& args) {
   if (!kind) return fail(kind.message());
   auto size = calib::parseBoardSize(args.board);
   if (!size) return fail(size.message());
+  if (*kind == calib::PatternKind::Chessboard && (size->width < 3 || size->height < 3))
+    return fail("--board: a chessboard needs at least 3x3 inner corners, got " + args.board);
   if (!(args.square_mm > 0.0)) return fail("--square: expected a positive size in mm");
   if (args.method != "opencv" && args.method != "thesis")
     return fail("--method: expected opencv or thesis, got '" + args.method + "'");
   const bool thesis = args.method == "thesis";
   if (thesis && args.depths.empty()) return fail("--method thesis needs --depths (one depth in mm per image)");
-  if (!thesis && !args.depths.empty()) return fail("--depths is only used by --method thesis");
+  if (!thesis && (!args.depths.empty() || !args.white.empty()))
+    return fail("--depths and --white are only used by --method thesis");
   auto depths = parseDepths(args.depths);
   if (!depths) return fail(depths.message());
 
@@ -152,7 +156,15 @@ int run(const CalibrateArgs& args) {
     return 0;
   }
 
-  return runThesis(views, *depths, options, args.out);
+  cv::Mat white;
+  if (!args.white.empty()) {
+    auto s = calib::forEachInputFrame({args.white}, 1, [&](const std::string&, const cv::Mat& image) {
+      if (white.empty()) white = image;
+      return Status{};
+    });
+    if (!s) return fail("--white: " + s.message());
+  }
+  return runThesis(views, *depths, white, options, args.out);
 }
 
 }  // namespace
@@ -166,6 +178,7 @@ void registerCalibrate(CLI::App& app, Outcome& outcome) {
   sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")->required();
   sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)");
   sub->add_option("--depths", args->depths, "thesis method: depth in mm of the grid in each image, e.g. 30,40,50");
+  sub->add_option("--white", args->white, "thesis method: image of a white background for the image centre");
   sub->add_option("--every", args->every, "videos: use every n-th frame")->check(CLI::PositiveNumber);
   sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
   sub->add_option("--out", args->out, "output calibration file (OpenCV YAML)")->required();

@@ -31,7 +31,7 @@ struct BoardSpec {
 // "chessboard" | "circles" | "asymmetric-circles".
 Result<PatternKind> parsePatternKind(std::string_view text);
 std::string_view patternName(PatternKind kind);
-// "9x6" → {9, 6}; both at least 2 (3 for chessboards is OpenCV's minimum too).
+// "9x6" → {9, 6}; each 2..100 (findChessboardCorners needs 3 or more: checked by the caller).
 Result<cv::Size> parseBoardSize(std::string_view text);
 
 // The board points in board coordinates (mm, z = 0), in detector order.

@@ -36,7 +36,10 @@ struct ThesisCalibration {
 
 // depths_mm: one per frame added to `views` (skipped frames included), the
 // distance from the scope to the grid along the optical axis.
-Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm);
+// white_background: the thesis's shot of a white background; when given, the
+// centre comes from its disc (an error if it has none) instead of the frames' mean.
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm,
+                                          const cv::Mat& white_background = {});
 
 // mm per pixel at `depth_mm`, linear between the table's depths and linear
 // extrapolation outside them (the thesis's "appropriate conversion factor").
