@@ -1,5 +1,5 @@
 add_library(toolsight_calib_testdata STATIC synthetic_views.cpp)
-target_link_libraries(toolsight_calib_testdata PUBLIC toolsight_app PRIVATE toolsight_warnings)
+target_link_libraries(toolsight_calib_testdata PUBLIC toolsight_app GTest::gtest PRIVATE toolsight_warnings)
 target_compile_definitions(toolsight_calib_testdata PRIVATE TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 toolsight_test(NAME test_calib SOURCES test_calibration.cpp

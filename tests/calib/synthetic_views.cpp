@@ -2,6 +2,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
 
@@ -74,10 +79,29 @@ BoardRenderOptions noisyOptions(std::uint32_t seed) {
   return o;
 }
 
+namespace {
+
+// Removes the scratch directories at exit unless a test failed (then they stay
+// for inspection). Set up as a function-local static on first use.
+struct ScratchCleanup {
+  std::vector<std::filesystem::path> dirs;
+  ~ScratchCleanup() {
+    if (::testing::UnitTest::GetInstance()->Failed()) return;
+    std::error_code ignored;
+    for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
+  }
+};
+
+}  // namespace
+
 std::filesystem::path scratchDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(TOOLSIGHT_BINARY_DIR) / "test-output" / "calib" / name;
+  static ScratchCleanup cleanup;
+  // The process id keeps tests that ctest runs in parallel out of each other's files.
+  const std::filesystem::path dir = std::filesystem::path(TOOLSIGHT_BINARY_DIR) / "test-output" / "calib" /
+                                    (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  cleanup.dirs.push_back(dir);
   return dir;
 }
 

@@ -32,7 +32,8 @@ std::vector<BoardPose> coveragePoses(const BoardSpec& board, const CameraModel& 
 
 BoardRenderOptions noisyOptions(std::uint32_t seed);
 
-// A fresh empty directory under the build tree for a test's files.
+// A fresh empty directory under the build tree for a test's files, unique to
+// this process; removed at exit when every test passed.
 std::filesystem::path scratchDir(const std::string& name);
 
 }  // namespace ts::calib::testing
