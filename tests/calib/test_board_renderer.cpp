@@ -169,3 +169,16 @@ TEST(FovCircle, FitCircleIsExactOnExactPoints) {
 
 }  // namespace
 }  // namespace ts::calib
+
+namespace ts::calib {
+namespace {
+
+TEST(FovCircle, AbsentForARectangularDarkBorder) {
+  // A letterboxed frame: bright rectangle inside a dark border is not a scope's disc.
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(8));
+  img(cv::Rect(80, 60, 480, 360)).setTo(200);
+  EXPECT_FALSE(detectFovCircle(img).has_value());
+}
+
+}  // namespace
+}  // namespace ts::calib

@@ -73,6 +73,7 @@ CalibrationViews::CalibrationViews(BoardSpec board) : board_(std::move(board)) {
 
 Status CalibrationViews::add(const std::string& name, const cv::Mat& image) {
   if (image.empty()) return makeError(name + ": empty image");
+  if (image.depth() != CV_8U) return makeError(name + ": expected an 8-bit image");
   if (frames_ == 0) {
     size_ = image.size();
     first_name_ = name;

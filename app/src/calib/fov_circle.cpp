@@ -37,8 +37,10 @@ double bilinear(const cv::Mat1f& g, double x, double y) {
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
-// Sub-pixel boundary points along rays from `guess`'s centre.
-std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, double min_contrast) {
+// Sub-pixel boundary points along rays from `guess`'s centre; `rays_inside`
+// counts the rays whose whole profile lies inside the image.
+std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, double min_contrast, int& rays_inside) {
+  rays_inside = 0;
   constexpr int kRays = 720;
   constexpr double kReach = 12.0;
   constexpr double kStep = 0.25;
@@ -54,6 +56,7 @@ std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, 
     if (std::min({p_in.x, p_out.x, p_in.y, p_out.y}) < 0.0 || std::max(p_in.x, p_out.x) > max_x ||
         std::max(p_in.y, p_out.y) > max_y || guess.radius <= kReach)
       continue;  // this part of the circle is cut off by the image edge
+    ++rays_inside;
     double in = 0.0;
     double out = 0.0;
     for (int s = 0; s < 5; ++s) {
@@ -172,8 +175,12 @@ std::optional<FovCircle> detectFovCircle(const cv::Mat& image) {
   if (!circle) return std::nullopt;
 
   for (int pass = 0; pass < 3; ++pass) {
-    std::vector<cv::Point2d> pts = edgePoints(g, *circle, 0.5 * contrast);
+    int rays_inside = 0;
+    std::vector<cv::Point2d> pts = edgePoints(g, *circle, 0.5 * contrast, rays_inside);
     if (pts.size() < 72) return std::nullopt;  // under 36° of visible boundary
+    // Where the circle is inside the image, most rays must cross its edge: a
+    // dark border of another shape (a letterbox) crosses the fitted circle only here and there.
+    if (pts.size() * 4 < static_cast<std::size_t>(rays_inside) * 3) return std::nullopt;
     auto fit = fitCircle(pts);
     if (!fit) return std::nullopt;
     // Drop points off the circle (a dark dot or square next to the border) and refit.
@@ -186,6 +193,7 @@ std::optional<FovCircle> detectFovCircle(const cv::Mat& image) {
     std::vector<cv::Point2d> kept;
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (res[i] <= cut) kept.push_back(pts[i]);
+    if (kept.size() * 2 < pts.size()) return std::nullopt;  // most crossings off the circle
     auto refit = fitCircle(kept);
     if (!refit) return std::nullopt;
     circle = refit;

@@ -6,8 +6,9 @@
 // half-way between the local inside and outside grey levels, and a geometric
 // least-squares fit with outlier rejection gives the circle.
 // No circle (std::nullopt) when the bright region touches all four image edges
-// (a rectangular camera), when the border is not clearly darker, or when too
-// little of the boundary is visible.
+// (a rectangular camera), when the border is not clearly darker, when too
+// little of the boundary is visible, or when the border is not round (most
+// rays find no edge on the fitted circle: a letterbox).
 #include <optional>
 #include <vector>
 
