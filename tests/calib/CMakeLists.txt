@@ -1,0 +1,18 @@
+add_library(toolsight_calib_testdata STATIC synthetic_views.cpp)
+target_link_libraries(toolsight_calib_testdata PUBLIC toolsight_app GTest::gtest PRIVATE toolsight_warnings)
+target_compile_definitions(toolsight_calib_testdata PRIVATE TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+toolsight_test(NAME test_calib SOURCES test_calibration.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_camera_model SOURCES test_camera_model.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_renderer SOURCES test_board_renderer.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_thesis SOURCES test_thesis_calibration.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_frames SOURCES test_frame_source.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+toolsight_test(NAME test_calib_cli SOURCES test_calibrate_cli.cpp
+  LIBS toolsight_calib_testdata LABELS unit)
+target_compile_definitions(test_calib_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
+add_dependencies(test_calib_cli toolsight)
