@@ -65,15 +65,73 @@ void Overlay::segment(const P& a, const P& b, float halfWidth, const glm::vec4& 
   batches_.back().vertexCount += 6;
 }
 
-void Overlay::strokePath(const std::vector<P>& pts, bool closed, float widthPx, const glm::vec4& color) {
-  if (pts.empty()) return;
+void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx, const glm::vec4& color) {
+  // Drop repeated points: they have no direction.
+  path_.clear();
+  for (const auto& p : input) {
+    if (path_.empty() || glm::length(p.px - path_.back().px) > 1e-6) path_.push_back(p);
+  }
+  if (closed && path_.size() > 2 && glm::length(path_.front().px - path_.back().px) <= 1e-6) path_.pop_back();
   const float hw = std::max(widthPx, 0.0f) * 0.5f;
-  if (pts.size() == 1) {
-    segment(pts[0], pts[0], hw, color);
+  const std::size_t n = path_.size();
+  if (n == 0) return;
+  if (n == 1 || (n == 2 && !closed)) {
+    segment(path_.front(), path_.back(), hw, color);
     return;
   }
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) segment(pts[i], pts[i + 1], hw, color);
-  if (closed && pts.size() > 2) segment(pts.back(), pts.front(), hw, color);
+  closed = closed && n > 2;
+  const double outer = hw + 1.0, ext = hw + 1.0, big = kInteriorHalfWidth;
+  // Miter joins: neighbouring segments share their corner vertices, so a
+  // translucent stroke is blended once at every join. Joins sharper than the
+  // miter limit fall back to overlapping square caps.
+  joins_.assign(n, Join{});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!closed && (i == 0 || i == n - 1)) continue;
+    const glm::dvec2 d0 = glm::normalize(path_[i].px - path_[(i + n - 1) % n].px);
+    const glm::dvec2 d1 = glm::normalize(path_[(i + 1) % n].px - path_[i].px);
+    const glm::dvec2 n0(-d0.y, d0.x), n1(-d1.y, d1.x);
+    const glm::dvec2 sum = n0 + n1;
+    if (glm::length(sum) < 1e-9) continue;
+    const glm::dvec2 m = glm::normalize(sum);
+    const double c = glm::dot(m, n0);
+    if (c < 0.35) continue;  // miter limit (about 140 degrees of turn)
+    joins_[i] = Join{true, m * (outer / c)};
+  }
+  const std::size_t segs = closed ? n : n - 1;
+  for (std::size_t s = 0; s < segs; ++s) {
+    const std::size_t ia = s, ib = (s + 1) % n;
+    const P& a = path_[ia];
+    const P& b = path_[ib];
+    const glm::dvec2 dv = b.px - a.px;
+    const double len = glm::length(dv);
+    const glm::dvec2 d = dv / len, nn(-d.y, d.x);
+    const bool ja = joins_[ia].ok, jb = joins_[ib].ok;
+    const glm::dvec2 aL = ja ? a.px - joins_[ia].offset : a.px - d * ext - nn * outer;
+    const glm::dvec2 aR = ja ? a.px + joins_[ia].offset : a.px - d * ext + nn * outer;
+    const glm::dvec2 bL = jb ? b.px - joins_[ib].offset : b.px + d * ext - nn * outer;
+    const glm::dvec2 bR = jb ? b.px + joins_[ib].offset : b.px + d * ext + nn * outer;
+    // Along-the-stroke coverage: square caps (AA) only at unjoined ends.
+    double w = 0.0;
+    auto along = [&](const glm::dvec2& p) {
+      const double t = glm::dot(p - a.px, d);
+      if (!ja && !jb) return t - 0.5 * len;
+      if (!ja) return t + hw - big;
+      if (!jb) return t - len - hw + big;
+      return 0.0;
+    };
+    w = (!ja && !jb) ? 0.5 * len + hw : big;
+    auto v = [&](const glm::dvec2& p, double depth, double side) {
+      vertices_.push_back({glm::vec3(glm::vec2(p), static_cast<float>(depth)), color,
+                           glm::vec4(static_cast<float>(side * outer), hw, static_cast<float>(along(p)), static_cast<float>(w))});
+    };
+    v(aL, a.depth, -1);
+    v(bL, b.depth, -1);
+    v(bR, b.depth, 1);
+    v(aL, a.depth, -1);
+    v(bR, b.depth, 1);
+    v(aR, a.depth, 1);
+    batches_.back().vertexCount += 6;
+  }
 }
 
 void Overlay::fillPath(const std::vector<P>& pts, const glm::vec4& color) {
@@ -212,16 +270,41 @@ void Overlay::sector(const glm::dvec2& centre, double innerRadius, double outerR
   beginItem(false);
   scratch_.clear();
   const int steps = arcSteps(startDeg, endDeg, outerRadius);
-  for (int i = 0; i <= steps; ++i) {
+  const bool full = std::abs(endDeg - startDeg) >= 360.0 - 1e-9;
+  auto at = [&](double radius, int i) {
     const double a = glm::radians(startDeg + (endDeg - startDeg) * i / steps);
-    scratch_.push_back({centre + outerRadius * glm::dvec2(std::cos(a), std::sin(a)), 0.0});
+    return P{centre + radius * glm::dvec2(std::cos(a), std::sin(a)), 0.0};
+  };
+  if (full && innerRadius > 0.0) {
+    // A whole ring has no radial edges: a strip between the circles, AA fringes on both circles.
+    const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f, static_cast<float>(kInteriorHalfWidth));
+    const glm::vec4 e0(0.0f, 0.5f, 0.0f, static_cast<float>(kInteriorHalfWidth));
+    const glm::vec4 e1(1.0f, 0.5f, 0.0f, static_cast<float>(kInteriorHalfWidth));
+    auto emit = [&](const P& p, const glm::vec4& e) {
+      vertices_.push_back({glm::vec3(glm::vec2(p.px), 0.0f), color, e});
+    };
+    auto quad = [&](const P& a0, const P& b0, const P& b1, const P& a1, const glm::vec4& ea, const glm::vec4& eb) {
+      emit(a0, ea); emit(b0, ea); emit(b1, eb);
+      emit(a0, ea); emit(b1, eb); emit(a1, eb);
+    };
+    for (int i = 0; i < steps; ++i) {
+      const P o0 = at(outerRadius, i), o1 = at(outerRadius, i + 1), i0 = at(innerRadius, i), i1 = at(innerRadius, i + 1);
+      quad(i0, i1, o1, o0, inside, inside);
+      quad(o0, o1, at(outerRadius + 1.0, i + 1), at(outerRadius + 1.0, i), e0, e1);
+      quad(i0, i1, at(std::max(innerRadius - 1.0, 0.0), i + 1), at(std::max(innerRadius - 1.0, 0.0), i), e0, e1);
+    }
+    batches_.back().vertexCount += static_cast<std::uint32_t>(steps) * 18;
+    return;
   }
-  if (innerRadius <= 0.0) {
-    scratch_.push_back({centre, 0.0});
-  } else {
-    for (int i = steps; i >= 0; --i) {
-      const double a = glm::radians(startDeg + (endDeg - startDeg) * i / steps);
-      scratch_.push_back({centre + innerRadius * glm::dvec2(std::cos(a), std::sin(a)), 0.0});
+  for (int i = 0; i <= steps; ++i) {
+    if (full && i == steps) break;  // a whole disc: the circle alone
+    scratch_.push_back(at(outerRadius, i));
+  }
+  if (!full) {
+    if (innerRadius <= 0.0) {
+      scratch_.push_back({centre, 0.0});
+    } else {
+      for (int i = steps; i >= 0; --i) scratch_.push_back(at(innerRadius, i));
     }
   }
   fillPath(scratch_, color);

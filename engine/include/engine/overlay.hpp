@@ -83,7 +83,12 @@ class Overlay {
   std::vector<OverlayVertex> vertices_;
   std::vector<OverlayBatch> batches_;
   std::vector<TextItem> texts_;
-  std::vector<P> scratch_, scratch2_;
+  struct Join {
+    bool ok = false;
+    glm::dvec2 offset{0.0};  // from the vertex to the left/right miter corner (px)
+  };
+  std::vector<P> scratch_, scratch2_, path_;
+  std::vector<Join> joins_;
   std::vector<glm::dvec3> clip_;
   std::vector<std::uint32_t> ear_;
 };
