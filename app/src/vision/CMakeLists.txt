@@ -1,0 +1,9 @@
+# app/vision: tool tracking from the endoscope image (issue 3 §2, docs/TRACKING.md).
+target_sources(toolsight_app PRIVATE
+  camera_intrinsics.cpp
+  tool_spec.cpp
+  colour_classifier.cpp
+  blob.cpp
+  blob_detector.cpp
+  marker_measurement.cpp
+  testing/analytic_endoscope.cpp)

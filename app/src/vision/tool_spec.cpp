@@ -1,0 +1,143 @@
+#include "app/vision/tool_spec.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace ts::vision {
+
+bool ToolSpec::acceptsColour(int b, int g, int r) const {
+  const int mx = std::max({b, g, r});
+  const int mn = std::min({b, g, r});
+  if (mx <= 0) return false;
+  if (mx < minValue * 255.0) return false;
+  const int delta = mx - mn;
+  if (delta < minSaturation * mx) return false;
+  if (delta == 0) return false;
+  double h;  // degrees, as OpenCV's HSV (float) definition
+  if (mx == r) h = 60.0 * (g - b) / delta;
+  else if (mx == g) h = 120.0 + 60.0 * (b - r) / delta;
+  else h = 240.0 + 60.0 * (r - g) / delta;
+  if (h < 0) h += 360.0;
+  if (hueLoDeg <= hueHiDeg) return h >= hueLoDeg && h <= hueHiDeg;
+  return h >= hueLoDeg || h <= hueHiDeg;
+}
+
+std::string_view roleName(ToolRole role) {
+  switch (role) {
+    case ToolRole::Grasper: return "grasper";
+    case ToolRole::Scissors: return "scissors";
+    case ToolRole::Other: return "other";
+  }
+  return "other";
+}
+
+namespace {
+
+struct Ctx {
+  const std::string& source;
+  std::string tool;
+  Error err(const std::string& key, const std::string& why) const {
+    return makeError(source + ": tool '" + tool + "': " + key + ": " + why);
+  }
+};
+
+Result<double> number(const toml::table& t, const Ctx& c, const std::string& key, double lo, double hi) {
+  const toml::node* n = t.get(key);
+  if (!n) return c.err(key, "missing");
+  std::optional<double> v = n->value<double>();
+  if (!n->is_number() || !v) return c.err(key, "expected a number");
+  if (!(*v >= lo && *v <= hi))
+    return c.err(key, "value " + std::to_string(*v) + " out of range [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "]");
+  return *v;
+}
+
+}  // namespace
+
+Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::string& sourceName) {
+  toml::table root;
+  try {
+    root = toml::parse(text, sourceName);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << sourceName << ":" << e.source().begin.line << ": " << e.description();
+    return makeError(os.str());
+  }
+  for (auto&& [k, v] : root) {
+    (void)v;
+    if (k.str() != "tool") return makeError(sourceName + ": unknown top-level key '" + std::string(k.str()) + "'");
+  }
+  const toml::array* tools = root["tool"].as_array();
+  if (!tools || tools->empty()) return makeError(sourceName + ": tool: no [[tool]] entries");
+  static const std::set<std::string> known{"name", "role", "hue", "min_saturation", "min_value",
+                                           "diameter_mm", "marker_width_mm"};
+  std::vector<ToolSpec> out;
+  int index = 0;
+  for (const toml::node& node : *tools) {
+    ++index;
+    const toml::table* t = node.as_table();
+    Ctx c{sourceName, "#" + std::to_string(index)};
+    if (!t) return makeError(sourceName + ": tool #" + std::to_string(index) + ": expected a table");
+    ToolSpec s;
+    const toml::node* nameNode = t->get("name");
+    if (!nameNode) return c.err("name", "missing");
+    if (!nameNode->is_string() || nameNode->value<std::string>()->empty())
+      return c.err("name", "expected a non-empty string");
+    s.name = *nameNode->value<std::string>();
+    c.tool = s.name;
+    for (auto&& [k, v] : *t) {
+      (void)v;
+      if (!known.count(std::string(k.str()))) return c.err(std::string(k.str()), "unknown key");
+    }
+    for (const ToolSpec& prev : out) {
+      if (prev.name == s.name) return c.err("name", "duplicate tool name");
+    }
+    const toml::node* roleNode = t->get("role");
+    if (!roleNode) return c.err("role", "missing");
+    const std::optional<std::string> role = roleNode->value<std::string>();
+    if (!roleNode->is_string()) return c.err("role", "expected a string (grasper | scissors | other)");
+    if (*role == "grasper") s.role = ToolRole::Grasper;
+    else if (*role == "scissors") s.role = ToolRole::Scissors;
+    else if (*role == "other") s.role = ToolRole::Other;
+    else return c.err("role", "'" + *role + "' is not one of grasper | scissors | other");
+    const toml::node* hueNode = t->get("hue");
+    if (!hueNode) return c.err("hue", "missing");
+    const toml::array* hue = hueNode->as_array();
+    if (!hue || hue->size() != 2 || !(*hue)[0].is_number() || !(*hue)[1].is_number())
+      return c.err("hue", "expected [lo, hi] in degrees");
+    s.hueLoDeg = *(*hue)[0].value<double>();
+    s.hueHiDeg = *(*hue)[1].value<double>();
+    for (double h : {s.hueLoDeg, s.hueHiDeg}) {
+      if (!(h >= 0 && h <= 360)) return c.err("hue", "value " + std::to_string(h) + " out of range [0, 360]");
+    }
+    auto sat = number(*t, c, "min_saturation", 0, 1);
+    if (!sat) return sat.error();
+    s.minSaturation = *sat;
+    auto val = number(*t, c, "min_value", 0, 1);
+    if (!val) return val.error();
+    s.minValue = *val;
+    auto dia = number(*t, c, "diameter_mm", 0.5, 50);
+    if (!dia) return dia.error();
+    s.diameterMm = *dia;
+    auto width = number(*t, c, "marker_width_mm", 0.2, 50);
+    if (!width) return width.error();
+    s.markerWidthMm = *width;
+    out.push_back(s);
+  }
+  if (out.size() > 7) return makeError(sourceName + ": tool: at most 7 tools are supported");
+  return out;
+}
+
+Result<std::vector<ToolSpec>> loadToolSpecs(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(path.string() + ": cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parseToolSpecs(ss.str(), path.string());
+}
+
+}  // namespace ts::vision
