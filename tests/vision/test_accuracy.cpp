@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
@@ -60,6 +61,7 @@ TEST(Accuracy, Table21DepthsOnAxisGrid) {
         t.towardsEntry = {-1.0, -0.6, -0.5};
         sc.tools.push_back(t);
         const cv::Mat img = tv::testing::renderAnalytic(sc);
+        if (std::getenv("TS_DUMP")) cv::imwrite("/tmp/acc_" + std::to_string(depth) + "_" + std::to_string(gx) + std::to_string(gy) + ".png", img);
         std::vector<tv::Blob> blobs;
         det.detect(img, cv::Rect(0, 0, img.cols, img.rows), 1, blobs);
         ASSERT_FALSE(blobs.empty()) << depth << " " << gx << " " << gy;

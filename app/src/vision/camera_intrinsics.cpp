@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Dense>
 #include <opencv2/core.hpp>
 
 namespace ts::vision {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
 
 #include <Eigen/Dense>
 
@@ -103,15 +105,17 @@ std::optional<double> refineEdge(const Profile& p, double e0, int sign) {
     const Unmixer u(in, out);
     if (u.contrast() < kMinContrast) return std::nullopt;
     const double a = e - sg * 2.0, b = e + sg * 2.0;
+    const double first = p.s(0), last = p.s(p.c.size() - 1);
+    if (std::min(a, b) < first || std::max(a, b) > last) return std::nullopt;
     const std::size_t ia = p.index(a), ib = p.index(b);
     const std::size_t lo = std::min(ia, ib), hi = std::max(ia, ib);
-    if (lo == hi || p.s(lo) > std::min(a, b) + 1e-9 || p.s(hi) < std::max(a, b) - 1e-9) return std::nullopt;
     double sum = 0;
     for (std::size_t i = lo; i <= hi; ++i) {
       const double w = (i == lo || i == hi) ? 0.5 : 1.0;
       sum += w * std::clamp(u.inside(p.c[i]), -0.5, 1.5);
     }
-    const double next = a + sg * sum * kStep;
+    const double aSnapped = p.s(ia);
+    const double next = aSnapped + sg * sum * kStep;
     if (std::abs(next - e0) > 3.0) return std::nullopt;
     const bool done = std::abs(next - e) < 0.01;
     e = next;
@@ -120,25 +124,31 @@ std::optional<double> refineEdge(const Profile& p, double e0, int sign) {
   return e;
 }
 
-// Coarse edges of a profile centred on an object: inside colour from the
-// middle, outside from the two ends; first crossing of 1/2 from the middle.
+// Coarse edges of a profile centred on an object: marching inwards from each
+// end, the first place where the colour leaves the end's background colour
+// for good (3 px in a row), by more than half the contrast to the middle.
 std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double halfWidth) {
   const V3 in = p.mean(-halfWidth * 0.4, halfWidth * 0.4);
   const double end = p.s(p.c.size() - 1);
   const V3 outLo = p.mean(p.s0, p.s0 + 1.5), outHi = p.mean(end - 1.5, end);
-  const Unmixer ulo(in, outLo), uhi(in, outHi);
-  if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) return std::nullopt;
+  const double cLo = (in - outLo).norm(), cHi = (in - outHi).norm();
+  if (cLo < kMinContrast || cHi < kMinContrast) return std::nullopt;
   const std::size_t mid = p.index(0.0);
+  constexpr std::size_t kRun = static_cast<std::size_t>(3.0 / kStep);
   std::optional<double> lo, hi;
-  for (std::size_t i = mid; i + 1 < p.c.size(); ++i) {
-    if (uhi.inside(p.c[i + 1]) < 0.5) {
-      hi = p.s(i) + kStep * 0.5;
+  std::size_t run = 0;
+  for (std::size_t i = 0; i < mid; ++i) {
+    run = (p.c[i] - outLo).norm() > 0.5 * cLo ? run + 1 : 0;
+    if (run >= kRun) {
+      lo = p.s(i + 1 - kRun);
       break;
     }
   }
-  for (std::size_t i = mid; i >= 1; --i) {
-    if (ulo.inside(p.c[i - 1]) < 0.5) {
-      lo = p.s(i) - kStep * 0.5;
+  run = 0;
+  for (std::size_t i = p.c.size() - 1; i > mid; --i) {
+    run = (p.c[i] - outHi).norm() > 0.5 * cHi ? run + 1 : 0;
+    if (run >= kRun) {
+      hi = p.s(i + kRun - 1);
       break;
     }
   }
@@ -264,27 +274,54 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     hb = 0.5 * (b1 - b0) + 0.5;
     const double reach = hb + 7.0;
     edges = {};
-    std::vector<double> ts;
-    if (a1 - a0 < 3) ts.push_back(0.5 * (a0 + a1));
-    for (double t = a0 + 1.0; t <= a1 - 1.0 + 1e-9; t += 0.5) ts.push_back(t);
-    const std::size_t bandLines = ts.size();
-    if (shaftFound) {
-      const double len = std::clamp(5.0 * hb, 10.0, 120.0);
-      for (double t = a1 + 3.0; t <= a1 + 3.0 + len; t += 1.0) ts.push_back(t);
-    }
-    for (std::size_t li = 0; li < ts.size(); ++li) {
-      const V2 origin = c0 + u * ts[li] + n * mid;
-      if (!inFov(origin - n * reach, 1) || !inFov(origin + n * reach, 1)) {
-        if (li >= bandLines) break;
-        continue;
+    // Strip lines only where the strip reaches the silhouette: the t-range of
+    // the blob's lateral extremes (elsewhere a perpendicular line crosses the
+    // strip's curved boundary first).
+    auto sideRange = [&](double bEdge) {
+      double lo = 1e300, hi = -1e300;
+      for (const cv::Point& p : blob.pixels) {
+        const V2 q = V2(p.x, p.y) - c0;
+        if (std::abs(q.dot(n) - bEdge) <= 2.5) {
+          lo = std::min(lo, q.dot(u));
+          hi = std::max(hi, q.dot(u));
+        }
       }
+      return std::make_pair(lo + 1.5, hi - 1.5);
+    };
+    const auto rLo = sideRange(b0), rHi = sideRange(b1);
+    for (double t = std::min(rLo.first, rHi.first); t <= std::max(rLo.second, rHi.second) + 1e-9; t += 0.5) {
+      const V2 origin = c0 + u * t + n * mid;
+      if (!inFov(origin - n * reach, 1) || !inFov(origin + n * reach, 1)) continue;
       const Profile prof = sampleLine(bgr, origin, n, -reach, reach);
       const auto coarse = coarseEdges(prof, hb);
       if (!coarse) continue;
-      const auto elo = refineEdge(prof, coarse->first, -1);
-      const auto ehi = refineEdge(prof, coarse->second, +1);
-      if (elo) edges.lo.push_back(origin + n * *elo);
-      if (ehi) edges.hi.push_back(origin + n * *ehi);
+      if (t >= rLo.first && t <= rLo.second) {
+        if (const auto e = refineEdge(prof, coarse->first, -1)) edges.lo.push_back(origin + n * *e);
+      }
+      if (t >= rHi.first && t <= rHi.second) {
+        if (const auto e = refineEdge(prof, coarse->second, +1)) edges.hi.push_back(origin + n * *e);
+      }
+    }
+    if (shaftFound) {
+      // Follow the shaft: each line is centred on the previous line's edges.
+      const double len = std::clamp(5.0 * hb, 10.0, 120.0);
+      double centre = mid, half = hb;
+      for (double t = a1 + 3.0; t <= a1 + 3.0 + len; t += 1.0) {
+        const V2 origin = c0 + u * t + n * centre;
+        const double rr = half + 7.0;
+        if (!inFov(origin - n * rr, 1) || !inFov(origin + n * rr, 1)) break;
+        const Profile prof = sampleLine(bgr, origin, n, -rr, rr);
+        const auto coarse = coarseEdges(prof, half);
+        if (!coarse) continue;
+        const auto elo = refineEdge(prof, coarse->first, -1);
+        const auto ehi = refineEdge(prof, coarse->second, +1);
+        if (elo) edges.lo.push_back(origin + n * *elo);
+        if (ehi) edges.hi.push_back(origin + n * *ehi);
+        if (elo && ehi) {
+          centre += 0.5 * (*elo + *ehi);
+          half = std::max(3.0, 0.5 * (*ehi - *elo) + 0.5);
+        }
+      }
     }
     if (pass == 0) {
       const auto llo = fitLine(edges.lo, 0.1), lhi = fitLine(edges.hi, 0.1);
@@ -296,6 +333,11 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       if (nu.dot(u) < std::cos(30.0 * CV_PI / 180.0)) break;  // implausible turn: keep the first estimate
       u = nu;
     }
+  }
+  if (std::getenv("TS_DEBUG")) std::fprintf(stderr, "dbg shaft=%d score=%.2f u=(%.3f %.3f) a=[%.1f %.1f] mid=%.1f hb=%.1f lo=%zu hi=%zu\n", shaftFound, bestScore, u.x(), u.y(), a0, a1, mid, hb, edges.lo.size(), edges.hi.size());
+  if (std::getenv("TS_DEBUG")) {
+    for (const V2& q : edges.lo) std::fprintf(stderr, "E 0 %.4f %.4f\n", q.x(), q.y());
+    for (const V2& q : edges.hi) std::fprintf(stderr, "E 1 %.4f %.4f\n", q.x(), q.y());
   }
   if (edges.lo.size() < 4 || edges.hi.size() < 4) return fail("too few silhouette edges");
 
@@ -367,6 +409,11 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     const double tLo = (*qLo - x0).dot(axis), tHi = (*qHi - x0).dot(axis);
     centres.push_back(0.5 * (tLo + tHi));
     widths.push_back(std::abs(tHi - tLo));
+  }
+  if (std::getenv("TS_DEBUG")) {
+    std::fprintf(stderr, "S x0=(%.2f %.2f %.2f) a=(%.3f %.3f %.3f) c:", x0.x(), x0.y(), x0.z(), axis.x(), axis.y(), axis.z());
+    for (std::size_t i = 0; i < centres.size(); ++i) std::fprintf(stderr, " %.2f/%.2f", centres[i], widths[i]);
+    std::fprintf(stderr, "\n");
   }
   if (centres.size() < 2) return fail("strip boundaries not found");
   std::sort(centres.begin(), centres.end());

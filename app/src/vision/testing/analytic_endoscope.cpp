@@ -39,7 +39,7 @@ struct Hit {
   V3 colour{0, 0, 0};
 };
 
-double illumination(double dist) { return std::clamp(std::pow(70.0 / dist, 2.0), 0.35, 1.5); }
+double illumination(double dist) { return std::clamp(std::pow(80.0 / dist, 2.0), 0.6, 1.4); }
 
 V3 tissueColour(const V3& q, std::uint32_t seed) {
   const double x = q.x(), y = q.y();
@@ -65,7 +65,7 @@ double tissueHighlight(const V3& q, std::uint32_t seed) {
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const int gx = cx + dx, gy = cy + dy;
-      if (hash2(gx, gy, seed + 101) > 0.6) continue;
+      if (hash2(gx, gy, seed + 101) > 0.3) continue;
       const V2 centre{(gx + hash2(gx, gy, seed + 102)) * cell, (gy + hash2(gx, gy, seed + 103)) * cell};
       const double radius = 0.4 + 1.6 * hash2(gx, gy, seed + 104);
       const double d2 = (V2(q.x(), q.y()) - centre).squaredNorm();
