@@ -15,6 +15,7 @@ int fail(const std::string& message);
 
 void registerDevices(CLI::App& app, Outcome& outcome);
 void registerRender(CLI::App& app, Outcome& outcome);
+void registerTrack(CLI::App& app, Outcome& outcome);
 // Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 

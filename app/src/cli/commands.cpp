@@ -11,6 +11,7 @@ int fail(const std::string& message) {
 
 void registerAll(CLI::App& app, Outcome& outcome) {
   (void)app; (void)outcome;
+  registerTrack(app, outcome);
 }
 
 }  // namespace ts::cli

@@ -6,4 +6,7 @@ target_sources(toolsight_app PRIVATE
   blob.cpp
   blob_detector.cpp
   marker_measurement.cpp
+  tool_tracker.cpp
+  tracking_thread.cpp
   testing/analytic_endoscope.cpp)
+target_sources(toolsight PRIVATE ../cli/track.cpp)

@@ -1,0 +1,199 @@
+#include "app/vision/tool_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Dense>
+
+#include "app/vision/marker_measurement.hpp"
+
+namespace ts::vision {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// Constant-velocity Kalman filter on the 3D position (state p, v; mm, mm/s).
+struct ToolTracker::Track {
+  bool initialised = false;
+  Vec6 x = Vec6::Zero();
+  Mat6 P = Mat6::Identity();
+  double timeMs = 0;
+  int hits = 0, misses = 0, rejects = 0;
+  bool visible = false;
+  double breadthPx = 0;
+  cv::Rect window;
+
+  void predict(double dtS, double accel) {
+    Mat6 F = Mat6::Identity();
+    F.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * dtS;
+    const double q = accel * accel;
+    Mat6 Q = Mat6::Zero();
+    Q.block<3, 3>(0, 0) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 4) / 4;
+    Q.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 3) / 2;
+    Q.block<3, 3>(3, 0) = Q.block<3, 3>(0, 3);
+    Q.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * q * dtS * dtS;
+    x = F * x;
+    P = F * P * F.transpose() + Q;
+  }
+};
+
+namespace {
+
+// Measurement noise, mm: grows with depth (breadth noise -> z ~ Z^2).
+Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec, double fx) {
+  const double z = std::max(p.z(), 5.0);
+  const double sxy = 0.2 + 0.005 * z;
+  const double sz = 0.3 + 0.25 * z * z / (fx * spec.diameterMm);
+  Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+  r(0, 0) = r(1, 1) = sxy * sxy;
+  r(2, 2) = sz * sz;
+  return r;
+}
+
+}  // namespace
+
+ToolTracker::ToolTracker(CameraIntrinsics camera, std::vector<ToolSpec> tools, TrackerConfig config)
+    : camera_(std::move(camera)),
+      tools_(std::move(tools)),
+      config_(config),
+      classifier_(tools_),
+      detector_(classifier_, camera_.fovOrFrame(), BlobDetectorOptions{config.minArea, true}),
+      tracks_(tools_.size()),
+      states_(tools_.size()) {
+  for (std::size_t i = 0; i < tools_.size(); ++i) {
+    states_[i].tool = tools_[i].name;
+    states_[i].toolIndex = static_cast<int>(i);
+  }
+}
+
+ToolTracker::~ToolTracker() = default;
+
+cv::Rect ToolTracker::lastWindow(int tool) const { return tracks_.at(static_cast<std::size_t>(tool)).window; }
+
+const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int64_t frameIndex,
+                                                   double captureTimeMs) {
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  for (std::size_t i = 0; i < tools_.size(); ++i) {
+    Track& tr = tracks_[i];
+    const ToolSpec& spec = tools_[i];
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << i);
+    const bool active = tr.initialised;
+    if (active) {
+      double dt = (captureTimeMs - tr.timeMs) / 1000.0;
+      if (!(dt > 0)) dt = config_.defaultFrameMs / 1000.0;
+      tr.predict(dt, config_.accelMmPerS2);
+    }
+    tr.timeMs = captureTimeMs;
+
+    // Search: the window around the prediction, then the full frame.
+    std::optional<MarkerMeasurement> meas;
+    auto search = [&](cv::Rect window) {
+      tr.window = window & frame;
+      detector_.detect(bgr, tr.window, bit, blobs_);
+      const Eigen::Vector2d predicted = active ? camera_.project(tr.x.head<3>()) : Eigen::Vector2d(0, 0);
+      std::vector<const Blob*> cands;
+      for (const Blob& b : blobs_) {
+        if (b.tool != static_cast<int>(i) || b.touchesFovEdge || b.area < config_.minArea) continue;
+        if (b.elongation > config_.maxElongation) continue;
+        cands.push_back(&b);
+      }
+      std::sort(cands.begin(), cands.end(), [&](const Blob* a, const Blob* b) {
+        if (active) {
+          const double da = std::hypot(a->centroid.x - predicted.x(), a->centroid.y - predicted.y());
+          const double db = std::hypot(b->centroid.x - predicted.x(), b->centroid.y - predicted.y());
+          return da < db;
+        }
+        return a->area > b->area;
+      });
+      for (std::size_t k = 0; k < cands.size() && k < 3; ++k) {
+        MarkerMeasurement m = measureMarker(bgr, *cands[k], spec, camera_);
+        if (m.ok && m.confidence >= config_.minConfidence && m.positionMm.z() > 0) {
+          meas = m;
+          return;
+        }
+      }
+    };
+    if (active && tr.x(2) > 0) {
+      const Eigen::Vector2d c = camera_.project(tr.x.head<3>());
+      const Eigen::Vector3d vPx = tr.x.tail<3>() * (camera_.fx / std::max(tr.x(2), 5.0)) *
+                                  (config_.defaultFrameMs / 1000.0);
+      const double half = std::max<double>(config_.roiMinHalfPx, config_.roiScale * tr.breadthPx) +
+                          std::hypot(vPx.x(), vPx.y());
+      if (std::isfinite(c.x()) && std::isfinite(c.y())) {
+        search(cv::Rect(static_cast<int>(c.x() - half), static_cast<int>(c.y() - half),
+                        static_cast<int>(2 * half + 1), static_cast<int>(2 * half + 1)));
+      }
+    }
+    if (!meas) search(frame);
+
+    // Update with gating.
+    bool accepted = false;
+    if (meas) {
+      const Eigen::Vector3d z = meas->positionMm;
+      const Eigen::Matrix3d R = measurementNoise(z, spec, camera_.fx);
+      if (!tr.initialised) {
+        tr.x.head<3>() = z;
+        tr.x.tail<3>().setZero();
+        tr.P = Mat6::Zero();
+        tr.P.block<3, 3>(0, 0) = R;
+        tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
+        tr.initialised = true;
+        tr.rejects = 0;
+        accepted = true;
+      } else {
+        const Eigen::Vector3d nu = z - tr.x.head<3>();
+        const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
+        const double d2 = nu.dot(S.ldlt().solve(nu));
+        if (d2 <= config_.gateChi2) {
+          const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
+          tr.x += K * nu;
+          tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
+          tr.rejects = 0;
+          accepted = true;
+        } else if (++tr.rejects >= config_.rejectsToReset) {
+          // Consistently elsewhere: the tool really moved; restart there.
+          tr.x.head<3>() = z;
+          tr.x.tail<3>().setZero();
+          tr.P = Mat6::Zero();
+          tr.P.block<3, 3>(0, 0) = R;
+          tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
+          tr.rejects = 0;
+          accepted = true;
+        }
+      }
+    }
+    if (accepted) {
+      ++tr.hits;
+      tr.misses = 0;
+      tr.breadthPx = meas->breadthPx;
+    } else {
+      ++tr.misses;
+      tr.hits = 0;
+    }
+    if (!tr.visible && tr.hits >= config_.hitsToAcquire) tr.visible = true;
+    if (tr.visible && tr.misses >= config_.missesToLose) tr.visible = false;
+    if (!tr.visible && tr.misses >= config_.missesToLose) {
+      tr.initialised = false;  // re-acquire from scratch, full frame
+      tr.rejects = 0;
+    }
+
+    ToolState& st = states_[i];
+    st.visible = tr.visible;
+    st.measured = accepted;
+    st.frameIndex = frameIndex;
+    st.captureTimeMs = captureTimeMs;
+    if (tr.initialised) {
+      st.positionMm = tr.x.head<3>();
+      st.velocityMmPerS = tr.x.tail<3>();
+      st.pixel = accepted ? meas->pixel : camera_.project(st.positionMm);
+      st.breadthPx = tr.breadthPx;
+      st.confidence = accepted ? meas->confidence : st.confidence * 0.5;
+    } else {
+      st.confidence = 0;
+    }
+  }
+  return states_;
+}
+
+}  // namespace ts::vision
