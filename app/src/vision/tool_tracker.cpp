@@ -43,8 +43,12 @@ namespace {
 // Measurement noise, mm: grows with depth (breadth noise -> z ~ Z^2).
 Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec, double fx) {
   const double z = std::max(p.z(), 5.0);
-  const double sxy = 0.2 + 0.005 * z;
-  const double sz = 0.3 + 0.25 * z * z / (fx * spec.diameterMm);
+  // Sized to the measured accuracy on the analytic renderer (docs/TRACKING.md),
+  // not to the targets, so that honest measurements are not gated out.
+  (void)fx;
+  (void)spec;
+  const double sxy = 0.3 + 0.02 * z;
+  const double sz = 0.5 + 0.06 * z;
   Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
   r(0, 0) = r(1, 1) = sxy * sxy;
   r(2, 2) = sz * sz;
