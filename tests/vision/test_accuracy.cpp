@@ -74,6 +74,7 @@ TEST(Accuracy, Table21DepthsOnAxisGrid) {
           continue;
         }
         const Eigen::Vector3d d = m.positionMm - t.tip;
+        if (std::getenv("TS_DEBUG")) std::fprintf(stderr, "R %d %d %d err %.3f %.3f %.3f w=%.3f conf=%.2f\n", depth, gx, gy, d.x(), d.y(), d.z(), m.stripWidthMm, m.confidence);
         e.sx += d.x() * d.x();
         e.sy += d.y() * d.y();
         e.sz += d.z() * d.z();

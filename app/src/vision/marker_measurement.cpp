@@ -305,7 +305,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     if (shaftFound) {
       // Follow the shaft: each line is centred on the previous line's edges.
       const double len = std::clamp(5.0 * hb, 10.0, 120.0);
-      double centre = mid, half = hb;
+      double centre = mid, half = hb - 0.5;
       for (double t = a1 + 3.0; t <= a1 + 3.0 + len; t += 1.0) {
         const V2 origin = c0 + u * t + n * centre;
         const double rr = half + 7.0;
@@ -313,13 +313,17 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
         const Profile prof = sampleLine(bgr, origin, n, -rr, rr);
         const auto coarse = coarseEdges(prof, half);
         if (!coarse) continue;
-        const auto elo = refineEdge(prof, coarse->first, -1);
-        const auto ehi = refineEdge(prof, coarse->second, +1);
-        if (elo) edges.lo.push_back(origin + n * *elo);
-        if (ehi) edges.hi.push_back(origin + n * *ehi);
-        if (elo && ehi) {
-          centre += 0.5 * (*elo + *ehi);
-          half = std::max(3.0, 0.5 * (*ehi - *elo) + 0.5);
+        // Edges more than 3 px from where the previous line puts them are
+        // a highlight or a vein, not the silhouette.
+        const auto rlo = refineEdge(prof, coarse->first, -1);
+        const auto rhi = refineEdge(prof, coarse->second, +1);
+        const double elo = rlo.value_or(-1e9), ehi = rhi.value_or(1e9);
+        const bool okLo = std::abs(elo + half) <= 3.0, okHi = std::abs(ehi - half) <= 3.0;
+        if (okLo) edges.lo.push_back(origin + n * elo);
+        if (okHi) edges.hi.push_back(origin + n * ehi);
+        if (okLo && okHi) {
+          centre += 0.5 * (elo + ehi);
+          half = std::max(3.0, 0.5 * (ehi - elo));
         }
       }
     }
@@ -361,28 +365,46 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     return nrm;
   };
   const V3 n1 = planeNormal(*llo), n2 = planeNormal(*lhi);
-  V3 axis = n1.cross(n2);
-  if (axis.norm() < 1e-6) return fail("silhouette lines coincide");
-  axis.normalize();
   const double r = 0.5 * spec.diameterMm;
-  Eigen::Matrix<double, 2, 3> A;
-  A.row(0) = n1.transpose();
-  A.row(1) = n2.transpose();
-  const V3 x0 = A.transpose() * (A * A.transpose()).inverse() * Eigen::Vector2d(-r, -r);
-  if (x0.z() <= 0) return fail("axis behind the camera");
-  {
-    const V2 p0 = camera.project(x0), p1 = camera.project(x0 + axis * 5.0);
-    if ((p1 - p0).dot(u) < 0) axis = -axis;
-  }
 
-  // 4. Strip boundaries along lines parallel to the shaft, onto the cylinder.
+  // Depth, locally: the ray through the silhouettes' midpoint beside the
+  // strip meets the axis where it is r from both tangent planes:
+  // lambda = 2r / (sin a1 + sin a2). Needs no axis direction.
+  const V2 xc = camera.pixelToNormalized(c0);
+  auto foot = [&](const Line2& l) { return V2(l.point + l.dir * (xc - l.point).dot(l.dir)); };
+  const V2 xm = 0.5 * (foot(*llo) + foot(*lhi));
+  const V3 rho = V3(xm.x(), xm.y(), 1.0).normalized();
+  const double sinSum = std::abs(n1.dot(rho)) + std::abs(n2.dot(rho));
+  if (!(sinSum > 1e-9)) return fail("silhouettes do not bracket the strip");
+  const V3 x0 = rho * (2 * r / sinSum);
+  if (x0.z() <= 0) return fail("axis behind the camera");
+
+  // Axis direction: in the plane through the camera and the image axis line,
+  // a(tau) = cos(tau)·e1 + sin(tau)·rho. The silhouettes' convergence gives
+  // tau only poorly (n1 x n2 is ill-conditioned over a short shaft); the strip,
+  // whose width along the axis is known, gives it well: solve width(tau) = w.
+  V2 dn = llo->dir + (lhi->dir.dot(llo->dir) < 0 ? V2(-lhi->dir) : lhi->dir);
+  dn.normalize();
+  const V3 k = rho.cross(V3(xm.x() + 0.01 * dn.x(), xm.y() + 0.01 * dn.y(), 1.0).normalized()).normalized();
+  V3 e1 = k.cross(rho).normalized();
+  {
+    const V2 p0 = camera.project(x0), p1 = camera.project(x0 + e1 * 1.0);
+    if ((p1 - p0).dot(u) < 0) e1 = -e1;
+  }
+  V3 planesAxis = n1.cross(n2);
+  if (planesAxis.norm() < 1e-9) return fail("silhouette lines coincide");
+  planesAxis.normalize();
+  if (planesAxis.dot(e1) < 0) planesAxis = -planesAxis;
+  const double tau0 = std::atan2(planesAxis.dot(rho), planesAxis.dot(e1));
+
+  // Strip boundaries (pixels) along 9 lines parallel to the shaft.
   V3 markerColour = V3::Zero();
   for (const cv::Point& p : blob.pixels) {
     const std::uint8_t* q = bgr.ptr<std::uint8_t>(p.y) + 3 * p.x;
     markerColour += V3(q[0], q[1], q[2]);
   }
   markerColour /= static_cast<double>(blob.pixels.size());
-  std::vector<double> centres, widths;
+  std::vector<std::pair<V3, V3>> boundaryRays;
   for (double o : {-0.6, -0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6}) {
     const V2 origin = c0 + n * (mid + o * hb);
     const double s0 = a0 - 4.5, s1 = a1 + 4.5;
@@ -403,30 +425,95 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
     }
     const double sLo = prof.s(ia) + outside * kStep, sHi = prof.s(ic) + inside * kStep;
-    const auto qLo = hitCylinder(camera.ray(origin + u * sLo), x0, axis, r);
-    const auto qHi = hitCylinder(camera.ray(origin + u * sHi), x0, axis, r);
-    if (!qLo || !qHi) continue;
-    const double tLo = (*qLo - x0).dot(axis), tHi = (*qHi - x0).dot(axis);
-    centres.push_back(0.5 * (tLo + tHi));
-    widths.push_back(std::abs(tHi - tLo));
+    boundaryRays.emplace_back(camera.ray(origin + u * sLo), camera.ray(origin + u * sHi));
   }
-  if (std::getenv("TS_DEBUG")) {
-    std::fprintf(stderr, "S x0=(%.2f %.2f %.2f) a=(%.3f %.3f %.3f) c:", x0.x(), x0.y(), x0.z(), axis.x(), axis.y(), axis.z());
-    for (std::size_t i = 0; i < centres.size(); ++i) std::fprintf(stderr, " %.2f/%.2f", centres[i], widths[i]);
-    std::fprintf(stderr, "\n");
-  }
-  if (centres.size() < 2) return fail("strip boundaries not found");
-  std::sort(centres.begin(), centres.end());
-  std::sort(widths.begin(), widths.end());
-  // Median of the lines: robust to a highlight on one of them.
-  auto median = [](const std::vector<double>& v) {
-    const std::size_t k = v.size() / 2;
-    return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+  if (boundaryRays.size() < 2) return fail("strip boundaries not found");
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
   };
-  const double tc = median(centres);
+  // Median width and centre (along the axis from x0) for a tilt, and how far
+  // the boundary points are from lying on two circles of the cylinder.
+  auto strip = [&](double tau, double& width, double& centre, double* spread = nullptr) {
+    const V3 a = (std::cos(tau) * e1 + std::sin(tau) * rho).normalized();
+    std::vector<double> ws, cs, ls, hs;
+    for (const auto& [rl, rh] : boundaryRays) {
+      const auto ql = hitCylinder(rl, x0, a, r), qh = hitCylinder(rh, x0, a, r);
+      if (!ql || !qh) continue;
+      const double tl = (*ql - x0).dot(a), th = (*qh - x0).dot(a);
+      ws.push_back(std::abs(th - tl));
+      cs.push_back(0.5 * (tl + th));
+      ls.push_back(tl);
+      hs.push_back(th);
+    }
+    if (ws.size() < 2) return false;
+    width = median(ws);
+    centre = median(cs);
+    if (spread) {
+      const double ml = median(ls), mh = median(hs);
+      double sp = 0;
+      for (std::size_t i = 0; i < ls.size(); ++i) sp += std::abs(ls[i] - ml) + std::abs(hs[i] - mh);
+      *spread = sp / static_cast<double>(ls.size());
+    }
+    return true;
+  };
+  // Scan tau in (-85, 85) deg for the roots of width(tau) = w; refine each by
+  // bisection and keep the one whose boundary points lie best on two circles
+  // (the sign of the tilt shows in which way the strip's edges curve).
+  constexpr int kSteps = 170;
+  double bestTau = tau0, bestMiss = 1e300;
+  double prevTau = 0, prevF = 0;
+  bool havePrev = false;
+  std::vector<std::pair<double, double>> brackets;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double tau = (-85.0 + 170.0 * i / kSteps) * CV_PI / 180.0;
+    double w = 0, c = 0;
+    if (!strip(tau, w, c)) {
+      havePrev = false;
+      continue;
+    }
+    const double f = w - spec.markerWidthMm;
+    if (std::abs(f) < bestMiss) {
+      bestMiss = std::abs(f);
+      bestTau = tau;
+    }
+    if (havePrev && (f == 0 || (f > 0) != (prevF > 0))) brackets.emplace_back(prevTau, tau);
+    prevTau = tau;
+    prevF = f;
+    havePrev = true;
+  }
+  double bestSpread = 1e300;
+  for (const auto& br : brackets) {
+    double lo = br.first, hi = br.second, wlo = 0, c = 0;
+    if (!strip(lo, wlo, c)) continue;
+    const bool loAbove = wlo > spec.markerWidthMm;
+    for (int it = 0; it < 30; ++it) {
+      const double midTau = 0.5 * (lo + hi);
+      double w = 0;
+      if (!strip(midTau, w, c)) break;
+      if ((w > spec.markerWidthMm) == loAbove) lo = midTau;
+      else hi = midTau;
+    }
+    const double root = 0.5 * (lo + hi);
+    double w = 0, sp = 0;
+    if (!strip(root, w, c, &sp)) continue;
+    if (sp < bestSpread) {
+      bestSpread = sp;
+      bestTau = root;
+    }
+  }
+  V3 axis = (std::cos(bestTau) * e1 + std::sin(bestTau) * rho).normalized();
+  double stripWidth = 0, tc = 0;
+  if (!strip(bestTau, stripWidth, tc)) return fail("strip does not meet the cylinder");
+  if (std::getenv("TS_DEBUG")) {
+    std::fprintf(stderr, "S x0=(%.2f %.2f %.2f) a=(%.3f %.3f %.3f) tau0=%.1f tau=%.1f w=%.3f tc=%.3f nb=%zu\n", x0.x(),
+                 x0.y(), x0.z(), axis.x(), axis.y(), axis.z(), tau0 * 180 / CV_PI, bestTau * 180 / CV_PI,
+                 stripWidth, tc, brackets.size());
+  }
   out.positionMm = x0 + axis * tc;
   out.axis = axis;
-  out.stripWidthMm = median(widths);
+  out.stripWidthMm = stripWidth;
   out.pixel = camera.project(out.positionMm);
   const V2 xp{out.positionMm.x() / out.positionMm.z(), out.positionMm.y() / out.positionMm.z()};
   out.breadthPx = (llo->distance(xp) + lhi->distance(xp)) * camera.fx;
