@@ -162,9 +162,40 @@ struct Line2 {
   [[nodiscard]] double distance(const V2& q) const { return std::abs((q - point).x() * dir.y() - (q - point).y() * dir.x()); }
 };
 
-// Total least squares with two rounds of 3-sigma rejection.
+// Consensus first (the line through two edge points that most points lie
+// within 5·minResidual of: veins and highlights at the silhouette make
+// outliers), then total least squares with 3-sigma rejection.
 std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual) {
   Line2 l;
+  if (pts.size() >= 6) {
+    std::uint32_t seed = 12345u;
+    auto next = [&] {
+      seed = seed * 1664525u + 1013904223u;
+      return static_cast<std::size_t>(seed >> 8) % pts.size();
+    };
+    std::size_t bestCount = 0;
+    Line2 best;
+    const double tol = 5.0 * minResidual;
+    for (int trial = 0; trial < 80; ++trial) {
+      const std::size_t i = next(), j = next();
+      const V2 d = pts[j] - pts[i];
+      if (d.norm() < 20 * minResidual) continue;
+      Line2 cand{pts[i], d.normalized(), 0};
+      std::size_t count = 0;
+      for (const V2& q : pts) count += cand.distance(q) <= tol ? 1 : 0;
+      if (count > bestCount) {
+        bestCount = count;
+        best = cand;
+      }
+    }
+    if (bestCount >= 4) {
+      std::vector<V2> keep;
+      for (const V2& q : pts) {
+        if (best.distance(q) <= tol) keep.push_back(q);
+      }
+      pts = std::move(keep);
+    }
+  }
   for (int round = 0; round < 3; ++round) {
     if (pts.size() < 4) return std::nullopt;
     V2 c = V2::Zero();
