@@ -1,5 +1,7 @@
 // Tracking over time on the analytic renderer (issue 3 §4 robustness).
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <gtest/gtest.h>
 
@@ -63,7 +65,11 @@ TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
     tt::AnalyticScene sc;
     sc.camera = cam;
     sc.seed = 100u + static_cast<std::uint32_t>(f);
-    sc.tools = {blueTool({s, 2.0, 60.0}), greenTool({-s, -2.0, 70.0})};
+    // The markers pass each other (same image x at f ~ 6.5) with the shafts
+    // leaving in opposite directions, so neither marker is hidden.
+    tt::AnalyticTool blue = blueTool({s, 5.0, 60.0});
+    blue.towardsEntry = {-1, 0.6, -0.5};
+    sc.tools = {blue, greenTool({-s, -5.0, 70.0})};
     const cv::Mat img = tt::renderAnalytic(sc);
     const auto& st = tracker.process(img, f, f * 33.3);
     ASSERT_EQ(st.size(), 2u);
@@ -79,8 +85,9 @@ TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
       }
     }
     if (st[0].visible && st[1].visible) ++bothVisible;
+    if (std::getenv("TS_DEBUG")) std::fprintf(stderr, "X %d %d %d\n", f, st[0].visible ? 1 : 0, st[1].visible ? 1 : 0);
   }
-  EXPECT_GE(bothVisible, 10);
+  EXPECT_EQ(bothVisible, 13);  // all but the first frame (acquisition needs 2)
 }
 
 TEST(Tracking, SpecularFlashIsGatedOut) {
