@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/vision/blob_detector.hpp"
+#include "app/vision/tool_tracker.hpp"
 #include "app/vision/testing/analytic_endoscope.hpp"
 
 namespace tv = ts::vision;
@@ -66,8 +67,9 @@ void BM_TrackROI(benchmark::State& state, int w, int h) {
   tv::ColourClassifier cls({f.spec});
   tv::BlobDetector det(cls, *f.cam.fov, {12, false});
   std::vector<tv::Blob> blobs;
-  // The tracker's window: 3 marker breadths around the prediction.
-  const int half = static_cast<int>(3.0 * f.cam.fx * 5.0 / 60.0);
+  // The tracker's window (TrackerConfig::roiScale marker breadths around the
+  // prediction; a tool at rest adds no motion margin).
+  const int half = static_cast<int>(tv::TrackerConfig{}.roiScale * f.cam.fx * 5.0 / 60.0);
   const cv::Rect roi(static_cast<int>(f.centroid.x) - half, static_cast<int>(f.centroid.y) - half, 2 * half, 2 * half);
   for (auto _ : state) {
     det.detect(f.frame, roi, 1, blobs);

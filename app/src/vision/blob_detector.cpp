@@ -94,30 +94,39 @@ void BlobDetector::processRegion(const cv::Mat& bgr, cv::Rect region, std::uint8
       c[x] = classifier_.classify(p[0], p[1], p[2]) & toolMask;
     }
   }
-  auto at = [&](const std::vector<std::uint8_t>& v, int x, int y) -> std::uint8_t {
-    if (x < e.x || y < e.y || x >= e.br().x || y >= e.br().y) return 0;
-    return v[static_cast<std::size_t>((y - e.y) * ew + (x - e.x))];
-  };
+  // Opening as separable 3-wide AND then OR passes over the whole grown
+  // region (outside it counts as background). Erosion values are exact on
+  // the region grown by 1 and dilation values on the region itself, which is
+  // all the labelling reads.
+  const std::size_t ewz = static_cast<std::size_t>(ew);
+  tmp_.assign(classes_.size(), 0);
   eroded_.assign(classes_.size(), 0);
   opened_.assign(classes_.size(), 0);
-  // Erosion on region grown by 1, then dilation on the region; both per tool
-  // bit at once (AND / OR of the bytes).
-  for (int y = std::max(e.y, region.y - 1); y < std::min(e.br().y, region.br().y + 1); ++y) {
-    for (int x = std::max(e.x, region.x - 1); x < std::min(e.br().x, region.br().x + 1); ++x) {
-      std::uint8_t m = at(classes_, x, y);
-      if (!m) continue;
-      for (int dy = -1; dy <= 1 && m; ++dy)
-        for (int dx = -1; dx <= 1 && m; ++dx) m &= at(classes_, x + dx, y + dy);
-      eroded_[static_cast<std::size_t>((y - e.y) * ew + (x - e.x))] = m;
-    }
+  for (int y = 0; y < eh; ++y) {
+    const std::uint8_t* c = classes_.data() + static_cast<std::size_t>(y) * ewz;
+    std::uint8_t* t = tmp_.data() + static_cast<std::size_t>(y) * ewz;
+    for (int x = 1; x + 1 < ew; ++x) t[x] = c[x - 1] & c[x] & c[x + 1];
   }
-  for (int y = region.y; y < region.br().y; ++y) {
-    for (int x = region.x; x < region.br().x; ++x) {
-      std::uint8_t m = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) m |= at(eroded_, x + dx, y + dy);
-      opened_[static_cast<std::size_t>((y - e.y) * ew + (x - e.x))] = m;
-    }
+  for (int y = 1; y + 1 < eh; ++y) {
+    const std::uint8_t* t0 = tmp_.data() + static_cast<std::size_t>(y - 1) * ewz;
+    const std::uint8_t* t1 = t0 + ewz;
+    const std::uint8_t* t2 = t1 + ewz;
+    std::uint8_t* er = eroded_.data() + static_cast<std::size_t>(y) * ewz;
+    for (int x = 0; x < ew; ++x) er[x] = t0[x] & t1[x] & t2[x];
+  }
+  for (int y = 0; y < eh; ++y) {
+    const std::uint8_t* er = eroded_.data() + static_cast<std::size_t>(y) * ewz;
+    std::uint8_t* t = tmp_.data() + static_cast<std::size_t>(y) * ewz;
+    t[0] = ew > 1 ? (er[0] | er[1]) : er[0];
+    for (int x = 1; x + 1 < ew; ++x) t[x] = er[x - 1] | er[x] | er[x + 1];
+    if (ew > 1) t[ew - 1] = er[ew - 2] | er[ew - 1];
+  }
+  for (int y = 0; y < eh; ++y) {
+    const std::uint8_t* t1 = tmp_.data() + static_cast<std::size_t>(y) * ewz;
+    const std::uint8_t* t0 = y > 0 ? t1 - ewz : nullptr;
+    const std::uint8_t* t2 = y + 1 < eh ? t1 + ewz : nullptr;
+    std::uint8_t* op = opened_.data() + static_cast<std::size_t>(y) * ewz;
+    for (int x = 0; x < ew; ++x) op[x] = static_cast<std::uint8_t>(t1[x] | (t0 ? t0[x] : 0) | (t2 ? t2[x] : 0));
   }
   // 8-connected labelling per tool bit.
   labels_.assign(classes_.size(), 0);

@@ -40,7 +40,7 @@ class BlobDetector {
   FovCircle fov_;
   cv::Rect window_;
   BlobDetectorOptions options_;
-  std::vector<std::uint8_t> tiles_, classes_, eroded_, opened_;
+  std::vector<std::uint8_t> tiles_, classes_, tmp_, eroded_, opened_;
   std::vector<int> labels_, stack_;
 };
 
