@@ -85,12 +85,11 @@ TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
       }
     }
     if (st[0].visible && st[1].visible) ++bothVisible;
-    if (std::getenv("TS_DEBUG")) std::fprintf(stderr, "X %d %d %d\n", f, st[0].visible ? 1 : 0, st[1].visible ? 1 : 0);
   }
   EXPECT_EQ(bothVisible, 13);  // all but the first frame (acquisition needs 2)
 }
 
-TEST(Tracking, SpecularFlashIsGatedOut) {
+TEST(Tracking, SpecularFlashDoesNotMoveEstimate) {
   const tv::CameraIntrinsics cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   Eigen::Vector3d before{0, 0, 0};
@@ -110,6 +109,37 @@ TEST(Tracking, SpecularFlashIsGatedOut) {
     if (f == 5) {
       EXPECT_TRUE(st[0].visible);
       EXPECT_LT((st[0].positionMm - before).norm(), 0.5) << "the flash moved the estimate";
+    }
+  }
+}
+
+// A wrong but well-formed measurement for one frame (the marker 12 mm off,
+// as a reflection of it would give) exercises the innovation gate itself; the
+// flash above splits the strip's blob so that no measurement is made at all.
+TEST(Tracking, SingleFrameOutlierIsGatedOut) {
+  const tv::CameraIntrinsics cam = camera(640, 480);
+  tv::ToolTracker tracker(cam, specs());
+  Eigen::Vector3d before{0, 0, 0};
+  for (int f = 0; f < 8; ++f) {
+    tt::AnalyticScene sc;
+    sc.camera = cam;
+    sc.seed = 300u + static_cast<std::uint32_t>(f);
+    sc.tools = {blueTool(f == 5 ? Eigen::Vector3d(15.0, 1.0, 65.0) : Eigen::Vector3d(3.0, 1.0, 65.0))};
+    const cv::Mat img = tt::renderAnalytic(sc);
+    const auto& st = tracker.process(img, f, f * 33.3);
+    if (f == 4) {
+      ASSERT_TRUE(st[0].visible);
+      before = st[0].positionMm;
+    }
+    if (f == 5) {
+      EXPECT_TRUE(st[0].visible);
+      EXPECT_FALSE(st[0].measured) << "the outlier was accepted";
+      EXPECT_LT((st[0].positionMm - before).norm(), 0.5);
+    }
+    if (f >= 6) {
+      EXPECT_TRUE(st[0].visible);
+      EXPECT_TRUE(st[0].measured);
+      EXPECT_LT((st[0].positionMm - Eigen::Vector3d(3.0, 1.0, 65.0)).norm(), 1.0);
     }
   }
 }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Dense>
 
@@ -369,11 +367,6 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       u = nu;
     }
   }
-  if (std::getenv("TS_DEBUG")) std::fprintf(stderr, "dbg shaft=%d score=%.2f u=(%.3f %.3f) a=[%.1f %.1f] mid=%.1f hb=%.1f lo=%zu hi=%zu\n", shaftFound, bestScore, u.x(), u.y(), a0, a1, mid, hb, edges.lo.size(), edges.hi.size());
-  if (std::getenv("TS_DEBUG")) {
-    for (const V2& q : edges.lo) std::fprintf(stderr, "E 0 %.4f %.4f\n", q.x(), q.y());
-    for (const V2& q : edges.hi) std::fprintf(stderr, "E 1 %.4f %.4f\n", q.x(), q.y());
-  }
   if (edges.lo.size() < 4 || edges.hi.size() < 4) return fail("too few silhouette edges");
 
   // 3. Undistorted silhouette lines -> tangent planes -> cylinder axis.
@@ -537,11 +530,6 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   V3 axis = (std::cos(bestTau) * e1 + std::sin(bestTau) * rho).normalized();
   double stripWidth = 0, tc = 0;
   if (!strip(bestTau, stripWidth, tc)) return fail("strip does not meet the cylinder");
-  if (std::getenv("TS_DEBUG")) {
-    std::fprintf(stderr, "S x0=(%.2f %.2f %.2f) a=(%.3f %.3f %.3f) tau0=%.1f tau=%.1f w=%.3f tc=%.3f nb=%zu\n", x0.x(),
-                 x0.y(), x0.z(), axis.x(), axis.y(), axis.z(), tau0 * 180 / CV_PI, bestTau * 180 / CV_PI,
-                 stripWidth, tc, brackets.size());
-  }
   out.positionMm = x0 + axis * tc;
   out.axis = axis;
   out.stripWidthMm = stripWidth;

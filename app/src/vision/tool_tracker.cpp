@@ -47,8 +47,8 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
   // not to the targets, so that honest measurements are not gated out.
   (void)fx;
   (void)spec;
-  const double sxy = 0.3 + 0.02 * z;
-  const double sz = 0.5 + 0.06 * z;
+  const double sxy = 0.1 + 0.003 * z;
+  const double sz = 0.1 + 0.01 * z;
   Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
   r(0, 0) = r(1, 1) = sxy * sxy;
   r(2, 2) = sz * sz;

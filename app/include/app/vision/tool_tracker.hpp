@@ -24,7 +24,7 @@ struct TrackerConfig {
   int missesToLose = 2;          // consecutive frames without one before "lost"
   double gateChi2 = 16.27;       // innovation gate, chi-square 3 dof, p = 0.001
   int rejectsToReset = 3;        // consecutive gated-out measurements that restart the filter
-  double accelMmPerS2 = 4000;    // process noise: white acceleration
+  double accelMmPerS2 = 1500;    // process noise: white acceleration
   double roiScale = 2.0;         // window half-size in marker breadths (+ motion margin)
   int roiMinHalfPx = 32;
   double defaultFrameMs = 1000.0 / 30.0;  // dt for the first step / equal timestamps
