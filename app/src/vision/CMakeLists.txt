@@ -6,6 +6,7 @@ target_sources(toolsight_app PRIVATE
   blob.cpp
   blob_detector.cpp
   marker_measurement.cpp
+  silhouette_edges.cpp
   tool_tracker.cpp
   tracking_thread.cpp
   testing/analytic_endoscope.cpp)

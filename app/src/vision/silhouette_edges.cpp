@@ -1,0 +1,211 @@
+#include "silhouette_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+namespace ts::vision::edges {
+
+
+bool inImage(const cv::Mat& img, double x, double y) {
+  return x >= 0 && y >= 0 && x <= img.cols - 1 && y <= img.rows - 1;
+}
+
+// Bilinear BGR sample at a pixel-centre coordinate.
+V3 sample(const cv::Mat& img, double x, double y) {
+  x = std::clamp(x, 0.0, img.cols - 1.0);
+  y = std::clamp(y, 0.0, img.rows - 1.0);
+  const int x0 = std::min(static_cast<int>(x), img.cols - 2), y0 = std::min(static_cast<int>(y), img.rows - 2);
+  const double fx = x - x0, fy = y - y0;
+  const std::uint8_t* r0 = img.ptr<std::uint8_t>(y0) + 3 * x0;
+  const std::uint8_t* r1 = img.ptr<std::uint8_t>(y0 + 1) + 3 * x0;
+  V3 out;
+  for (int c = 0; c < 3; ++c) {
+    const double top = r0[c] * (1 - fx) + r0[c + 3] * fx;
+    const double bot = r1[c] * (1 - fx) + r1[c + 3] * fx;
+    out[c] = top * (1 - fy) + bot * fy;
+  }
+  return out;
+}
+
+double saturation(const V3& c) {
+  const double mx = c.maxCoeff(), mn = c.minCoeff();
+  return mx > 0 ? (mx - mn) / mx : 0;
+}
+
+std::size_t Profile::index(double sv) const {
+  const double k = std::round((sv - s0) / kStep);
+  return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(c.size() - 1)));
+}
+
+V3 Profile::mean(double a, double b) const {
+  if (a > b) std::swap(a, b);
+  V3 m = V3::Zero();
+  int n = 0;
+  for (std::size_t i = index(a); i <= index(b); ++i, ++n) m += c[i];
+  return n ? V3(m / n) : m;
+}
+
+Profile sampleLine(const cv::Mat& img, const V2& origin, const V2& dir, double s0, double s1) {
+  Profile p;
+  p.s0 = s0;
+  const int n = static_cast<int>(std::floor((s1 - s0) / kStep)) + 1;
+  p.c.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const V2 q = origin + dir * (s0 + kStep * i);
+    p.c.push_back(sample(img, q.x(), q.y()));
+  }
+  return p;
+}
+
+Unmixer::Unmixer(const V3& insideColour, const V3& outside) : chat(insideColour.normalized()), o(outside) {
+  cc = 1.0;
+  co = chat.dot(o);
+  oo = o.dot(o);
+  det = cc * oo - co * co;
+}
+
+double Unmixer::contrast() const { return std::sqrt(std::max(0.0, det)); }
+
+double Unmixer::inside(const V3& p) const {
+  const double beta = (cc * o.dot(p) - co * chat.dot(p)) / det;
+  return 1.0 - beta;
+}
+
+
+// Edge between inside (towards -sign) and outside (towards +sign) near e0:
+// e = a + sign·∫ inside(s) ds from a = e0 - 2.5·sign, over 5 px.
+std::optional<double> refineEdge(const Profile& p, double e0, int sign) {
+  double e = e0;
+  for (int it = 0; it < 4; ++it) {
+    const double sg = sign;
+    const V3 in = p.mean(e - sg * 4.0, e - sg * 2.25);
+    const V3 out = p.mean(e + sg * 2.25, e + sg * 4.0);
+    const Unmixer u(in, out);
+    if (u.contrast() < kMinContrast) return std::nullopt;
+    const double a = e - sg * 2.0, b = e + sg * 2.0;
+    const double first = p.s(0), last = p.s(p.c.size() - 1);
+    if (std::min(a, b) < first || std::max(a, b) > last) return std::nullopt;
+    const std::size_t ia = p.index(a), ib = p.index(b);
+    const std::size_t lo = std::min(ia, ib), hi = std::max(ia, ib);
+    double sum = 0;
+    for (std::size_t i = lo; i <= hi; ++i) {
+      const double w = (i == lo || i == hi) ? 0.5 : 1.0;
+      sum += w * std::clamp(u.inside(p.c[i]), -0.5, 1.5);
+    }
+    const double aSnapped = p.s(ia);
+    const double next = aSnapped + sg * sum * kStep;
+    if (std::abs(next - e0) > 3.0) return std::nullopt;
+    const bool done = std::abs(next - e) < 0.01;
+    e = next;
+    if (done) break;
+  }
+  return e;
+}
+
+// Coarse edges of a profile centred on an object: marching inwards from each
+// end, the first place where the colour leaves the end's background colour
+// for good (3 px in a row), by more than half the contrast to the middle.
+std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double halfWidth) {
+  const V3 in = p.mean(-halfWidth * 0.4, halfWidth * 0.4);
+  const double end = p.s(p.c.size() - 1);
+  const V3 outLo = p.mean(p.s0, p.s0 + 1.5), outHi = p.mean(end - 1.5, end);
+  const double cLo = (in - outLo).norm(), cHi = (in - outHi).norm();
+  if (cLo < kMinContrast || cHi < kMinContrast) return std::nullopt;
+  const std::size_t mid = p.index(0.0);
+  constexpr std::size_t kRun = static_cast<std::size_t>(3.0 / kStep);
+  std::optional<double> lo, hi;
+  std::size_t run = 0;
+  for (std::size_t i = 0; i < mid; ++i) {
+    run = (p.c[i] - outLo).norm() > 0.5 * cLo ? run + 1 : 0;
+    if (run >= kRun) {
+      lo = p.s(i + 1 - kRun);
+      break;
+    }
+  }
+  run = 0;
+  for (std::size_t i = p.c.size() - 1; i > mid; --i) {
+    run = (p.c[i] - outHi).norm() > 0.5 * cHi ? run + 1 : 0;
+    if (run >= kRun) {
+      hi = p.s(i + kRun - 1);
+      break;
+    }
+  }
+  if (!lo || !hi) return std::nullopt;
+  return std::make_pair(*lo, *hi);
+}
+
+
+// Consensus first (the line through two edge points that most points lie
+// within 5·minResidual of: veins and highlights at the silhouette make
+// outliers), then total least squares with 3-sigma rejection.
+std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual) {
+  Line2 l;
+  if (pts.size() >= 6) {
+    std::uint32_t seed = 12345u;
+    auto next = [&] {
+      seed = seed * 1664525u + 1013904223u;
+      return static_cast<std::size_t>(seed >> 8) % pts.size();
+    };
+    std::size_t bestCount = 0;
+    Line2 best;
+    const double tol = 5.0 * minResidual;
+    for (int trial = 0; trial < 80; ++trial) {
+      const std::size_t i = next(), j = next();
+      const V2 d = pts[j] - pts[i];
+      if (d.norm() < 20 * minResidual) continue;
+      Line2 cand{pts[i], d.normalized(), 0};
+      std::size_t count = 0;
+      for (const V2& q : pts) count += cand.distance(q) <= tol ? 1 : 0;
+      if (count > bestCount) {
+        bestCount = count;
+        best = cand;
+      }
+    }
+    if (bestCount >= 4) {
+      std::vector<V2> keep;
+      for (const V2& q : pts) {
+        if (best.distance(q) <= tol) keep.push_back(q);
+      }
+      pts = std::move(keep);
+    }
+  }
+  for (int round = 0; round < 3; ++round) {
+    if (pts.size() < 4) return std::nullopt;
+    V2 c = V2::Zero();
+    for (const V2& q : pts) c += q;
+    c /= static_cast<double>(pts.size());
+    Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+    for (const V2& q : pts) m += (q - c) * (q - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m);
+    l.point = c;
+    l.dir = es.eigenvectors().col(1).normalized();
+    double ss = 0;
+    for (const V2& q : pts) ss += l.distance(q) * l.distance(q);
+    l.rms = std::sqrt(ss / static_cast<double>(pts.size()));
+    const double cut = 3.0 * std::max(l.rms, minResidual);
+    std::vector<V2> keep;
+    for (const V2& q : pts) {
+      if (l.distance(q) <= cut) keep.push_back(q);
+    }
+    if (keep.size() == pts.size()) break;
+    pts = std::move(keep);
+  }
+  return l;
+}
+
+// Nearest intersection of a ray from the origin with the cylinder.
+std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r) {
+  const V3 d = ray - a * ray.dot(a);
+  const V3 m = -x0 - a * (-x0).dot(a);  // origin relative to axis, perpendicular part
+  const double A = d.squaredNorm(), B = 2 * d.dot(m), C = m.squaredNorm() - r * r;
+  const double disc = B * B - 4 * A * C;
+  if (disc < 0 || A <= 0) return std::nullopt;
+  const double t = (-B - std::sqrt(disc)) / (2 * A);
+  if (t <= 0) return std::nullopt;
+  return V3(ray * t);
+}
+
+
+}  // namespace ts::vision::edges

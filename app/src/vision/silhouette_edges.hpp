@@ -1,0 +1,64 @@
+#pragma once
+// Private to app/vision: sub-pixel edge tools for marker_measurement.cpp
+// (profiles sampled along lines, colour unmixing, edge integration, robust
+// line fit, ray-cylinder intersection).
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+namespace ts::vision::edges {
+
+using V2 = Eigen::Vector2d;
+using V3 = Eigen::Vector3d;
+
+constexpr double kStep = 0.25;  // px between profile samples
+constexpr double kMinContrast = 12.0;
+
+bool inImage(const cv::Mat& img, double x, double y);
+// Bilinear BGR sample at a pixel-centre coordinate.
+V3 sample(const cv::Mat& img, double x, double y);
+double saturation(const V3& c);
+
+struct Profile {
+  std::vector<V3> c;
+  double s0 = 0;
+  [[nodiscard]] double s(std::size_t i) const { return s0 + kStep * static_cast<double>(i); }
+  [[nodiscard]] std::size_t index(double s) const;
+  [[nodiscard]] V3 mean(double a, double b) const;
+};
+Profile sampleLine(const cv::Mat& img, const V2& origin, const V2& dir, double s0, double s1);
+
+// Fraction of "inside" in colour p, modelled as p = a·ĉ + beta·o: the inside
+// has a known chromaticity ĉ but unknown brightness (shading), the outside a
+// known colour o. inside() returns 1 - beta.
+struct Unmixer {
+  V3 chat, o;
+  double det = 0, cc = 0, co = 0, oo = 0;
+  Unmixer(const V3& insideColour, const V3& outside);
+  [[nodiscard]] double contrast() const;  // separation orthogonal to ĉ, levels
+  [[nodiscard]] double inside(const V3& p) const;
+};
+
+// Edge between inside (towards -sign) and outside (towards +sign) near e0.
+std::optional<double> refineEdge(const Profile& p, double e0, int sign);
+// Coarse edges of a profile centred on an object (see the .cpp).
+std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double halfWidth);
+
+struct Line2 {
+  V2 point, dir;  // dir unit
+  double rms = 0;
+  [[nodiscard]] double distance(const V2& q) const {
+    return std::abs((q - point).x() * dir.y() - (q - point).y() * dir.x());
+  }
+};
+std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual);
+
+// Nearest intersection of a ray from the origin with the cylinder (axis point x0, unit a, radius r).
+std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r);
+
+}  // namespace ts::vision::edges
