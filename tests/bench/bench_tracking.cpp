@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/vision/blob_detector.hpp"
+#include "app/vision/marker_measurement.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/testing/analytic_endoscope.hpp"
 
@@ -98,6 +99,25 @@ void BM_OpenCVPipeline(benchmark::State& state, int w, int h) {
   state.counters["blobs"] = n - 1;
 }
 
+// The sub-pixel measurement of the one marker blob (not part of the
+// issue's detection targets, reported beside them).
+void BM_MeasureMarker(benchmark::State& state, int w, int h) {
+  cv::setNumThreads(1);
+  const Fixture& f = fixture(w, h);
+  tv::ColourClassifier cls({f.spec});
+  tv::BlobDetector det(cls, *f.cam.fov, {12, true});
+  std::vector<tv::Blob> blobs;
+  det.detect(f.frame, cv::Rect(0, 0, f.frame.cols, f.frame.rows), 1, blobs);
+  if (blobs.empty()) {
+    state.SkipWithError("no blob");
+    return;
+  }
+  for (auto _ : state) {
+    tv::MarkerMeasurement m = tv::measureMarker(f.frame, blobs[0], f.spec, f.cam);
+    benchmark::DoNotOptimize(m.positionMm);
+  }
+}
+
 // Names as the issue spells them: BM_<name>/<W>x<H>.
 const bool kRegistered = [] {
   for (auto [w, h] : {std::pair{640, 480}, std::pair{1920, 1080}}) {
@@ -105,6 +125,7 @@ const bool kRegistered = [] {
     benchmark::RegisterBenchmark(("BM_TrackFullFrame" + size).c_str(), BM_TrackFullFrame, w, h);
     benchmark::RegisterBenchmark(("BM_TrackROI" + size).c_str(), BM_TrackROI, w, h);
     benchmark::RegisterBenchmark(("BM_OpenCVPipeline" + size).c_str(), BM_OpenCVPipeline, w, h);
+    benchmark::RegisterBenchmark(("BM_MeasureMarker" + size).c_str(), BM_MeasureMarker, w, h);
   }
   return true;
 }();

@@ -269,7 +269,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   // Scan tau in (-85, 85) deg for the roots of width(tau) = w; refine each by
   // bisection and keep the one whose boundary points lie best on two circles
   // (the sign of the tilt shows in which way the strip's edges curve).
-  constexpr int kSteps = 170;
+  constexpr int kSteps = 34;  // 5 deg: width(tau) is smooth; bisection refines
   double bestTau = tau0, bestMiss = 1e300;
   double prevTau = 0, prevF = 0;
   bool havePrev = false;
