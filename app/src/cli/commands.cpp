@@ -15,6 +15,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerDemo(app, outcome);
   registerScan(app, outcome);
   registerCalibrate(app, outcome);
+  registerTrack(app, outcome);
 }
 
 }  // namespace ts::cli

@@ -1,0 +1,332 @@
+#include "app/vision/marker_measurement.hpp"
+
+#include "silhouette_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Dense>
+
+namespace ts::vision {
+
+namespace {
+
+using namespace edges;  // NOLINT: the private helpers of this file
+
+struct EdgeSet {
+  std::vector<V2> lo, hi;  // pixel edge points on the -n and +n sides
+};
+
+}  // namespace
+
+double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera) {
+  return blob.length > 0 ? camera.fx * spec.diameterMm / blob.length : 0;
+}
+
+MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const ToolSpec& spec,
+                                const CameraIntrinsics& camera) {
+  MarkerMeasurement out;
+  auto fail = [&](const char* why) {
+    out.ok = false;
+    out.failure = why;
+    return out;
+  };
+  if (blob.pixels.size() < 6) return fail("blob too small");
+  const V2 c0{blob.centroid.x, blob.centroid.y};
+  const FovCircle fov = camera.fovOrFrame();
+  auto inFov = [&](const V2& q, double margin) {
+    return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
+  };
+  auto extent = [&](const V2& d) {
+    double lo = 1e300, hi = -1e300;
+    for (const cv::Point& p : blob.pixels) {
+      const double t = (V2(p.x, p.y) - c0).dot(d);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+    }
+    return std::make_pair(lo, hi);
+  };
+
+  // 1. Shaft direction: the direction from the blob along which the image
+  //    stays grey (low saturation, not black) the longest.
+  const double size = std::max(blob.length, 6.0);
+  double bestScore = -1;
+  V2 u{-blob.principalAxis.y, blob.principalAxis.x};
+  for (int k = 0; k < 72; ++k) {
+    const double phi = k * CV_PI / 36.0;
+    const V2 d{std::cos(phi), std::sin(phi)};
+    const double start = extent(d).second + 2.0;
+    int grey = 0;
+    constexpr int kN = 20;
+    for (int i = 0; i < kN; ++i) {
+      const V2 q = c0 + d * (start + 1.2 * size * i / kN);
+      if (!inFov(q, 1)) break;
+      const V3 col = sample(bgr, q.x(), q.y());
+      if (saturation(col) < 0.25 && col.maxCoeff() > 20) ++grey;
+    }
+    const double score = static_cast<double>(grey) / kN;
+    if (score > bestScore) {
+      bestScore = score;
+      u = d;
+    }
+  }
+  const bool shaftFound = bestScore >= 0.6;
+  if (!shaftFound) u = V2{-blob.principalAxis.y, blob.principalAxis.x};
+
+  // 2. Silhouette edge points, twice: the second pass scans perpendicular to
+  //    the direction the first pass's edges give.
+  EdgeSet edges;
+  V2 n;
+  double a0 = 0, a1 = 0, mid = 0, hb = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    n = V2{-u.y(), u.x()};
+    std::tie(a0, a1) = extent(u);
+    const auto [b0, b1] = extent(n);
+    mid = 0.5 * (b0 + b1);
+    hb = 0.5 * (b1 - b0) + 0.5;
+    const double reach = hb + 7.0;
+    edges = {};
+    // Strip lines only where the strip reaches the silhouette: the t-range of
+    // the blob's lateral extremes (elsewhere a perpendicular line crosses the
+    // strip's curved boundary first).
+    auto sideRange = [&](double bEdge) {
+      double lo = 1e300, hi = -1e300;
+      for (const cv::Point& p : blob.pixels) {
+        const V2 q = V2(p.x, p.y) - c0;
+        if (std::abs(q.dot(n) - bEdge) <= 2.5) {
+          lo = std::min(lo, q.dot(u));
+          hi = std::max(hi, q.dot(u));
+        }
+      }
+      return std::make_pair(lo + 1.5, hi - 1.5);
+    };
+    const auto rLo = sideRange(b0), rHi = sideRange(b1);
+    for (double t = std::min(rLo.first, rHi.first); t <= std::max(rLo.second, rHi.second) + 1e-9; t += 0.5) {
+      const V2 origin = c0 + u * t + n * mid;
+      if (!inFov(origin - n * reach, 1) || !inFov(origin + n * reach, 1)) continue;
+      const Profile prof = sampleLine(bgr, origin, n, -reach, reach);
+      const auto coarse = coarseEdges(prof, hb);
+      if (!coarse) continue;
+      if (t >= rLo.first && t <= rLo.second) {
+        if (const auto e = refineEdge(prof, coarse->first, -1)) edges.lo.push_back(origin + n * *e);
+      }
+      if (t >= rHi.first && t <= rHi.second) {
+        if (const auto e = refineEdge(prof, coarse->second, +1)) edges.hi.push_back(origin + n * *e);
+      }
+    }
+    if (shaftFound) {
+      // Follow the shaft: each line is centred on the previous line's edges.
+      const double len = std::clamp(5.0 * hb, 10.0, 120.0);
+      double centre = mid, half = hb - 0.5;
+      for (double t = a1 + 3.0; t <= a1 + 3.0 + len; t += 1.0) {
+        const V2 origin = c0 + u * t + n * centre;
+        const double rr = half + 7.0;
+        if (!inFov(origin - n * rr, 1) || !inFov(origin + n * rr, 1)) break;
+        const Profile prof = sampleLine(bgr, origin, n, -rr, rr);
+        const auto coarse = coarseEdges(prof, half);
+        if (!coarse) continue;
+        // Edges more than 3 px from where the previous line puts them are
+        // a highlight or a vein, not the silhouette.
+        const auto rlo = refineEdge(prof, coarse->first, -1);
+        const auto rhi = refineEdge(prof, coarse->second, +1);
+        const double elo = rlo.value_or(-1e9), ehi = rhi.value_or(1e9);
+        const bool okLo = std::abs(elo + half) <= 3.0, okHi = std::abs(ehi - half) <= 3.0;
+        if (okLo) edges.lo.push_back(origin + n * elo);
+        if (okHi) edges.hi.push_back(origin + n * ehi);
+        if (okLo && okHi) {
+          centre += 0.5 * (elo + ehi);
+          half = std::max(3.0, 0.5 * (ehi - elo));
+        }
+      }
+    }
+    if (pass == 0) {
+      const auto llo = fitLine(edges.lo, 0.1), lhi = fitLine(edges.hi, 0.1);
+      if (!llo || !lhi) break;
+      V2 d1 = llo->dir, d2 = lhi->dir;
+      if (d1.dot(u) < 0) d1 = -d1;
+      if (d2.dot(u) < 0) d2 = -d2;
+      const V2 nu = (d1 + d2).normalized();
+      if (nu.dot(u) < std::cos(30.0 * CV_PI / 180.0)) break;  // implausible turn: keep the first estimate
+      u = nu;
+    }
+  }
+  if (edges.lo.size() < 4 || edges.hi.size() < 4) return fail("too few silhouette edges");
+
+  // 3. Undistorted silhouette lines -> tangent planes -> cylinder axis.
+  auto normalise = [&](const std::vector<V2>& px) {
+    std::vector<V2> xs;
+    xs.reserve(px.size());
+    for (const V2& q : px) xs.push_back(camera.pixelToNormalized(q));
+    return xs;
+  };
+  const double pxTol = 0.1 / camera.fx;
+  const auto llo = fitLine(normalise(edges.lo), pxTol), lhi = fitLine(normalise(edges.hi), pxTol);
+  if (!llo || !lhi) return fail("silhouette lines do not fit");
+  const V2 bandMid = camera.pixelToNormalized(c0 + n * mid);
+  const V3 m{bandMid.x(), bandMid.y(), 1.0};
+  auto planeNormal = [&](const Line2& l) {
+    const V2 nn{-l.dir.y(), l.dir.x()};
+    V3 nrm{nn.x(), nn.y(), -nn.dot(l.point)};
+    nrm.normalize();
+    if (nrm.dot(m) > 0) nrm = -nrm;
+    return nrm;
+  };
+  const V3 n1 = planeNormal(*llo), n2 = planeNormal(*lhi);
+  const double r = 0.5 * spec.diameterMm;
+
+  // Depth, locally: the ray through the silhouettes' midpoint beside the
+  // strip meets the axis where it is r from both tangent planes:
+  // lambda = 2r / (sin a1 + sin a2). Needs no axis direction.
+  const V2 xc = camera.pixelToNormalized(c0);
+  auto foot = [&](const Line2& l) { return V2(l.point + l.dir * (xc - l.point).dot(l.dir)); };
+  const V2 xm = 0.5 * (foot(*llo) + foot(*lhi));
+  const V3 rho = V3(xm.x(), xm.y(), 1.0).normalized();
+  const double sinSum = std::abs(n1.dot(rho)) + std::abs(n2.dot(rho));
+  if (!(sinSum > 1e-9)) return fail("silhouettes do not bracket the strip");
+  const V3 x0 = rho * (2 * r / sinSum);
+  if (x0.z() <= 0) return fail("axis behind the camera");
+
+  // Axis direction: in the plane through the camera and the image axis line,
+  // a(tau) = cos(tau)·e1 + sin(tau)·rho. The silhouettes' convergence gives
+  // tau only poorly (n1 x n2 is ill-conditioned over a short shaft); the strip,
+  // whose width along the axis is known, gives it well: solve width(tau) = w.
+  V2 dn = llo->dir + (lhi->dir.dot(llo->dir) < 0 ? V2(-lhi->dir) : lhi->dir);
+  dn.normalize();
+  const V3 k = rho.cross(V3(xm.x() + 0.01 * dn.x(), xm.y() + 0.01 * dn.y(), 1.0).normalized()).normalized();
+  V3 e1 = k.cross(rho).normalized();
+  {
+    const V2 p0 = camera.project(x0), p1 = camera.project(x0 + e1 * 1.0);
+    if ((p1 - p0).dot(u) < 0) e1 = -e1;
+  }
+  V3 planesAxis = n1.cross(n2);
+  if (planesAxis.norm() < 1e-9) return fail("silhouette lines coincide");
+  planesAxis.normalize();
+  if (planesAxis.dot(e1) < 0) planesAxis = -planesAxis;
+  const double tau0 = std::atan2(planesAxis.dot(rho), planesAxis.dot(e1));
+
+  // Strip boundaries (pixels) along 9 lines parallel to the shaft.
+  V3 markerColour = V3::Zero();
+  for (const cv::Point& p : blob.pixels) {
+    const std::uint8_t* q = bgr.ptr<std::uint8_t>(p.y) + 3 * p.x;
+    markerColour += V3(q[0], q[1], q[2]);
+  }
+  markerColour /= static_cast<double>(blob.pixels.size());
+  std::vector<std::pair<V3, V3>> boundaryRays;
+  for (double o : {-0.6, -0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6}) {
+    const V2 origin = c0 + n * (mid + o * hb);
+    const double s0 = a0 - 4.5, s1 = a1 + 4.5;
+    if (!inFov(origin + u * s0, 1) || !inFov(origin + u * s1, 1)) continue;
+    const Profile prof = sampleLine(bgr, origin, u, s0, s1);
+    const Unmixer ulo(markerColour, prof.mean(a0 - 4.0, a0 - 2.5));
+    const Unmixer uhi(markerColour, prof.mean(a1 + 2.5, a1 + 4.0));
+    if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) continue;
+    const double centre = 0.5 * (a0 + a1);
+    const std::size_t ia = prof.index(a0 - 2.5), ic = prof.index(centre), ib = prof.index(a1 + 2.5);
+    double outside = 0, inside = 0;
+    for (std::size_t i = ia; i <= ic; ++i) {
+      const double w = (i == ia || i == ic) ? 0.5 : 1.0;
+      outside += w * (1.0 - std::clamp(ulo.inside(prof.c[i]), -0.5, 1.5));
+    }
+    for (std::size_t i = ic; i <= ib; ++i) {
+      const double w = (i == ic || i == ib) ? 0.5 : 1.0;
+      inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
+    }
+    const double sLo = prof.s(ia) + outside * kStep, sHi = prof.s(ic) + inside * kStep;
+    boundaryRays.emplace_back(camera.ray(origin + u * sLo), camera.ray(origin + u * sHi));
+  }
+  if (boundaryRays.size() < 2) return fail("strip boundaries not found");
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+  };
+  // Median width and centre (along the axis from x0) for a tilt, and how far
+  // the boundary points are from lying on two circles of the cylinder.
+  auto strip = [&](double tau, double& width, double& centre, double* spread = nullptr) {
+    const V3 a = (std::cos(tau) * e1 + std::sin(tau) * rho).normalized();
+    std::vector<double> ws, cs, ls, hs;
+    for (const auto& [rl, rh] : boundaryRays) {
+      const auto ql = hitCylinder(rl, x0, a, r), qh = hitCylinder(rh, x0, a, r);
+      if (!ql || !qh) continue;
+      const double tl = (*ql - x0).dot(a), th = (*qh - x0).dot(a);
+      ws.push_back(std::abs(th - tl));
+      cs.push_back(0.5 * (tl + th));
+      ls.push_back(tl);
+      hs.push_back(th);
+    }
+    if (ws.size() < 2) return false;
+    width = median(ws);
+    centre = median(cs);
+    if (spread) {
+      const double ml = median(ls), mh = median(hs);
+      double sp = 0;
+      for (std::size_t i = 0; i < ls.size(); ++i) sp += std::abs(ls[i] - ml) + std::abs(hs[i] - mh);
+      *spread = sp / static_cast<double>(ls.size());
+    }
+    return true;
+  };
+  // Scan tau in (-85, 85) deg for the roots of width(tau) = w; refine each by
+  // bisection and keep the one whose boundary points lie best on two circles
+  // (the sign of the tilt shows in which way the strip's edges curve).
+  constexpr int kSteps = 34;  // 5 deg: width(tau) is smooth; bisection refines
+  double bestTau = tau0, bestMiss = 1e300;
+  double prevTau = 0, prevF = 0;
+  bool havePrev = false;
+  std::vector<std::pair<double, double>> brackets;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double tau = (-85.0 + 170.0 * i / kSteps) * CV_PI / 180.0;
+    double w = 0, c = 0;
+    if (!strip(tau, w, c)) {
+      havePrev = false;
+      continue;
+    }
+    const double f = w - spec.markerWidthMm;
+    if (std::abs(f) < bestMiss) {
+      bestMiss = std::abs(f);
+      bestTau = tau;
+    }
+    if (havePrev && (f == 0 || (f > 0) != (prevF > 0))) brackets.emplace_back(prevTau, tau);
+    prevTau = tau;
+    prevF = f;
+    havePrev = true;
+  }
+  double bestSpread = 1e300;
+  for (const auto& br : brackets) {
+    double lo = br.first, hi = br.second, wlo = 0, c = 0;
+    if (!strip(lo, wlo, c)) continue;
+    const bool loAbove = wlo > spec.markerWidthMm;
+    for (int it = 0; it < 30; ++it) {
+      const double midTau = 0.5 * (lo + hi);
+      double w = 0;
+      if (!strip(midTau, w, c)) break;
+      if ((w > spec.markerWidthMm) == loAbove) lo = midTau;
+      else hi = midTau;
+    }
+    const double root = 0.5 * (lo + hi);
+    double w = 0, sp = 0;
+    if (!strip(root, w, c, &sp)) continue;
+    if (sp < bestSpread) {
+      bestSpread = sp;
+      bestTau = root;
+    }
+  }
+  V3 axis = (std::cos(bestTau) * e1 + std::sin(bestTau) * rho).normalized();
+  double stripWidth = 0, tc = 0;
+  if (!strip(bestTau, stripWidth, tc)) return fail("strip does not meet the cylinder");
+  out.positionMm = x0 + axis * tc;
+  out.axis = axis;
+  out.stripWidthMm = stripWidth;
+  out.pixel = camera.project(out.positionMm);
+  const V2 xp{out.positionMm.x() / out.positionMm.z(), out.positionMm.y() / out.positionMm.z()};
+  out.breadthPx = (llo->distance(xp) + lhi->distance(xp)) * camera.fx;
+  out.edgePoints = static_cast<int>(edges.lo.size() + edges.hi.size());
+  out.edgeRmsPx = std::hypot(llo->rms, lhi->rms) / std::sqrt(2.0) * camera.fx;
+  const double widthErr = (out.stripWidthMm - spec.markerWidthMm) / spec.markerWidthMm;
+  out.confidence = std::exp(-widthErr * widthErr / (2 * 0.25 * 0.25)) * std::min(1.0, out.edgePoints / 24.0) *
+                   std::exp(-out.edgeRmsPx / 2.0);
+  out.ok = true;
+  return out;
+}
+
+}  // namespace ts::vision
