@@ -233,6 +233,7 @@ class Walker {
 
 Result<PreflightInfo> preflight(const std::filesystem::path& path) {
   std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return makeError("no such file");
   if (!std::filesystem::is_regular_file(path, ec)) return makeError("not a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return makeError("cannot get file size: " + ec.message());

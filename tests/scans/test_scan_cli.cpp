@@ -114,6 +114,22 @@ TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
   EXPECT_FALSE(fs::exists(dir / "no.png"));
 }
 
+TEST(ScanCli, ExportPicksASeriesInAFolderOfSeveral) {
+  const fs::path dir = test::tempDir("cli-series");
+  std::string out;
+  // DX/ holds the AP + lateral series (newest) and the older AP.
+  EXPECT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --out " + q(dir / "a.png"), out), 2);
+  EXPECT_NE(out.find("holds 2 series"), std::string::npos) << out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --series 1 --out " + q(dir / "old.png"), out), 0) << out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --series 0 --slice 1 --out " + q(dir / "lat.png"), out), 0) << out;
+  const cv::Mat old = cv::imread((dir / "old.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat lat = cv::imread((dir / "lat.png").string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(old.cols, 160);  // the 8-bit AP
+  EXPECT_EQ(old.rows, 112);
+  EXPECT_EQ(lat.cols, 224);  // image 1 of the newest series (InstanceNumber order): the lateral
+  EXPECT_EQ(lat.rows, 224);
+}
+
 TEST(ScanCli, PhantomIsDeterministicAcrossRuns) {
   const fs::path dir = test::tempDir("cli-phantom");
   std::string out;

@@ -284,7 +284,7 @@ Result<sc::Window> parseWindow(const std::string& text) {
   }
 }
 
-int runExport(const fs::path& path, int slice, int frame, const std::string& windowText, const fs::path& out) {
+int runExport(const fs::path& path, int slice, int frame, int seriesIndex, const std::string& windowText, const fs::path& out) {
   std::optional<sc::Window> window;
   if (!windowText.empty()) {
     auto w = parseWindow(windowText);
@@ -309,9 +309,11 @@ int runExport(const fs::path& path, int slice, int frame, const std::string& win
     if (!cat->errors.empty()) return fail(cat->errors.front().file.string() + ": " + cat->errors.front().reason);
     return fail(path.string() + ": no DICOM images found");
   }
-  if (all.size() > 1)
-    return fail(path.string() + ": holds " + std::to_string(all.size()) + " series; give the folder of one series");
-  SeriesRead r = readSeries(*all.front());
+  if (seriesIndex >= 0 && static_cast<std::size_t>(seriesIndex) >= all.size())
+    return fail(path.string() + ": --series " + std::to_string(seriesIndex) + " out of range (the folder holds " + std::to_string(all.size()) + " series)");
+  if (all.size() > 1 && seriesIndex < 0)
+    return fail(path.string() + ": holds " + std::to_string(all.size()) + " series; give the folder of one series or --series N (0 = newest)");
+  SeriesRead r = readSeries(*all[seriesIndex < 0 ? 0 : static_cast<std::size_t>(seriesIndex)]);
   if (!r.errors.empty()) return fail(r.errors.front().file.string() + ": " + r.errors.front().reason);
   if (hasGeometry(r.images)) {
     auto v = sc::buildSeriesVolume(std::move(r.images));
@@ -361,6 +363,7 @@ void registerScan(CLI::App& app, Outcome& outcome) {
     bool json = false;
     int slice = 0;
     int frame = 0;
+    int series = -1;
     std::string window;
     std::string out;
   };
@@ -375,9 +378,10 @@ void registerScan(CLI::App& app, Outcome& outcome) {
   exp->add_option("path", args->path, "File or series folder")->required();
   exp->add_option("--slice", args->slice, "Slice index (series: in increasing position along the normal)");
   exp->add_option("--frame", args->frame, "Frame of a multi-frame image");
+  exp->add_option("--series", args->series, "Folder with several series: which one, 0 = newest (series date, then time)");
   exp->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
   exp->add_option("--out", args->out, "Output PNG")->required();
-  exp->callback([&outcome, args] { outcome.status = runExport(args->path, args->slice, args->frame, args->window, args->out); });
+  exp->callback([&outcome, args] { outcome.status = runExport(args->path, args->slice, args->frame, args->series, args->window, args->out); });
 
   auto* ph = scan->add_subcommand("phantom", "Write the demo patient (CT, MR, 3 DX) as DICOM");
   ph->add_option("--out", args->out, "Output folder")->required();
