@@ -22,7 +22,8 @@ bool newerSeries(const CatalogueSeries* a, const CatalogueSeries* b) {
 
 bool isDicomdirName(const std::filesystem::path& p) {
   std::string n = p.filename().string();
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  std::transform(n.begin(), n.end(), n.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return n == "DICOMDIR";
 }
 
@@ -36,7 +37,8 @@ Result<std::vector<std::filesystem::path>> dicomdirFiles(const std::filesystem::
   if (!reader.Read()) return makeError(dicomdir.string() + ": GDCM could not parse the DICOMDIR");
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   const gdcm::Tag records(0x0004, 0x1220);
-  if (!ds.FindDataElement(records)) return makeError(dicomdir.string() + ": DICOMDIR has no Directory Record Sequence");
+  if (!ds.FindDataElement(records))
+    return makeError(dicomdir.string() + ": DICOMDIR has no Directory Record Sequence");
   gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(records).GetValueAsSQ();
   std::vector<std::filesystem::path> files;
   if (!sq) return files;
@@ -49,7 +51,8 @@ Result<std::vector<std::filesystem::path>> dicomdirFiles(const std::filesystem::
     for (;;) {
       const std::size_t end = id.find('\\', start);
       const std::string part = id.substr(start, end == std::string::npos ? std::string::npos : end - start);
-      if (part == ".." || part == ".") return makeError(dicomdir.string() + ": Referenced File ID \"" + id + "\" leaves the folder");
+      if (part == ".." || part == ".")
+        return makeError(dicomdir.string() + ": Referenced File ID \"" + id + "\" leaves the folder");
       if (!part.empty()) p /= part;
       if (end == std::string::npos) break;
       start = end + 1;
@@ -70,10 +73,14 @@ Category categoryOf(const std::string& m) {
 
 const char* categoryName(Category c) {
   switch (c) {
-    case Category::XRay: return "X-ray";
-    case Category::Ct: return "CT";
-    case Category::Mri: return "MRI";
-    case Category::Other: return "Other";
+    case Category::XRay:
+      return "X-ray";
+    case Category::Ct:
+      return "CT";
+    case Category::Mri:
+      return "MRI";
+    case Category::Other:
+      return "Other";
   }
   return "Other";
 }
@@ -126,7 +133,8 @@ Result<Catalogue> scanFolder(const std::filesystem::path& path) {
       }
     }
     if (!listed) {
-      std::filesystem::recursive_directory_iterator it(path, std::filesystem::directory_options::skip_permission_denied, ec);
+      std::filesystem::recursive_directory_iterator it(
+          path, std::filesystem::directory_options::skip_permission_denied, ec);
       if (ec) return makeError(path.string() + ": cannot list the folder: " + ec.message());
       for (const auto end = std::filesystem::recursive_directory_iterator(); it != end; it.increment(ec)) {
         if (ec) break;
@@ -183,10 +191,11 @@ Result<Catalogue> scanFolder(const std::filesystem::path& path) {
     st.series = std::move(sorted);
     cat.studies.push_back(std::move(st));
   }
-  std::stable_sort(cat.studies.begin(), cat.studies.end(), [](const CatalogueStudy& a, const CatalogueStudy& b) {
-    if (a.date != b.date) return a.date > b.date;
-    return a.time > b.time;
-  });
+  std::stable_sort(cat.studies.begin(), cat.studies.end(),
+                   [](const CatalogueStudy& a, const CatalogueStudy& b) {
+                     if (a.date != b.date) return a.date > b.date;
+                     return a.time > b.time;
+                   });
   return cat;
 }
 

@@ -62,7 +62,8 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   detail::quietGdcm();
   const ScanHeader& h = image.header;
   const std::string name = path.string();
-  if (h.rows == 0 || h.columns == 0 || h.frames == 0) return makeError(name + ": cannot write an empty image");
+  if (h.rows == 0 || h.columns == 0 || h.frames == 0)
+    return makeError(name + ": cannot write an empty image");
   if (h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
     return makeError(name + ": writer supports Bits Allocated 8, 16, 32");
   const std::size_t samples = static_cast<std::size_t>(h.rows) * h.columns * h.frames * image.samples;
@@ -76,10 +77,12 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
                                   : std::ldexp(1.0, static_cast<int>(h.bitsStored)) - 1.0;
   const bool grey = image.samples == 1;
   for (std::size_t i = 0; i < samples; ++i) {
-    double stored = grey ? std::round((image.values[i] - h.rescaleIntercept) / h.rescaleSlope) : std::round(image.values[i]);
+    double stored = grey ? std::round((image.values[i] - h.rescaleIntercept) / h.rescaleSlope)
+                         : std::round(image.values[i]);
     if (grey && h.paddingValue && image.isPadding(i)) stored = *h.paddingValue;
     if (stored < lo || stored > hi)
-      return makeError(name + ": value " + std::to_string(image.values[i]) + " does not fit " + std::to_string(h.bitsStored) + " stored bits");
+      return makeError(name + ": value " + std::to_string(image.values[i]) + " does not fit " +
+                       std::to_string(h.bitsStored) + " stored bits");
     const auto s64 = static_cast<std::int64_t>(stored);
     if (bytesPer == 1) {
       pixels[i] = static_cast<char>(static_cast<std::uint8_t>(s64 & 0xFF));
@@ -129,8 +132,8 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     put(d, 0x0020, 0x0032, gdcm::VR::DS, dsList({g.position[0], g.position[1], g.position[2]}));
   if (g.hasOrientation)
     put(d, 0x0020, 0x0037, gdcm::VR::DS,
-        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0], g.columnDirection[1],
-                g.columnDirection[2]}));
+        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0],
+                g.columnDirection[1], g.columnDirection[2]}));
   if (g.hasPosition && !o.frameOfReferenceUid.empty()) {
     put(d, 0x0020, 0x0052, gdcm::VR::UI, o.frameOfReferenceUid);
     put(d, 0x0020, 0x1040, gdcm::VR::LO, "");

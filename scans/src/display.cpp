@@ -51,13 +51,16 @@ Result<Image8> renderFrame(const ScanImage& image, unsigned frame, const std::op
       Image8 out{h.columns, h.rows, 1, std::vector<std::uint8_t>(perFrame)};
       for (std::size_t i = 0; i < perFrame; ++i) {
         if (pad != nullptr && pad[i] != 0) continue;
-        const double k = std::clamp(std::floor(base[i] - lut.firstMapped), 0.0, static_cast<double>(lut.data.size() - 1));
-        const auto y = static_cast<std::uint8_t>(std::lround(lut.data[static_cast<std::size_t>(k)] / outMax * 255.0));
+        const double k =
+            std::clamp(std::floor(base[i] - lut.firstMapped), 0.0, static_cast<double>(lut.data.size() - 1));
+        const auto y =
+            static_cast<std::uint8_t>(std::lround(lut.data[static_cast<std::size_t>(k)] / outMax * 255.0));
         out.pixels[i] = h.invertedForDisplay() ? static_cast<std::uint8_t>(255 - y) : y;
       }
       return out;
     }
-    return renderGrey(base, h.columns, h.rows, window.value_or(defaultWindow(image)), h.invertedForDisplay(), pad);
+    return renderGrey(base, h.columns, h.rows, window.value_or(defaultWindow(image)), h.invertedForDisplay(),
+                      pad);
   }
   Image8 out{h.columns, h.rows, 3, std::vector<std::uint8_t>(perFrame * 3)};
   const unsigned bits = std::min(16u, std::max(8u, image.sampleBits));

@@ -16,14 +16,17 @@ namespace {
 double sq(double v) { return v * v; }
 
 // Squared normalised radius of an axis-aligned ellipsoid.
-double ellipsoid(double x, double y, double z, double cx, double cy, double cz, double a, double b, double c) {
+double ellipsoid(double x, double y, double z, double cx, double cy, double cz, double a, double b,
+                 double c) {
   return sq((x - cx) / a) + sq((y - cy) / b) + sq((z - cz) / c);
 }
 
 // Distance from p to the segment a-b.
 double segmentDistance(double x, double y, double z, const double* a, const double* b) {
   const double abx = b[0] - a[0], aby = b[1] - a[1], abz = b[2] - a[2];
-  const double t = std::clamp(((x - a[0]) * abx + (y - a[1]) * aby + (z - a[2]) * abz) / (abx * abx + aby * aby + abz * abz), 0.0, 1.0);
+  const double t = std::clamp(
+      ((x - a[0]) * abx + (y - a[1]) * aby + (z - a[2]) * abz) / (abx * abx + aby * aby + abz * abz), 0.0,
+      1.0);
   return std::sqrt(sq(x - a[0] - t * abx) + sq(y - a[1] - t * aby) + sq(z - a[2] - t * abz));
 }
 
@@ -83,9 +86,9 @@ using Sampler = double (*)(Tissue);
 
 // Axial slices of an isotropic grid centred on the torso; the file order is
 // independent of the slice order (set by the caller through InstanceNumber).
-std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsigned slices, double spacing, double zFirst,
-                                   Sampler value, double noiseSigma, std::uint32_t seed, bool padOutsideCircle,
-                                   double minValue, double maxValue) {
+std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsigned slices, double spacing,
+                                   double zFirst, Sampler value, double noiseSigma, std::uint32_t seed,
+                                   bool padOutsideCircle, double minValue, double maxValue) {
   std::vector<ScanImage> out;
   out.reserve(slices);
   const double x0 = -spacing * (size - 1) / 2.0;
@@ -121,7 +124,8 @@ std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsig
         const Tissue t = tissueAt(x, y, z);
         double v = value(t);
         if (t != Tissue::Air) v += noiseSigma * noise(i, j, k, seed);
-        if (t == Tissue::Air && !padOutsideCircle) v = std::abs(noiseSigma * noise(i, j, k, seed));  // MR: Rician-like floor
+        if (t == Tissue::Air && !padOutsideCircle)
+          v = std::abs(noiseSigma * noise(i, j, k, seed));  // MR: Rician-like floor
         im.values[idx] = static_cast<float>(std::clamp(std::round(v), minValue, maxValue));
       }
     }
@@ -130,7 +134,9 @@ std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsig
   return out;
 }
 
-double attenuation(Tissue t) { return std::max(0.0, 0.0195 * (1.0 + ctHu(t) / 1000.0)); }  // mm^-1 near 70 keV
+double attenuation(Tissue t) {
+  return std::max(0.0, 0.0195 * (1.0 + ctHu(t) / 1000.0));
+}  // mm^-1 near 70 keV
 
 struct Projection {
   unsigned columns, rows;
@@ -159,7 +165,8 @@ std::vector<double> project(const Projection& p) {
   return out;
 }
 
-ScanImage dxImage(const Projection& p, const std::vector<double>& line, double gain, unsigned bits, bool monochrome1) {
+ScanImage dxImage(const Projection& p, const std::vector<double>& line, double gain, unsigned bits,
+                  bool monochrome1) {
   ScanImage im;
   im.header = baseHeader("DX", "1.2.840.10008.5.1.4.1.1.1.1");
   im.header.bitsAllocated = bits <= 8 ? 8 : 16;
@@ -186,7 +193,8 @@ ScanImage dxImage(const Projection& p, const std::vector<double>& line, double g
 }
 
 void setStudy(ScanHeader& h, const std::string& study, const std::string& series, const std::string& date,
-              const std::string& time, const std::string& studyDescription, const std::string& seriesDescription, int seriesNumber) {
+              const std::string& time, const std::string& studyDescription,
+              const std::string& seriesDescription, int seriesNumber) {
   h.studyInstanceUid = uid(study);
   h.seriesInstanceUid = uid(series);
   h.studyDate = h.seriesDate = h.contentDate = date;
@@ -215,7 +223,8 @@ Tissue tissueAt(double x, double y, double z) {
   const double zz = std::fmod(z + 1024.0, 32.0);
   const bool disc = zz < 6.0;
   const double body = std::hypot(x, y - 55.0);
-  if (body <= 18.0) return disc ? Tissue::Disc : (body > 15.5 ? Tissue::CorticalBone : Tissue::CancellousBone);
+  if (body <= 18.0)
+    return disc ? Tissue::Disc : (body > 15.5 ? Tissue::CorticalBone : Tissue::CancellousBone);
   const double canal = std::hypot(x, y - 82.0);
   if (canal <= 8.0) return Tissue::Csf;
   if (!disc) {
@@ -254,59 +263,100 @@ Tissue tissueAt(double x, double y, double z) {
 
 double ctHu(Tissue t) {
   switch (t) {
-    case Tissue::Air: return -1000;
-    case Tissue::Fat: return -100;
-    case Tissue::Muscle: return 50;
-    case Tissue::AbdominalFat: return -90;
-    case Tissue::Bowel: return 30;
-    case Tissue::Liver: return 60;
-    case Tissue::Spleen: return 48;
-    case Tissue::StomachWall: return 35;
-    case Tissue::StomachGas: return -950;
-    case Tissue::KidneyCortex: return 170;
-    case Tissue::KidneyMedulla: return 110;
-    case Tissue::RenalPelvis: return 10;
-    case Tissue::CorticalBone: return 800;
-    case Tissue::CancellousBone: return 230;
-    case Tissue::Disc: return 90;
-    case Tissue::Csf: return 12;
-    case Tissue::Aorta: return 260;
-    case Tissue::Ivc: return 150;
-    case Tissue::PortalVein: return 180;
-    case Tissue::HepaticVein: return 165;
+    case Tissue::Air:
+      return -1000;
+    case Tissue::Fat:
+      return -100;
+    case Tissue::Muscle:
+      return 50;
+    case Tissue::AbdominalFat:
+      return -90;
+    case Tissue::Bowel:
+      return 30;
+    case Tissue::Liver:
+      return 60;
+    case Tissue::Spleen:
+      return 48;
+    case Tissue::StomachWall:
+      return 35;
+    case Tissue::StomachGas:
+      return -950;
+    case Tissue::KidneyCortex:
+      return 170;
+    case Tissue::KidneyMedulla:
+      return 110;
+    case Tissue::RenalPelvis:
+      return 10;
+    case Tissue::CorticalBone:
+      return 800;
+    case Tissue::CancellousBone:
+      return 230;
+    case Tissue::Disc:
+      return 90;
+    case Tissue::Csf:
+      return 12;
+    case Tissue::Aorta:
+      return 260;
+    case Tissue::Ivc:
+      return 150;
+    case Tissue::PortalVein:
+      return 180;
+    case Tissue::HepaticVein:
+      return 165;
   }
   return 0;
 }
 
 double mrT1(Tissue t) {
   switch (t) {
-    case Tissue::Air: return 0;
-    case Tissue::Fat: return 1600;
-    case Tissue::Muscle: return 450;
-    case Tissue::AbdominalFat: return 1500;
-    case Tissue::Bowel: return 500;
-    case Tissue::Liver: return 800;
-    case Tissue::Spleen: return 550;
-    case Tissue::StomachWall: return 480;
-    case Tissue::StomachGas: return 0;
-    case Tissue::KidneyCortex: return 700;
-    case Tissue::KidneyMedulla: return 450;
-    case Tissue::RenalPelvis: return 150;
-    case Tissue::CorticalBone: return 50;
-    case Tissue::CancellousBone: return 1100;
-    case Tissue::Disc: return 400;
-    case Tissue::Csf: return 150;
-    case Tissue::Aorta: return 80;  // flow void
-    case Tissue::Ivc: return 300;
-    case Tissue::PortalVein: return 260;
-    case Tissue::HepaticVein: return 250;
+    case Tissue::Air:
+      return 0;
+    case Tissue::Fat:
+      return 1600;
+    case Tissue::Muscle:
+      return 450;
+    case Tissue::AbdominalFat:
+      return 1500;
+    case Tissue::Bowel:
+      return 500;
+    case Tissue::Liver:
+      return 800;
+    case Tissue::Spleen:
+      return 550;
+    case Tissue::StomachWall:
+      return 480;
+    case Tissue::StomachGas:
+      return 0;
+    case Tissue::KidneyCortex:
+      return 700;
+    case Tissue::KidneyMedulla:
+      return 450;
+    case Tissue::RenalPelvis:
+      return 150;
+    case Tissue::CorticalBone:
+      return 50;
+    case Tissue::CancellousBone:
+      return 1100;
+    case Tissue::Disc:
+      return 400;
+    case Tissue::Csf:
+      return 150;
+    case Tissue::Aorta:
+      return 80;  // flow void
+    case Tissue::Ivc:
+      return 300;
+    case Tissue::PortalVein:
+      return 260;
+    case Tissue::HepaticVein:
+      return 250;
   }
   return 0;
 }
 
 std::vector<ScanImage> ctSlices() {
   ScanHeader h = baseHeader("CT", "1.2.840.10008.5.1.4.1.1.2");
-  setStudy(h, "1.1", "1.1.1", "20261102", "093000", "CT abdomen with contrast (phantom)", "Abdomen portal venous 1.5 mm", 3);
+  setStudy(h, "1.1", "1.1.1", "20261102", "093000", "CT abdomen with contrast (phantom)",
+           "Abdomen portal venous 1.5 mm", 3);
   h.rescaleIntercept = -1024.0;
   h.rescaleSlope = 1.0;
   h.window = Window{40.0, 400.0};
@@ -341,9 +391,12 @@ std::vector<ScanImage> dxImages() {
   out.push_back(dxImage(ap, project(ap), 520.0, 12, false));
   out.push_back(dxImage(lat, project(lat), 520.0, 12, true));
   out.push_back(dxImage(old, project(old), 32.0, 8, false));
-  setStudy(out[0].header, "1.3", "1.3.1", "20261105", "081000", "Abdomen X-ray (phantom)", "Abdomen AP + lateral", 1);
-  setStudy(out[1].header, "1.3", "1.3.1", "20261105", "081000", "Abdomen X-ray (phantom)", "Abdomen AP + lateral", 1);
-  setStudy(out[2].header, "1.4", "1.4.1", "20260914", "103000", "Abdomen X-ray (phantom)", "Abdomen AP (previous)", 1);
+  setStudy(out[0].header, "1.3", "1.3.1", "20261105", "081000", "Abdomen X-ray (phantom)",
+           "Abdomen AP + lateral", 1);
+  setStudy(out[1].header, "1.3", "1.3.1", "20261105", "081000", "Abdomen X-ray (phantom)",
+           "Abdomen AP + lateral", 1);
+  setStudy(out[2].header, "1.4", "1.4.1", "20260914", "103000", "Abdomen X-ray (phantom)",
+           "Abdomen AP (previous)", 1);
   out[0].header.instanceNumber = 1;
   out[1].header.instanceNumber = 2;
   out[2].header.instanceNumber = 1;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
-#include <vector>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <system_error>
+#include <vector>
 
 namespace ts::scans::detail {
 namespace {
@@ -69,7 +69,8 @@ class Walker {
   }
 
   std::uint16_t u16(const unsigned char* p, bool be) const {
-    return be ? static_cast<std::uint16_t>((p[0] << 8) | p[1]) : static_cast<std::uint16_t>(p[0] | (p[1] << 8));
+    return be ? static_cast<std::uint16_t>((p[0] << 8) | p[1])
+              : static_cast<std::uint16_t>(p[0] | (p[1] << 8));
   }
   std::uint32_t u32(const unsigned char* p, bool be) const {
     return be ? (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3]
@@ -84,7 +85,8 @@ class Walker {
     while (pos < end) {
       const std::uint64_t start = pos;
       std::array<unsigned char, 8> h{};
-      if (!read(h.data(), 4)) return fail("truncated: file ends inside the element header at byte " + std::to_string(start));
+      if (!read(h.data(), 4))
+        return fail("truncated: file ends inside the element header at byte " + std::to_string(start));
       // Item tags are always little-endian in LE syntaxes, big in BE.
       const std::uint16_t g = u16(h.data(), sx.bigEndian);
       const std::uint16_t e = u16(h.data() + 2, sx.bigEndian);
@@ -94,7 +96,8 @@ class Walker {
       }
       if (g == 0xFFFE) {
         std::array<unsigned char, 4> l{};
-        if (!read(l.data(), 4)) return fail("truncated: file ends inside an item header at byte " + std::to_string(start));
+        if (!read(l.data(), 4))
+          return fail("truncated: file ends inside an item header at byte " + std::to_string(start));
         if (e == 0xE00D) {  // item delimiter
           if (undefinedLength) return true;
           return fail("unexpected item delimiter at byte " + std::to_string(start));
@@ -109,7 +112,8 @@ class Walker {
         const char a = static_cast<char>(h[4]);
         const char b = static_cast<char>(h[5]);
         if (!isVrChar(h[4]) || !isVrChar(h[5]))
-          return fail("element " + tagName(g, e) + " at byte " + std::to_string(start) + " has no valid VR (corrupt or not DICOM)");
+          return fail("element " + tagName(g, e) + " at byte " + std::to_string(start) +
+                      " has no valid VR (corrupt or not DICOM)");
         if (hasLongLength(a, b)) {
           std::array<unsigned char, 6> l{};
           if (!read(l.data(), 6)) return fail("truncated: file ends inside element " + tagName(g, e));
@@ -175,23 +179,27 @@ class Walker {
     while (pos < end) {
       const std::uint64_t start = pos;
       std::array<unsigned char, 8> h{};
-      if (!read(h.data(), 8)) return fail("truncated: file ends inside a sequence at byte " + std::to_string(start));
+      if (!read(h.data(), 8))
+        return fail("truncated: file ends inside a sequence at byte " + std::to_string(start));
       const std::uint16_t g = u16(h.data(), sx.bigEndian);
       const std::uint16_t e = u16(h.data() + 2, sx.bigEndian);
       const std::uint32_t len = u32(h.data() + 4, sx.bigEndian);
-      if (g != 0xFFFE) return fail("expected an item in a sequence at byte " + std::to_string(start) + ", found " + tagName(g, e));
+      if (g != 0xFFFE)
+        return fail("expected an item in a sequence at byte " + std::to_string(start) + ", found " +
+                    tagName(g, e));
       if (e == 0xE0DD) {
         if (undefinedLength) return true;
         return fail("unexpected sequence delimiter at byte " + std::to_string(start));
       }
-      if (e != 0xE000) return fail("unexpected item tag " + tagName(g, e) + " at byte " + std::to_string(start));
+      if (e != 0xE000)
+        return fail("unexpected item tag " + tagName(g, e) + " at byte " + std::to_string(start));
       if (len == kUndefined) {
         if (!walk(sx, end, true, depth + 1, false)) return false;
         continue;
       }
       if (len > end - pos)
-        return fail("item at byte " + std::to_string(start) + " declares " + std::to_string(len) + " bytes, but only " +
-                    std::to_string(end - pos) + " remain");
+        return fail("item at byte " + std::to_string(start) + " declares " + std::to_string(len) +
+                    " bytes, but only " + std::to_string(end - pos) + " remain");
       const std::uint64_t itemEnd = pos + len;
       if (!walk(sx, itemEnd, false, depth + 1, false)) return false;
       pos = itemEnd;
@@ -207,16 +215,20 @@ class Walker {
     for (;;) {
       const std::uint64_t start = pos;
       std::array<unsigned char, 8> h{};
-      if (!read(h.data(), 8)) return fail("truncated: file ends inside encapsulated Pixel Data at byte " + std::to_string(start));
+      if (!read(h.data(), 8))
+        return fail("truncated: file ends inside encapsulated Pixel Data at byte " + std::to_string(start));
       const std::uint16_t g = u16(h.data(), sx.bigEndian);
       const std::uint16_t e = u16(h.data() + 2, sx.bigEndian);
       const std::uint32_t len = u32(h.data() + 4, sx.bigEndian);
-      if (g != 0xFFFE) return fail("corrupt encapsulated Pixel Data: expected a fragment at byte " + std::to_string(start));
+      if (g != 0xFFFE)
+        return fail("corrupt encapsulated Pixel Data: expected a fragment at byte " + std::to_string(start));
       if (e == 0xE0DD) return true;
-      if (e != 0xE000 || len == kUndefined) return fail("corrupt encapsulated Pixel Data at byte " + std::to_string(start));
+      if (e != 0xE000 || len == kUndefined)
+        return fail("corrupt encapsulated Pixel Data at byte " + std::to_string(start));
       if (len > size_ - pos)
-        return fail("Pixel Data fragment at byte " + std::to_string(start) + " declares " + std::to_string(len) +
-                    " bytes, but only " + std::to_string(size_ - pos) + " remain (truncated)");
+        return fail("Pixel Data fragment at byte " + std::to_string(start) + " declares " +
+                    std::to_string(len) + " bytes, but only " + std::to_string(size_ - pos) +
+                    " remain (truncated)");
       pos += len;
     }
   }
@@ -261,7 +273,8 @@ Result<PreflightInfo> preflight(const std::filesystem::path& path) {
     const unsigned gb = (head[0] << 8) | head[1];
     const bool plausibleLe = (gl == 0x0002 || gl == 0x0008) && head[2] <= 0x20 && head[3] == 0;
     const bool plausibleBe = gb == 0x0008 && head[2] == 0;
-    if (!plausibleLe && !plausibleBe) return makeError("not a DICOM file (no DICM marker and no recognisable first element)");
+    if (!plausibleLe && !plausibleBe)
+      return makeError("not a DICOM file (no DICM marker and no recognisable first element)");
     w.pos = 0;
     if (plausibleBe && !plausibleLe) {
       // Raw big-endian dataset without meta: explicit VR if the VR bytes look like letters.

@@ -1,6 +1,4 @@
 // Header extraction: ScanHeader from a GDCM file (read up to Pixel Data).
-#include "scan_header_parse.hpp"
-
 #include <gdcmImageHelper.h>
 #include <gdcmMediaStorage.h>
 #include <gdcmReader.h>
@@ -12,6 +10,7 @@
 
 #include "gdcm_support.hpp"
 #include "preflight.hpp"
+#include "scan_header_parse.hpp"
 
 namespace ts::scans {
 
@@ -69,7 +68,8 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
 
 }  // namespace
 
-Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path, bool hasPixelData) {
+Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path,
+                                  bool hasPixelData) {
   const gdcm::DataSet& ds = file.GetDataSet();
   ScanHeader h;
   h.path = path;
@@ -99,7 +99,8 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
     gdcm::UIDs sop;
     if (!kind.empty() && sop.SetFromUID(kind.c_str()) && sop.GetName() != nullptr) kind = sop.GetName();
     if (kind.empty()) kind = "unknown SOP class";
-    return makeError("not an image: no Pixel Data (" + kind + (h.modality.empty() ? "" : ", modality " + h.modality) + ")");
+    return makeError("not an image: no Pixel Data (" + kind +
+                     (h.modality.empty() ? "" : ", modality " + h.modality) + ")");
   }
 
   h.photometric = stringValue(ds, gdcm::Tag(0x0028, 0x0004));
@@ -118,10 +119,13 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
 
   if (h.rows == 0 || h.columns == 0) return makeError("Rows/Columns missing or zero");
   if (h.bitsAllocated != 1 && h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
-    return makeError("Bits Allocated " + std::to_string(h.bitsAllocated) + " is not supported (1, 8, 16 or 32)");
-  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit >= h.bitsAllocated || h.highBit + 1 < h.bitsStored)
-    return makeError("Bits Stored " + std::to_string(h.bitsStored) + " / High Bit " + std::to_string(h.highBit) +
-                     " inconsistent with Bits Allocated " + std::to_string(h.bitsAllocated));
+    return makeError("Bits Allocated " + std::to_string(h.bitsAllocated) +
+                     " is not supported (1, 8, 16 or 32)");
+  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit >= h.bitsAllocated ||
+      h.highBit + 1 < h.bitsStored)
+    return makeError("Bits Stored " + std::to_string(h.bitsStored) + " / High Bit " +
+                     std::to_string(h.highBit) + " inconsistent with Bits Allocated " +
+                     std::to_string(h.bitsAllocated));
   if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
     return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
   if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
@@ -161,8 +165,10 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   const auto ipp = numberValues(ds, gdcm::Tag(0x0020, 0x0032));
   const auto iop = numberValues(ds, gdcm::Tag(0x0020, 0x0037));
   auto spacing = numberValues(ds, gdcm::Tag(0x0028, 0x0030));
-  if (spacing.size() != 2) spacing = numberValues(ds, gdcm::Tag(0x0018, 0x1164));  // Imager Pixel Spacing (DX/CR)
-  const bool enhanced = ds.FindDataElement(gdcm::Tag(0x5200, 0x9229)) || ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
+  if (spacing.size() != 2)
+    spacing = numberValues(ds, gdcm::Tag(0x0018, 0x1164));  // Imager Pixel Spacing (DX/CR)
+  const bool enhanced =
+      ds.FindDataElement(gdcm::Tag(0x5200, 0x9229)) || ds.FindDataElement(gdcm::Tag(0x5200, 0x9230));
   if (ipp.size() == 3) {
     g.hasPosition = true;
     g.position = {ipp[0], ipp[1], ipp[2]};

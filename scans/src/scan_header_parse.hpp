@@ -9,6 +9,7 @@ namespace ts::scans::detail {
 
 // Fills a ScanHeader from a parsed file; validates the Image Pixel module.
 // The reason carries no file name (the caller prefixes it).
-Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path, bool hasPixelData);
+Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path,
+                                  bool hasPixelData);
 
 }  // namespace ts::scans::detail

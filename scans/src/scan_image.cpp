@@ -63,8 +63,10 @@ struct SampleDecoder {
 
 std::uint32_t rawSample(const char* buf, std::size_t i, unsigned bitsAllocated) {
   switch (bitsAllocated) {
-    case 1: return (static_cast<unsigned char>(buf[i / 8]) >> (i % 8)) & 1u;
-    case 8: return static_cast<unsigned char>(buf[i]);
+    case 1:
+      return (static_cast<unsigned char>(buf[i / 8]) >> (i % 8)) & 1u;
+    case 8:
+      return static_cast<unsigned char>(buf[i]);
     case 16: {
       std::uint16_t v;
       std::memcpy(&v, buf + 2 * i, 2);
@@ -163,7 +165,8 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
     return fail(std::string("GDCM failed to read the file (") + e.what() + ")");
   }
   const gdcm::File& file = o.reader->GetFile();
-  auto headerResult = headerFromFile(file, path, file.GetDataSet().FindDataElement(gdcm::Tag(0x7FE0, 0x0010)));
+  auto headerResult =
+      headerFromFile(file, path, file.GetDataSet().FindDataElement(gdcm::Tag(0x7FE0, 0x0010)));
   if (!headerResult) return fail(headerResult.message());
   if (!readOk) return fail("GDCM could not read the image (unsupported or corrupt Image Pixel module)");
   o.header = std::move(headerResult.value());
@@ -172,15 +175,16 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
   // Sizes first, before any allocation.
   const std::uint64_t pixels = std::uint64_t{h.rows} * h.columns * h.frames;
   if (pixels * o.outputSamples() * sizeof(float) > kMaxDecodedBytes)
-    return fail("image of " + std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) +
-                " pixels exceeds the 2 GiB limit");
+    return fail("image of " + std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" +
+                std::to_string(h.frames) + " pixels exceeds the 2 GiB limit");
   const gdcm::TransferSyntax ts = o.reader->GetImage().GetTransferSyntax();
   if (!ts.IsEncapsulated() && !pre->deflated) {
     const std::uint64_t need = storedBytes(h);
     const std::uint64_t have = pre->pixelDataLength;
     if (have != need && have != need + (need % 2)) {
-      return fail("Pixel Data is " + std::to_string(have) + " bytes, Rows×Columns×Frames×SamplesPerPixel×BitsAllocated (" +
-                  std::to_string(h.rows) + "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) + "×" +
+      return fail("Pixel Data is " + std::to_string(have) +
+                  " bytes, Rows×Columns×Frames×SamplesPerPixel×BitsAllocated (" + std::to_string(h.rows) +
+                  "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) + "×" +
                   std::to_string(h.samplesPerPixel) + "×" + std::to_string(h.bitsAllocated) + ") needs " +
                   std::to_string(need));
     }
@@ -208,7 +212,8 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
       return fail(std::string("cannot decode ") + h.transferSyntaxName + " (" + e.what() + ")");
     }
     if (!changed)
-      return fail("cannot decode transfer syntax " + (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) +
+      return fail("cannot decode transfer syntax " +
+                  (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) +
                   " (unsupported or corrupt compressed data)");
     decoded = &change.GetOutput();
   }
@@ -221,8 +226,11 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
 
   const gdcm::PixelFormat pf = decoded->GetPixelFormat();
   const unsigned spp = pf.GetSamplesPerPixel();
-  if (spp != o.outputSamples()) return fail("decoded image has " + std::to_string(spp) + " samples per pixel, expected " + std::to_string(o.outputSamples()));
-  if (pf.GetBitsAllocated() != 1 && pf.GetBitsAllocated() != 8 && pf.GetBitsAllocated() != 16 && pf.GetBitsAllocated() != 32)
+  if (spp != o.outputSamples())
+    return fail("decoded image has " + std::to_string(spp) + " samples per pixel, expected " +
+                std::to_string(o.outputSamples()));
+  if (pf.GetBitsAllocated() != 1 && pf.GetBitsAllocated() != 8 && pf.GetBitsAllocated() != 16 &&
+      pf.GetBitsAllocated() != 32)
     return fail("decoded Bits Allocated " + std::to_string(pf.GetBitsAllocated()) + " is not supported");
   const unsigned dims = decoded->GetNumberOfDimensions();
   const unsigned dFrames = dims >= 3 ? decoded->GetDimension(2) : 1u;
@@ -232,7 +240,9 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   const std::uint64_t samples = pixels * spp;
   const std::uint64_t needBytes = (samples * pf.GetBitsAllocated() + 7) / 8;
   const unsigned long bufLen = decoded->GetBufferLength();
-  if (bufLen < needBytes) return fail("decoded Pixel Data is " + std::to_string(bufLen) + " bytes, image needs " + std::to_string(needBytes));
+  if (bufLen < needBytes)
+    return fail("decoded Pixel Data is " + std::to_string(bufLen) + " bytes, image needs " +
+                std::to_string(needBytes));
   if (bufLen > kMaxDecodedBytes) return fail("decoded Pixel Data exceeds the 2 GiB limit");
   // One scratch buffer per thread, reused across files (no page faults per slice).
   thread_local std::vector<char> buffer;
@@ -287,13 +297,17 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
     }
   }
   const auto pi = decoded->GetPhotometricInterpretation();
-  if (spp == 3 && (pi == gdcm::PhotometricInterpretation::YBR_FULL || pi == gdcm::PhotometricInterpretation::YBR_FULL_422 ||
-                   pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420)) {
-    const bool partial = pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 || pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420;
-    ybrToRgb(values, static_cast<std::size_t>(samples), partial, std::ldexp(1.0, static_cast<int>(pf.GetBitsStored())) - 1.0);
+  if (spp == 3 && (pi == gdcm::PhotometricInterpretation::YBR_FULL ||
+                   pi == gdcm::PhotometricInterpretation::YBR_FULL_422 ||
+                   pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 ||
+                   pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420)) {
+    const bool partial = pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_422 ||
+                         pi == gdcm::PhotometricInterpretation::YBR_PARTIAL_420;
+    ybrToRgb(values, static_cast<std::size_t>(samples), partial,
+             std::ldexp(1.0, static_cast<int>(pf.GetBitsStored())) - 1.0);
   }
-  ts::log::debug("read " + h.sopInstanceUid + " (" + std::to_string(h.columns) + "x" + std::to_string(h.rows) + "x" +
-                 std::to_string(h.frames) + ")");
+  ts::log::debug("read " + h.sopInstanceUid + " (" + std::to_string(h.columns) + "x" +
+                 std::to_string(h.rows) + "x" + std::to_string(h.frames) + ")");
   return {};
 }
 
@@ -303,12 +317,15 @@ Result<ScanImage> readScanImage(const std::filesystem::path& path) {
   auto opened = detail::openImage(path);
   if (!opened) return opened.error();
   ScanImage out;
-  const std::size_t pixels = static_cast<std::size_t>(opened->header.rows) * opened->header.columns * opened->header.frames;
+  const std::size_t pixels =
+      static_cast<std::size_t>(opened->header.rows) * opened->header.columns * opened->header.frames;
   out.values.resize(pixels * opened->outputSamples());
   const bool mayPad = opened->outputSamples() == 1 && opened->header.paddingValue.has_value();
   if (mayPad) out.padding.assign(pixels, 0);
   detail::DecodeInfo info;
-  if (auto st = detail::decodeInto(*opened, out.values.data(), mayPad ? out.padding.data() : nullptr, info); !st) return st.error();
+  if (auto st = detail::decodeInto(*opened, out.values.data(), mayPad ? out.padding.data() : nullptr, info);
+      !st)
+    return st.error();
   out.samples = info.samples;
   out.sampleBits = info.sampleBits;
   out.header = std::move(opened->header);

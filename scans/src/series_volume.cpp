@@ -59,25 +59,34 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   for (const ScanHeader* hp : headers) {
     const ScanHeader& h = *hp;
     if (h.isColour()) return makeError(fileName(h) + ": colour images cannot form a volume");
-    if (h.frames != 1) return makeError(fileName(h) + ": multi-frame images are not assembled into volumes (one slice per file expected)");
+    if (h.frames != 1)
+      return makeError(fileName(h) +
+                       ": multi-frame images are not assembled into volumes (one slice per file expected)");
     if (!h.geometry.hasPosition || !h.geometry.hasOrientation)
-      return makeError(fileName(h) + ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
-    if (h.seriesInstanceUid != series) return makeError(fileName(h) + ": belongs to another series than " + fileName(first));
+      return makeError(fileName(h) +
+                       ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
+    if (h.seriesInstanceUid != series)
+      return makeError(fileName(h) + ": belongs to another series than " + fileName(first));
     if (h.rows != first.rows || h.columns != first.columns)
-      return makeError("series " + series + " mixes image sizes: " + fileName(first) + " is " + std::to_string(first.columns) + "×" +
-                       std::to_string(first.rows) + ", " + fileName(h) + " is " + std::to_string(h.columns) + "×" + std::to_string(h.rows));
+      return makeError("series " + series + " mixes image sizes: " + fileName(first) + " is " +
+                       std::to_string(first.columns) + "×" + std::to_string(first.rows) + ", " + fileName(h) +
+                       " is " + std::to_string(h.columns) + "×" + std::to_string(h.rows));
     if (maxDiff(h.geometry.rowDirection, first.geometry.rowDirection) > kDirectionTolerance ||
         maxDiff(h.geometry.columnDirection, first.geometry.columnDirection) > kDirectionTolerance)
-      return makeError("series " + series + " mixes orientations: " + fileName(first) + " has rows " + fmt(first.geometry.rowDirection) +
-                       " columns " + fmt(first.geometry.columnDirection) + ", " + fileName(h) + " has rows " + fmt(h.geometry.rowDirection) +
-                       " columns " + fmt(h.geometry.columnDirection));
-    if (std::abs(h.geometry.spacingX - first.geometry.spacingX) > 1e-4 || std::abs(h.geometry.spacingY - first.geometry.spacingY) > 1e-4)
-      return makeError("series " + series + " mixes pixel spacings: " + fileName(first) + " and " + fileName(h));
+      return makeError("series " + series + " mixes orientations: " + fileName(first) + " has rows " +
+                       fmt(first.geometry.rowDirection) + " columns " + fmt(first.geometry.columnDirection) +
+                       ", " + fileName(h) + " has rows " + fmt(h.geometry.rowDirection) + " columns " +
+                       fmt(h.geometry.columnDirection));
+    if (std::abs(h.geometry.spacingX - first.geometry.spacingX) > 1e-4 ||
+        std::abs(h.geometry.spacingY - first.geometry.spacingY) > 1e-4)
+      return makeError("series " + series + " mixes pixel spacings: " + fileName(first) + " and " +
+                       fileName(h));
   }
   const std::size_t count = headers.size();
   const std::uint64_t voxelCount = std::uint64_t{first.columns} * first.rows * count;
   if (voxelCount * sizeof(float) > kMaxDecodedBytes)
-    return makeError("series " + series + ": volume of " + std::to_string(voxelCount) + " voxels exceeds the 2 GiB limit");
+    return makeError("series " + series + ": volume of " + std::to_string(voxelCount) +
+                     " voxels exceeds the 2 GiB limit");
 
   const Vec3 rowDir = first.geometry.rowDirection;
   const Vec3 colDir = first.geometry.columnDirection;
@@ -91,7 +100,8 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   std::iota(plan.order.begin(), plan.order.end(), std::size_t{0});
   std::vector<double> d(count);
   for (std::size_t i = 0; i < count; ++i) d[i] = dot(headers[i]->geometry.position, n);
-  std::stable_sort(plan.order.begin(), plan.order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+  std::stable_sort(plan.order.begin(), plan.order.end(),
+                   [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
   const auto& order = plan.order;
 
   SeriesVolume& v = plan.volume;
@@ -116,7 +126,8 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
     for (std::size_t s = 1; s < count; ++s) {
       const double g = d[order[s]] - d[order[s - 1]];
       if (g < kDuplicateTolerance)
-        return makeError("series " + series + ": " + fileName(*headers[order[s - 1]]) + " and " + fileName(*headers[order[s]]) +
+        return makeError("series " + series + ": " + fileName(*headers[order[s - 1]]) + " and " +
+                         fileName(*headers[order[s]]) +
                          " are at the same position along the slice normal (duplicate slices)");
       minGap = std::min(minGap, g);
       maxGap = std::max(maxGap, g);
@@ -129,8 +140,8 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
     if (maxGap - minGap > 0.01 * gap + 1e-3) {
       std::ostringstream w;
       w.precision(4);
-      w << "series " << series << ": non-uniform slice spacing (gaps " << minGap << " to " << maxGap << " mm; using the mean " << gap
-        << " mm)";
+      w << "series " << series << ": non-uniform slice spacing (gaps " << minGap << " to " << maxGap
+        << " mm; using the mean " << gap << " mm)";
       v.warnings.push_back(w.str());
     }
     const double cosTilt = std::clamp(dot(v.sliceStep, n) / norm(v.sliceStep), -1.0, 1.0);
@@ -138,7 +149,8 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
     if (tiltDeg > 0.05) {
       std::ostringstream w;
       w.precision(3);
-      w << "series " << series << ": gantry tilt of " << tiltDeg << "° (slices are offset within their planes; the transform is sheared)";
+      w << "series " << series << ": gantry tilt of " << tiltDeg
+        << "° (slices are offset within their planes; the transform is sheared)";
       v.warnings.push_back(w.str());
     }
   } else {
@@ -148,10 +160,12 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   v.spacing = {first.geometry.spacingX, first.geometry.spacingY, gap};
   const double sx = v.spacing[0];
   const double sy = v.spacing[1];
+  // clang-format off
   v.indexToPatient = {rowDir[0] * sx, colDir[0] * sy, v.sliceStep[0], v.origin[0],
                       rowDir[1] * sx, colDir[1] * sy, v.sliceStep[1], v.origin[1],
                       rowDir[2] * sx, colDir[2] * sy, v.sliceStep[2], v.origin[2],
                       0.0,            0.0,            0.0,             1.0};
+  // clang-format on
   for (std::size_t s = 0; s < count; ++s) {
     v.sopInstanceUids.push_back(headers[order[s]]->sopInstanceUid);
     v.files.push_back(headers[order[s]]->path);
@@ -192,8 +206,11 @@ Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
   if (anyPadding) v.padding.assign(perSlice * images.size(), 0);
   for (std::size_t s = 0; s < images.size(); ++s) {
     ScanImage& im = images[plan->order[s]];
-    std::copy(im.values.begin(), im.values.end(), v.voxels.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
-    if (!im.padding.empty()) std::copy(im.padding.begin(), im.padding.end(), v.padding.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
+    std::copy(im.values.begin(), im.values.end(),
+              v.voxels.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
+    if (!im.padding.empty())
+      std::copy(im.padding.begin(), im.padding.end(),
+                v.padding.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
     std::vector<float>().swap(im.values);
   }
   fillPadding(v);
@@ -211,9 +228,11 @@ Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& 
     auto h = readScanHeader(f);
     if (!h) return makeError(h.message());
     if (!headers.empty() && h->seriesInstanceUid != headers.front().seriesInstanceUid)
-      return makeError(f.string() + ": belongs to series " + h->seriesInstanceUid + ", not " + headers.front().seriesInstanceUid);
+      return makeError(f.string() + ": belongs to series " + h->seriesInstanceUid + ", not " +
+                       headers.front().seriesInstanceUid);
     bytes += std::uint64_t{h->rows} * h->columns * h->frames * sizeof(float);
-    if (bytes > kMaxDecodedBytes) return makeError("series " + h->seriesInstanceUid + ": volume exceeds the 2 GiB limit");
+    if (bytes > kMaxDecodedBytes)
+      return makeError("series " + h->seriesInstanceUid + ": volume exceeds the 2 GiB limit");
     headers.push_back(std::move(h.value()));
   }
   std::vector<const ScanHeader*> ptrs;
@@ -224,17 +243,21 @@ Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& 
   // Pass 2: decode each slice straight into the volume.
   const std::size_t perSlice = static_cast<std::size_t>(v.columns) * v.rows;
   v.voxels.resize(perSlice * files.size());
-  const bool mayPad = std::any_of(headers.begin(), headers.end(), [](const ScanHeader& h) { return h.paddingValue.has_value(); });
+  const bool mayPad = std::any_of(headers.begin(), headers.end(),
+                                  [](const ScanHeader& h) { return h.paddingValue.has_value(); });
   if (mayPad) v.padding.assign(perSlice * files.size(), 0);
   for (std::size_t s = 0; s < files.size(); ++s) {
     const ScanHeader& planned = headers[plan->order[s]];
     auto opened = detail::openImage(planned.path);
     if (!opened) return opened.error();
-    if (opened->header.rows != planned.rows || opened->header.columns != planned.columns || opened->header.frames != 1 ||
-        opened->outputSamples() != 1 || opened->header.seriesInstanceUid != planned.seriesInstanceUid)
+    if (opened->header.rows != planned.rows || opened->header.columns != planned.columns ||
+        opened->header.frames != 1 || opened->outputSamples() != 1 ||
+        opened->header.seriesInstanceUid != planned.seriesInstanceUid)
       return makeError(planned.path.string() + ": changed while the series was being read");
     detail::DecodeInfo info;
-    if (auto st = detail::decodeInto(*opened, v.voxels.data() + s * perSlice, mayPad ? v.padding.data() + s * perSlice : nullptr, info); !st)
+    if (auto st = detail::decodeInto(*opened, v.voxels.data() + s * perSlice,
+                                     mayPad ? v.padding.data() + s * perSlice : nullptr, info);
+        !st)
       return st.error();
   }
   fillPadding(v);

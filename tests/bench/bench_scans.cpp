@@ -2,11 +2,10 @@
 // volume (target <= 0.5 s), against plain GDCM decoding of the same files as
 // the baseline.
 #include <benchmark/benchmark.h>
-
 #include <gdcmImageReader.h>
+#include <unistd.h>
 
 #include <filesystem>
-#include <unistd.h>
 
 #include "scans/dicom_writer.hpp"
 #include "scans/phantom.hpp"

@@ -1,19 +1,19 @@
 #include "scan_test_support.hpp"
 
+#include <fcntl.h>
 #include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageReader.h>
 #include <gdcmImageWriter.h>
 #include <gdcmReader.h>
 #include <gdcmWriter.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include "scans/phantom.hpp"
 
@@ -37,7 +37,8 @@ Cleanup& cleanup() {
 }  // namespace
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::path(TOOLSIGHT_BINARY_DIR) / "test-scans" / (name + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::path(TOOLSIGHT_BINARY_DIR) / "test-scans" / (name + "-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(d, ec);
   fs::create_directories(d);
@@ -75,8 +76,8 @@ const fs::path& phantomDir() {
 }
 
 ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<double, 3>& position,
-                         const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir, int instance,
-                         const std::string& seriesUid) {
+                         const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir,
+                         int instance, const std::string& seriesUid) {
   ScanImage im;
   ScanHeader& h = im.header;
   h.sopClassUid = "1.2.840.10008.5.1.4.1.1.2";
@@ -108,7 +109,8 @@ ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<doubl
   im.values.resize(static_cast<std::size_t>(rows) * columns);
   for (unsigned j = 0; j < rows; ++j)
     for (unsigned i = 0; i < columns; ++i)
-      im.values[j * columns + i] = static_cast<float>(static_cast<int>(i * 7 + j * 13 + instance * 100) % 3000 - 1000);
+      im.values[j * columns + i] =
+          static_cast<float>(static_cast<int>(i * 7 + j * 13 + instance * 100) % 3000 - 1000);
   return im;
 }
 
@@ -118,7 +120,8 @@ std::string reencode(const fs::path& in, const fs::path& out, const std::string&
   gdcm::ImageReader reader;
   reader.SetFileName(in.string().c_str());
   if (!reader.Read()) return "cannot read " + in.string();
-  if (ts.IsEncapsulated() || ts == gdcm::TransferSyntax::ExplicitVRBigEndian || ts == gdcm::TransferSyntax::ImplicitVRLittleEndian ||
+  if (ts.IsEncapsulated() || ts == gdcm::TransferSyntax::ExplicitVRBigEndian ||
+      ts == gdcm::TransferSyntax::ImplicitVRLittleEndian ||
       ts == gdcm::TransferSyntax::ExplicitVRLittleEndian) {
     gdcm::ImageChangeTransferSyntax change;
     change.SetTransferSyntax(ts);
@@ -153,7 +156,8 @@ bool editDataSet(const fs::path& path, const std::function<void(gdcm::DataSet&)>
   return writer.Write();
 }
 
-void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr, const std::string& bytes) {
+void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr,
+                const std::string& bytes) {
   gdcm::DataElement de(gdcm::Tag(group, element));
   de.SetVR(gdcm::VR::GetVRType(vr));
   std::string b = bytes;

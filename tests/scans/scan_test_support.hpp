@@ -20,19 +20,21 @@ const std::filesystem::path& phantomDir();
 
 // A small grey image with geometry: values[v] = f(i, j).
 ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<double, 3>& position,
-                         const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir, int instance,
-                         const std::string& seriesUid = "1.2.3.4.1");
+                         const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir,
+                         int instance, const std::string& seriesUid = "1.2.3.4.1");
 
 // Re-encodes `in` into `out` with the given transfer syntax UID using
 // gdcm::ImageChangeTransferSyntax (image codecs) or gdcm::Writer (deflate,
 // implicit, big endian). Returns "" or the reason it failed.
-std::string reencode(const std::filesystem::path& in, const std::filesystem::path& out, const std::string& tsUid);
+std::string reencode(const std::filesystem::path& in, const std::filesystem::path& out,
+                     const std::string& tsUid);
 
 // Reads `path` with gdcm::Reader, lets `edit` change the data set, writes it
 // back in place (explicit VR little endian). Returns false on failure.
 bool editDataSet(const std::filesystem::path& path, const std::function<void(gdcm::DataSet&)>& edit);
 // Puts one element with the given VR and raw value.
-void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr, const std::string& bytes);
+void putElement(gdcm::DataSet& ds, std::uint16_t group, std::uint16_t element, const char* vr,
+                const std::string& bytes);
 std::string u16s(std::initializer_list<unsigned> values);
 
 std::vector<unsigned char> readBytes(const std::filesystem::path& p);

@@ -1,10 +1,9 @@
 // Bad input never crashes and never yields a partial image: each case is an
 // error naming the file and the reason; a folder with bad files still loads.
-#include <gtest/gtest.h>
-
 #include <gdcmReader.h>
 #include <gdcmSequenceOfFragments.h>
 #include <gdcmWriter.h>
+#include <gtest/gtest.h>
 
 #include <fstream>
 
@@ -28,9 +27,11 @@ fs::path goodFile(const fs::path& dir, const std::string& name = "good") {
 }
 
 // Offset of the first occurrence of an explicit-VR LE element header.
-std::size_t findElement(const std::vector<unsigned char>& b, std::uint16_t g, std::uint16_t e, const char* vr) {
+std::size_t findElement(const std::vector<unsigned char>& b, std::uint16_t g, std::uint16_t e,
+                        const char* vr) {
   for (std::size_t i = 132; i + 6 < b.size(); ++i)
-    if (b[i] == (g & 0xFF) && b[i + 1] == (g >> 8) && b[i + 2] == (e & 0xFF) && b[i + 3] == (e >> 8) && b[i + 4] == vr[0] && b[i + 5] == vr[1])
+    if (b[i] == (g & 0xFF) && b[i + 1] == (g >> 8) && b[i + 2] == (e & 0xFF) && b[i + 3] == (e >> 8) &&
+        b[i + 4] == vr[0] && b[i + 5] == vr[1])
       return i;
   return std::string::npos;
 }
@@ -38,7 +39,8 @@ std::size_t findElement(const std::vector<unsigned char>& b, std::uint16_t g, st
 void expectError(const fs::path& f, const std::string& reasonPart) {
   auto im = readScanImage(f);
   ASSERT_FALSE(im.ok()) << f;
-  EXPECT_EQ(im.message().rfind(f.string() + ": ", 0), 0u) << "message does not start with the file: " << im.message();
+  EXPECT_EQ(im.message().rfind(f.string() + ": ", 0), 0u)
+      << "message does not start with the file: " << im.message();
   EXPECT_NE(im.message().find(reasonPart), std::string::npos) << im.message();
   auto h = readScanHeader(f);  // the header path must not crash either
   (void)h;
@@ -54,7 +56,8 @@ TEST(BadInput, NotDicom) {
   const fs::path dir = test::tempDir("bad-text");
   std::ofstream(dir / "notes.txt") << "Patient notes, definitely not DICOM.\n";
   expectError(dir / "notes.txt", "not a DICOM file");
-  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n',
+                                    0,    0,   0,   13,  'I',  'H',  'D',  'R'};
   test::writeBytes(dir / "image.png", png);
   expectError(dir / "image.png", "not a DICOM file");
 }
@@ -62,7 +65,9 @@ TEST(BadInput, NotDicom) {
 TEST(BadInput, TruncatedInPixelData) {
   const fs::path dir = test::tempDir("bad-trunc");
   const auto bytes = test::readBytes(goodFile(dir));
-  test::writeBytes(dir / "half", std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() - 1000)));
+  test::writeBytes(dir / "half",
+                   std::vector<unsigned char>(
+                       bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() - 1000)));
   expectError(dir / "half", "(7fe0,0010) declares 8192 bytes");
 }
 
@@ -71,7 +76,8 @@ TEST(BadInput, TruncatedInHeader) {
   const auto bytes = test::readBytes(goodFile(dir));
   for (std::size_t cut : {3u, 100u, 131u, 135u, 200u, 400u}) {
     const fs::path f = dir / ("cut" + std::to_string(cut));
-    test::writeBytes(f, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut)));
+    test::writeBytes(
+        f, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut)));
     auto im = readScanImage(f);
     EXPECT_FALSE(im.ok()) << cut;
     if (!im.ok()) {
@@ -104,10 +110,12 @@ TEST(BadInput, DeclaredLengthBeyondEndOfFile) {
 TEST(BadInput, PixelDataSizeDoesNotMatchRowsColumns) {
   const fs::path dir = test::tempDir("bad-mismatch");
   const fs::path f = goodFile(dir);
-  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0010, "US", test::u16s({65})); }));
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0010, "US", test::u16s({65})); }));
   expectError(f, "Pixel Data is 8192 bytes");
   const fs::path g = goodFile(dir, "g2");
-  ASSERT_TRUE(test::editDataSet(g, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "2"); }));
+  ASSERT_TRUE(
+      test::editDataSet(g, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "2"); }));
   expectError(g, "needs 16384");
 }
 
@@ -132,8 +140,11 @@ TEST(BadInput, NonImageObjects) {
     const fs::path f = goodFile(dir, k.modality);
     ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
       ds.Remove(gdcm::Tag(0x7FE0, 0x0010));
-      for (std::uint16_t e : {0x0002, 0x0004, 0x0010, 0x0011, 0x0100, 0x0101, 0x0102, 0x0103}) ds.Remove(gdcm::Tag(0x0028, e));
-      test::putElement(ds, 0x0008, 0x0016, "UI", std::string(k.sopClass) + (std::string(k.sopClass).size() % 2 ? std::string(1, '\0') : ""));
+      for (std::uint16_t e : {0x0002, 0x0004, 0x0010, 0x0011, 0x0100, 0x0101, 0x0102, 0x0103})
+        ds.Remove(gdcm::Tag(0x0028, e));
+      test::putElement(
+          ds, 0x0008, 0x0016, "UI",
+          std::string(k.sopClass) + (std::string(k.sopClass).size() % 2 ? std::string(1, '\0') : ""));
       test::putElement(ds, 0x0008, 0x0060, "CS", k.modality);
     }));
     expectError(f, "not an image");
@@ -255,14 +266,17 @@ namespace {
 TEST(BadInput, CorruptAndTruncatedCompressedFiles) {
   const fs::path dir = test::tempDir("bad-compressed");
   const fs::path good = goodFile(dir);
-  for (const char* uid : {"1.2.840.10008.1.2.1.99", "1.2.840.10008.1.2.5", "1.2.840.10008.1.2.4.70", "1.2.840.10008.1.2.4.90"}) {
+  for (const char* uid : {"1.2.840.10008.1.2.1.99", "1.2.840.10008.1.2.5", "1.2.840.10008.1.2.4.70",
+                          "1.2.840.10008.1.2.4.90"}) {
     const fs::path enc = dir / (std::string("enc-") + uid);
     ASSERT_EQ(test::reencode(good, enc, uid), "");
     const auto bytes = test::readBytes(enc);
     ASSERT_GT(bytes.size(), 400u);
     // Cut at 70 %.
     const fs::path cut = dir / (std::string("cut-") + uid);
-    test::writeBytes(cut, std::vector<unsigned char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() * 7 / 10)));
+    test::writeBytes(
+        cut, std::vector<unsigned char>(bytes.begin(),
+                                        bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() * 7 / 10)));
     auto a = readScanImage(cut);
     EXPECT_FALSE(a.ok()) << uid << " truncated file was accepted";
     if (!a.ok()) {
@@ -271,7 +285,8 @@ TEST(BadInput, CorruptAndTruncatedCompressedFiles) {
     (void)readScanHeader(cut);
     // Overwrite the last 60 % with a byte pattern.
     auto junk = bytes;
-    for (std::size_t i = junk.size() * 4 / 10; i < junk.size(); ++i) junk[i] = static_cast<unsigned char>(i * 37);
+    for (std::size_t i = junk.size() * 4 / 10; i < junk.size(); ++i)
+      junk[i] = static_cast<unsigned char>(i * 37);
     const fs::path bad = dir / (std::string("junk-") + uid);
     test::writeBytes(bad, junk);
     auto b = readScanImage(bad);
@@ -287,7 +302,8 @@ TEST(BadInput, CorruptAndTruncatedCompressedFiles) {
 TEST(BadInput, HugeFrameCountIsRefusedBeforeAllocating) {
   const fs::path dir = test::tempDir("bad-frames");
   const fs::path f = goodFile(dir);
-  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "900000"); }));
+  ASSERT_TRUE(
+      test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0008, "IS", "900000"); }));
   expectError(f, "2 GiB");
 }
 

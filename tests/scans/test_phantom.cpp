@@ -29,7 +29,8 @@ float valueAt(const SeriesVolume& v, double x, double y, double z) {
   const double i = (x - v.origin[0]) / v.spacing[0];
   const double j = (y - v.origin[1]) / v.spacing[1];
   const double k = (z - v.origin[2]) / v.spacing[2];
-  return v.at(static_cast<unsigned>(std::lround(i)), static_cast<unsigned>(std::lround(j)), static_cast<unsigned>(std::lround(k)));
+  return v.at(static_cast<unsigned>(std::lround(i)), static_cast<unsigned>(std::lround(j)),
+              static_cast<unsigned>(std::lround(k)));
 }
 
 TEST(Phantom, CtSeriesReadsBackToTheInMemoryVolume) {
@@ -41,7 +42,8 @@ TEST(Phantom, CtSeriesReadsBackToTheInMemoryVolume) {
   EXPECT_EQ(fromFiles->slices, 96u);
   EXPECT_EQ(fromFiles->voxels, memory.voxels);
   EXPECT_EQ(fromFiles->padding, memory.padding);
-  for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(fromFiles->indexToPatient[i], memory.indexToPatient[i], 1e-9) << i;
+  for (std::size_t i = 0; i < 16; ++i)
+    EXPECT_NEAR(fromFiles->indexToPatient[i], memory.indexToPatient[i], 1e-9) << i;
   EXPECT_TRUE(fromFiles->warnings.empty());
 }
 
@@ -67,18 +69,19 @@ TEST(Phantom, CtGeometryAsNumbers) {
   const Volume16 u = toUint16(*v);
   ASSERT_TRUE(u.exact);
   EXPECT_EQ(u.slope, 1.0);
-  for (std::size_t i = 0; i < v->voxels.size(); i += 997) EXPECT_EQ(u.voxels[i] * u.slope + u.intercept, v->voxels[i]);
+  for (std::size_t i = 0; i < v->voxels.size(); i += 997)
+    EXPECT_EQ(u.voxels[i] * u.slope + u.intercept, v->voxels[i]);
 }
 
 TEST(Phantom, CtValuesArePlausibleHounsfieldUnits) {
   const SeriesVolume v = phantom::ctVolume();
-  EXPECT_EQ(valueAt(v, 0, -150, -60), -1000.0f);      // air in front of the patient
-  EXPECT_NEAR(valueAt(v, -90, -20, -40), 60.0, 40.0);  // liver
-  EXPECT_NEAR(valueAt(v, 14, 28, -50), 260.0, 40.0);  // aorta, contrast
+  EXPECT_EQ(valueAt(v, 0, -150, -60), -1000.0f);        // air in front of the patient
+  EXPECT_NEAR(valueAt(v, -90, -20, -40), 60.0, 40.0);   // liver
+  EXPECT_NEAR(valueAt(v, 14, 28, -50), 260.0, 40.0);    // aorta, contrast
   EXPECT_NEAR(valueAt(v, -72, 52, -108), 110.0, 40.0);  // right kidney medulla
-  EXPECT_NEAR(valueAt(v, 0, 55, -50), 230.0, 40.0);   // vertebral body (cancellous)
-  EXPECT_NEAR(valueAt(v, 0, 55, -60), 90.0, 40.0);    // intervertebral disc
-  EXPECT_GT(valueAt(v, 0, 82 + 10.5, -50), 600.0f);   // vertebral arch
+  EXPECT_NEAR(valueAt(v, 0, 55, -50), 230.0, 40.0);     // vertebral body (cancellous)
+  EXPECT_NEAR(valueAt(v, 0, 55, -60), 90.0, 40.0);      // intervertebral disc
+  EXPECT_GT(valueAt(v, 0, 82 + 10.5, -50), 600.0f);     // vertebral arch
   EXPECT_NEAR(valueAt(v, 0, -100, -60), -100.0, 40.0);  // subcutaneous fat
   // Padding outside the reconstruction circle is flagged, not counted.
   ASSERT_FALSE(v.padding.empty());
@@ -174,7 +177,8 @@ TEST(Phantom, DcmdumpReadsEveryFileWithoutComplaint) {
   // One dcmdump process per batch of files keeps this fast.
   for (std::size_t start = 0; start < all.size(); start += 50) {
     std::string cmd = "dcmdump -q";
-    for (std::size_t i = start; i < std::min(all.size(), start + 50); ++i) cmd += " '" + all[i].string() + "'";
+    for (std::size_t i = start; i < std::min(all.size(), start + 50); ++i)
+      cmd += " '" + all[i].string() + "'";
     std::string out;
     const int rc = test::runCommand(cmd + " >/dev/null", out);
     EXPECT_EQ(rc, 0) << out;
@@ -182,7 +186,9 @@ TEST(Phantom, DcmdumpReadsEveryFileWithoutComplaint) {
   }
   // dcmdump really parsed the pixel data element of a CT slice.
   std::string out;
-  ASSERT_EQ(test::runCommand("dcmdump +P PixelData '" + (test::phantomDir() / "CT" / "CT0001").string() + "'", out), 0);
+  ASSERT_EQ(
+      test::runCommand("dcmdump +P PixelData '" + (test::phantomDir() / "CT" / "CT0001").string() + "'", out),
+      0);
   EXPECT_NE(out.find("OW"), std::string::npos) << out;
   EXPECT_NE(out.find("131072"), std::string::npos) << out;
 }

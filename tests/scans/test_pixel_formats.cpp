@@ -1,7 +1,6 @@
 // Photometric interpretations, bit depths, rescale, windows, padding.
-#include <gtest/gtest.h>
-
 #include <gdcmSequenceOfItems.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +14,10 @@ namespace ts::scans {
 namespace {
 namespace fs = std::filesystem;
 
-ScanImage greyImage(unsigned bitsAllocated, unsigned bitsStored, bool isSigned, const std::vector<float>& values, unsigned columns) {
-  ScanImage im = test::syntheticSlice(columns, static_cast<unsigned>(values.size()) / columns, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 1);
+ScanImage greyImage(unsigned bitsAllocated, unsigned bitsStored, bool isSigned,
+                    const std::vector<float>& values, unsigned columns) {
+  ScanImage im = test::syntheticSlice(columns, static_cast<unsigned>(values.size()) / columns, {0, 0, 0},
+                                      {1, 0, 0}, {0, 1, 0}, 1);
   im.header.bitsAllocated = bitsAllocated;
   im.header.bitsStored = bitsStored;
   im.header.highBit = bitsStored - 1;
@@ -50,7 +51,8 @@ TEST(PixelFormats, BitDepthsSignedAndUnsigned) {
       {32, 32, true, {-2147483648.0f, -70000, -1, 0, 70000, 2.0e9f}},
   };
   for (const auto& c : cases) {
-    const std::string name = "depth" + std::to_string(c.allocated) + "-" + std::to_string(c.stored) + (c.isSigned ? "s" : "u");
+    const std::string name =
+        "depth" + std::to_string(c.allocated) + "-" + std::to_string(c.stored) + (c.isSigned ? "s" : "u");
     auto back = roundTrip(greyImage(c.allocated, c.stored, c.isSigned, c.values, 3), name);
     ASSERT_TRUE(back.ok()) << name << ": " << back.message();
     EXPECT_EQ(back->header.bitsAllocated, c.allocated) << name;
@@ -86,7 +88,8 @@ TEST(PixelFormats, BitsStoredMasksHighBitsAndSignExtends) {
   auto back = readScanImage(f);
   ASSERT_TRUE(back.ok()) << back.message();
   EXPECT_EQ(back->values, (std::vector<float>{0x123, 0xFFF, 0x001, 0x000}));
-  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0103, "US", test::u16s({1})); }));
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0103, "US", test::u16s({1})); }));
   back = readScanImage(f);
   ASSERT_TRUE(back.ok()) << back.message();
   EXPECT_EQ(back->values, (std::vector<float>{0x123, -1, 1, 0}));
@@ -169,8 +172,8 @@ TEST(PixelFormats, MultiFrame) {
   EXPECT_EQ(back->values, im.values);
   auto f2 = renderFrame(*back, 2, Window{10.5, 3});
   ASSERT_TRUE(f2.ok());
-  EXPECT_EQ(f2->pixels[0], 0);     // 9
-  EXPECT_EQ(f2->pixels[3], 255);   // 12
+  EXPECT_EQ(f2->pixels[0], 0);    // 9
+  EXPECT_EQ(f2->pixels[3], 255);  // 12
   EXPECT_FALSE(renderFrame(*back, 3).ok());
 }
 
@@ -201,7 +204,8 @@ TEST(PixelFormats, RgbPlanarConfiguration1) {
   ASSERT_TRUE(writeScanImage(rgb, f).ok());
   std::string planes;
   for (std::size_t c = 0; c < 3; ++c)
-    for (std::size_t p = 0; p < 4; ++p) planes.push_back(static_cast<char>(static_cast<unsigned char>(rgb.values[3 * p + c])));
+    for (std::size_t p = 0; p < 4; ++p)
+      planes.push_back(static_cast<char>(static_cast<unsigned char>(rgb.values[3 * p + c])));
   ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
     test::putElement(ds, 0x0028, 0x0006, "US", test::u16s({1}));
     test::putElement(ds, 0x7FE0, 0x0010, "OB", planes);
@@ -230,13 +234,15 @@ TEST(PixelFormats, JpegBaselineColourReadsBackAsRgb) {
   const fs::path dir = test::tempDir("jpegrgb");
   ASSERT_TRUE(writeScanImage(im, dir / "rgb").ok());
   ASSERT_EQ(test::reencode(dir / "rgb", dir / "jpeg", "1.2.840.10008.1.2.4.50"), "");
-  ASSERT_TRUE(test::editDataSet(dir / "jpeg", [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL_422"); }));
+  ASSERT_TRUE(test::editDataSet(
+      dir / "jpeg", [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL_422"); }));
   auto back = readScanImage(dir / "jpeg");
   ASSERT_TRUE(back.ok()) << back.message();
   EXPECT_EQ(back->header.transferSyntaxUid, "1.2.840.10008.1.2.4.50");
   ASSERT_EQ(back->samples, 3u);
   double worst = 0.0;
-  for (std::size_t i = 0; i < im.values.size(); ++i) worst = std::max(worst, std::abs(double{back->values[i]} - im.values[i]));
+  for (std::size_t i = 0; i < im.values.size(); ++i)
+    worst = std::max(worst, std::abs(double{back->values[i]} - im.values[i]));
   EXPECT_LE(worst, 16.0) << "photometric in file: " << back->header.photometric;
 }
 
@@ -250,7 +256,8 @@ TEST(PixelFormats, YbrFullIsConvertedToRgb) {
     const double y = 0.299 * r + 0.587 * g + 0.114 * b;
     const double cb = -0.168736 * r - 0.331264 * g + 0.5 * b + 128.0;
     const double cr = 0.5 * r - 0.418688 * g - 0.081312 * b + 128.0;
-    for (double v : {y, cb, cr}) ybr.push_back(static_cast<char>(static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L))));
+    for (double v : {y, cb, cr})
+      ybr.push_back(static_cast<char>(static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L))));
   }
   ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
     test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL");
@@ -275,7 +282,8 @@ TEST(PixelFormats, PaletteColour) {
   }
   ASSERT_TRUE(test::editDataSet(f, [&](gdcm::DataSet& ds) {
     test::putElement(ds, 0x0028, 0x0004, "CS", "PALETTE COLOR");
-    for (std::uint16_t e : {0x1101, 0x1102, 0x1103}) test::putElement(ds, 0x0028, e, "US", test::u16s({256, 0, 16}));
+    for (std::uint16_t e : {0x1101, 0x1102, 0x1103})
+      test::putElement(ds, 0x0028, e, "US", test::u16s({256, 0, 16}));
     test::putElement(ds, 0x0028, 0x1201, "OW", red);
     test::putElement(ds, 0x0028, 0x1202, "OW", green);
     test::putElement(ds, 0x0028, 0x1203, "OW", blue);

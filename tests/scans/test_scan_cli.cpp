@@ -1,10 +1,9 @@
 // `toolsight scan info|export|phantom` as a user runs them.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-
-#include <fstream>
 
 #include "scan_test_support.hpp"
 #include "scans/display.hpp"
@@ -88,14 +87,21 @@ TEST(ScanCli, InfoListsFailedFilesAndFailsOnABadFile) {
   EXPECT_EQ(j["studies"].size(), 2u);
 
   ASSERT_EQ(tool("scan info " + q(dir / "DX" / "broken"), out), 2);
-  EXPECT_EQ(out, "error: " + (dir / "DX" / "broken").string() + ": not a DICOM file (no DICM marker and no recognisable first element)\n");
+  EXPECT_EQ(out, "error: " + (dir / "DX" / "broken").string() +
+                     ": not a DICOM file (no DICM marker and no recognisable first element)\n");
 }
 
 TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
   const fs::path dir = test::tempDir("cli-export");
   std::string out;
-  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --out " + q(dir / "s10.png"), out), 0) << out;
-  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --window 300,1500 --out " + q(dir / "w.png"), out), 0) << out;
+  ASSERT_EQ(
+      tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --out " + q(dir / "s10.png"), out), 0)
+      << out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 10 --window 300,1500 --out " +
+                     q(dir / "w.png"),
+                 out),
+            0)
+      << out;
   const cv::Mat png = cv::imread((dir / "s10.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat png2 = cv::imread((dir / "w.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(png.rows, 256);
@@ -103,13 +109,16 @@ TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
   ASSERT_EQ(png.type(), CV_8UC1);
   const SeriesVolume v = phantom::ctVolume();
   const std::size_t per = 256u * 256u;
-  const Image8 expected = renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{40, 400}, false, v.padding.data() + 10 * per);
-  const Image8 expected2 = renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{300, 1500}, false, v.padding.data() + 10 * per);
+  const Image8 expected =
+      renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{40, 400}, false, v.padding.data() + 10 * per);
+  const Image8 expected2 =
+      renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{300, 1500}, false, v.padding.data() + 10 * per);
   EXPECT_EQ(std::vector<std::uint8_t>(png.data, png.data + per), expected.pixels);
   EXPECT_EQ(std::vector<std::uint8_t>(png2.data, png2.data + per), expected2.pixels);
   EXPECT_FALSE(fs::exists(dir / "s10.png.tmp"));
   // Out of range: exit 2, no file.
-  EXPECT_EQ(tool("scan export " + q(test::phantomDir() / "CT") + " --slice 96 --out " + q(dir / "no.png"), out), 2);
+  EXPECT_EQ(
+      tool("scan export " + q(test::phantomDir() / "CT") + " --slice 96 --out " + q(dir / "no.png"), out), 2);
   EXPECT_NE(out.find("out of range"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "no.png"));
 }
@@ -120,8 +129,14 @@ TEST(ScanCli, ExportPicksASeriesInAFolderOfSeveral) {
   // DX/ holds the AP + lateral series (newest) and the older AP.
   EXPECT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --out " + q(dir / "a.png"), out), 2);
   EXPECT_NE(out.find("holds 2 series"), std::string::npos) << out;
-  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --series 1 --out " + q(dir / "old.png"), out), 0) << out;
-  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --series 0 --slice 1 --out " + q(dir / "lat.png"), out), 0) << out;
+  ASSERT_EQ(
+      tool("scan export " + q(test::phantomDir() / "DX") + " --series 1 --out " + q(dir / "old.png"), out), 0)
+      << out;
+  ASSERT_EQ(tool("scan export " + q(test::phantomDir() / "DX") + " --series 0 --slice 1 --out " +
+                     q(dir / "lat.png"),
+                 out),
+            0)
+      << out;
   const cv::Mat old = cv::imread((dir / "old.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat lat = cv::imread((dir / "lat.png").string(), cv::IMREAD_UNCHANGED);
   EXPECT_EQ(old.cols, 160);  // the 8-bit AP

@@ -21,7 +21,8 @@ const double kA = 0.3;
 const Vec3 kRow{std::cos(kA), std::sin(kA), 0.0};
 const Vec3 kCol{-std::sin(kA) * std::cos(0.2), std::cos(kA) * std::cos(0.2), -std::sin(0.2)};
 Vec3 normal() {
-  return {kRow[1] * kCol[2] - kRow[2] * kCol[1], kRow[2] * kCol[0] - kRow[0] * kCol[2], kRow[0] * kCol[1] - kRow[1] * kCol[0]};
+  return {kRow[1] * kCol[2] - kRow[2] * kCol[1], kRow[2] * kCol[0] - kRow[0] * kCol[2],
+          kRow[0] * kCol[1] - kRow[1] * kCol[0]};
 }
 Vec3 at(const Vec3& base, double along) {
   const Vec3 n = normal();
@@ -30,7 +31,9 @@ Vec3 at(const Vec3& base, double along) {
 
 std::vector<ScanImage> obliqueSeries(unsigned count, double gap) {
   std::vector<ScanImage> out;
-  for (unsigned k = 0; k < count; ++k) out.push_back(test::syntheticSlice(12, 10, at({10, -20, 30}, gap * k), kRow, kCol, static_cast<int>(k + 1)));
+  for (unsigned k = 0; k < count; ++k)
+    out.push_back(
+        test::syntheticSlice(12, 10, at({10, -20, 30}, gap * k), kRow, kCol, static_cast<int>(k + 1)));
   return out;
 }
 
@@ -63,7 +66,8 @@ TEST(SeriesVolume, SortsByPositionAlongTheNormalNotByNameOrInstance) {
     // The transform puts voxel (0,0,k) at that slice's ImagePositionPatient.
     const Vec3 p = v->patientPosition(0, 0, k);
     const Vec3 expected = at({10, -20, 30}, 2.5 * k);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[static_cast<std::size_t>(c)], expected[static_cast<std::size_t>(c)], 1e-4);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(p[static_cast<std::size_t>(c)], expected[static_cast<std::size_t>(c)], 1e-4);
   }
   EXPECT_NEAR(v->spacing[0], 0.8, 1e-9);
   EXPECT_NEAR(v->spacing[1], 0.7, 1e-9);
@@ -72,7 +76,9 @@ TEST(SeriesVolume, SortsByPositionAlongTheNormalNotByNameOrInstance) {
   const Vec3 q = v->patientPosition(3, 4, 0);
   for (int c = 0; c < 3; ++c) {
     const auto u = static_cast<std::size_t>(c);
-    EXPECT_NEAR(q[u], 10.0 * (c == 0) - 20.0 * (c == 1) + 30.0 * (c == 2) + 3 * 0.8 * kRow[u] + 4 * 0.7 * kCol[u], 1e-4);
+    EXPECT_NEAR(q[u],
+                10.0 * (c == 0) - 20.0 * (c == 1) + 30.0 * (c == 2) + 3 * 0.8 * kRow[u] + 4 * 0.7 * kCol[u],
+                1e-4);
   }
   EXPECT_TRUE(v->warnings.empty());
 }
@@ -149,7 +155,8 @@ TEST(SeriesVolume, ToUint16ScalesNonIntegerValues) {
   const Volume16 u = toUint16(*v);
   EXPECT_FALSE(u.exact);
   const double step = u.slope;
-  for (std::size_t i = 0; i < v->voxels.size(); ++i) EXPECT_NEAR(u.voxels[i] * u.slope + u.intercept, v->voxels[i], step / 2 + 1e-6);
+  for (std::size_t i = 0; i < v->voxels.size(); ++i)
+    EXPECT_NEAR(u.voxels[i] * u.slope + u.intercept, v->voxels[i], step / 2 + 1e-6);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ class TransferSyntaxTest : public ::testing::TestWithParam<SyntaxCase> {};
 void expectSameValues(const ScanImage& a, const ScanImage& b, double tolerance) {
   ASSERT_EQ(a.values.size(), b.values.size());
   double worst = 0.0;
-  for (std::size_t i = 0; i < a.values.size(); ++i) worst = std::max(worst, std::abs(double{a.values[i]} - b.values[i]));
+  for (std::size_t i = 0; i < a.values.size(); ++i)
+    worst = std::max(worst, std::abs(double{a.values[i]} - b.values[i]));
   EXPECT_LE(worst, tolerance);
 }
 
@@ -60,15 +61,19 @@ TEST_P(TransferSyntaxTest, ReencodedDxImageReadsBack) {
   expectSameValues(*a, *b, c.lossless ? 0.0 : 12.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Syntaxes, TransferSyntaxTest,
-    ::testing::Values(SyntaxCase{"1.2.840.10008.1.2", "implicit", true}, SyntaxCase{"1.2.840.10008.1.2.2", "bigendian", true},
-                      SyntaxCase{"1.2.840.10008.1.2.1.99", "deflated", true}, SyntaxCase{"1.2.840.10008.1.2.5", "rle", true},
-                      SyntaxCase{"1.2.840.10008.1.2.4.70", "jpeglossless", true},
-                      SyntaxCase{"1.2.840.10008.1.2.4.57", "jpeglossless14", true},
-                      SyntaxCase{"1.2.840.10008.1.2.4.80", "jpegls", true}, SyntaxCase{"1.2.840.10008.1.2.4.90", "j2klossless", true},
-                      SyntaxCase{"1.2.840.10008.1.2.4.91", "j2k", false}),
-    [](const ::testing::TestParamInfo<SyntaxCase>& p) { return std::string(p.param.label); });
+INSTANTIATE_TEST_SUITE_P(Syntaxes, TransferSyntaxTest,
+                         ::testing::Values(SyntaxCase{"1.2.840.10008.1.2", "implicit", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.2", "bigendian", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.1.99", "deflated", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.5", "rle", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.4.70", "jpeglossless", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.4.57", "jpeglossless14", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.4.80", "jpegls", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.4.90", "j2klossless", true},
+                                           SyntaxCase{"1.2.840.10008.1.2.4.91", "j2k", false}),
+                         [](const ::testing::TestParamInfo<SyntaxCase>& p) {
+                           return std::string(p.param.label);
+                         });
 
 TEST(TransferSyntax, JpegBaselineOn8BitImage) {
   const fs::path original = test::phantomDir() / "DX" / "DX0003";
@@ -99,10 +104,12 @@ TEST(TransferSyntax, FilesWithoutPreambleOrMeta) {
   // Without preamble: meta header first.
   test::writeBytes(dir / "nopreamble", std::vector<unsigned char>(bytes.begin() + 132, bytes.end()));
   // Without meta: skip group 0002 using its group length (0002,0000) UL.
-  const std::uint32_t groupLength = bytes[140] | (bytes[141] << 8) | (bytes[142] << 16) | (static_cast<std::uint32_t>(bytes[143]) << 24);
+  const std::uint32_t groupLength =
+      bytes[140] | (bytes[141] << 8) | (bytes[142] << 16) | (static_cast<std::uint32_t>(bytes[143]) << 24);
   const std::size_t dataStart = 144 + groupLength;
   ASSERT_LT(dataStart, bytes.size());
-  test::writeBytes(dir / "nometa", std::vector<unsigned char>(bytes.begin() + static_cast<std::ptrdiff_t>(dataStart), bytes.end()));
+  test::writeBytes(dir / "nometa", std::vector<unsigned char>(
+                                       bytes.begin() + static_cast<std::ptrdiff_t>(dataStart), bytes.end()));
 
   for (const char* name : {"nopreamble", "nometa"}) {
     auto im = readScanImage(dir / name);

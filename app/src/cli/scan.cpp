@@ -1,14 +1,13 @@
 // `toolsight scan info|export|phantom`: DICOM files, series and patient
 // folders from the command line (issue 4 §2; library in scans/).
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <system_error>
 
@@ -30,7 +29,8 @@ bool isFolderLike(const fs::path& p) {
   std::error_code ec;
   if (fs::is_directory(p, ec)) return true;
   std::string n = p.filename().string();
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  std::transform(n.begin(), n.end(), n.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   return n == "DICOMDIR";
 }
 
@@ -72,7 +72,8 @@ Json imageJson(const sc::ScanImage& im) {
   j["date"] = h.bestDate();
   if (h.geometry.hasSpacing) j["pixel_spacing"] = Json::array({h.geometry.spacingX, h.geometry.spacingY});
   if (h.geometry.hasPosition) j["position"] = vec3(h.geometry.position);
-  if (h.geometry.hasOrientation) j["orientation"] = Json::array({vec3(h.geometry.rowDirection), vec3(h.geometry.columnDirection)});
+  if (h.geometry.hasOrientation)
+    j["orientation"] = Json::array({vec3(h.geometry.rowDirection), vec3(h.geometry.columnDirection)});
   if (h.paddingValue) j["pixel_padding_value"] = *h.paddingValue;
   return j;
 }
@@ -98,14 +99,16 @@ SeriesRead readSeries(const sc::CatalogueSeries& series) {
 
 bool hasGeometry(const std::vector<sc::ScanImage>& images) {
   return !images.empty() && std::all_of(images.begin(), images.end(), [](const sc::ScanImage& im) {
-           return im.header.geometry.hasPosition && im.header.geometry.hasOrientation && im.samples == 1 && im.header.frames == 1;
-         });
+    return im.header.geometry.hasPosition && im.header.geometry.hasOrientation && im.samples == 1 &&
+           im.header.frames == 1;
+  });
 }
 
 // Images without positions (X-ray): InstanceNumber, then file name.
 void sortByInstance(std::vector<sc::ScanImage>& images) {
   std::stable_sort(images.begin(), images.end(), [](const sc::ScanImage& a, const sc::ScanImage& b) {
-    if (a.header.instanceNumber != b.header.instanceNumber) return a.header.instanceNumber < b.header.instanceNumber;
+    if (a.header.instanceNumber != b.header.instanceNumber)
+      return a.header.instanceNumber < b.header.instanceNumber;
     return a.header.path < b.header.path;
   });
 }
@@ -152,7 +155,8 @@ Json seriesJson(const sc::CatalogueSeries& se, std::vector<sc::LoadError>& error
   }
   j["slices"] = r.images.size();
   if (!r.images.empty() && r.images.front().header.geometry.hasSpacing)
-    j["spacing"] = Json::array({r.images.front().header.geometry.spacingX, r.images.front().header.geometry.spacingY, nullptr});
+    j["spacing"] = Json::array(
+        {r.images.front().header.geometry.spacingX, r.images.front().header.geometry.spacingY, nullptr});
   else
     j["spacing"] = nullptr;
   j["origin"] = nullptr;
@@ -161,7 +165,8 @@ Json seriesJson(const sc::CatalogueSeries& se, std::vector<sc::LoadError>& error
   j["max"] = hi;
   j["mean"] = n > 0 ? sum / static_cast<double>(n) : 0.0;
   if (failed > 0)
-    j["volume_error"] = std::to_string(failed) + " of " + std::to_string(se.imageCount) + " images could not be read; no volume built";
+    j["volume_error"] = std::to_string(failed) + " of " + std::to_string(se.imageCount) +
+                        " images could not be read; no volume built";
   return j;
 }
 
@@ -178,7 +183,9 @@ int runInfo(const fs::path& path, bool json) {
     if (json) {
       std::cout << j.dump(2) << '\n';
     } else {
-      for (const auto& [k, v] : j.items()) std::cout << std::left << std::setw(22) << k << ' ' << (v.is_string() ? v.get<std::string>() : v.dump()) << '\n';
+      for (const auto& [k, v] : j.items())
+        std::cout << std::left << std::setw(22) << k << ' '
+                  << (v.is_string() ? v.get<std::string>() : v.dump()) << '\n';
     }
     return 0;
   }
@@ -204,8 +211,11 @@ int runInfo(const fs::path& path, bool json) {
     jc["name"] = sc::categoryName(c);
     Json list = Json::array();
     for (const auto* e : entries)
-      list.push_back(Json{{"series_instance_uid", e->seriesInstanceUid}, {"modality", e->modality}, {"description", e->description},
-                          {"date", e->date}, {"images", e->imageCount}});
+      list.push_back(Json{{"series_instance_uid", e->seriesInstanceUid},
+                          {"modality", e->modality},
+                          {"description", e->description},
+                          {"date", e->date},
+                          {"images", e->imageCount}});
     jc["entries"] = std::move(list);
     categories.push_back(std::move(jc));
   }
@@ -221,18 +231,23 @@ int runInfo(const fs::path& path, bool json) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << path.string() << ": " << cat->studies.size() << " stud" << (cat->studies.size() == 1 ? "y" : "ies") << ", "
-            << errors.size() << " error" << (errors.size() == 1 ? "" : "s") << '\n';
+  std::cout << path.string() << ": " << cat->studies.size() << " stud"
+            << (cat->studies.size() == 1 ? "y" : "ies") << ", " << errors.size() << " error"
+            << (errors.size() == 1 ? "" : "s") << '\n';
   for (const auto& st : studies) {
     for (const auto& se : st["series"]) {
-      std::cout << "  " << std::left << std::setw(6) << se["category"].get<std::string>() << ' ' << prettyDate(se["date"].get<std::string>())
-                << "  " << std::setw(3) << se["modality"].get<std::string>() << "  " << se["description"].get<std::string>() << "  ("
+      std::cout << "  " << std::left << std::setw(6) << se["category"].get<std::string>() << ' '
+                << prettyDate(se["date"].get<std::string>()) << "  " << std::setw(3)
+                << se["modality"].get<std::string>() << "  " << se["description"].get<std::string>() << "  ("
                 << se["images"].get<std::size_t>() << " images";
-      if (se.contains("size")) std::cout << ", " << se["size"].dump() << " voxels of " << se["spacing"].dump() << " mm";
+      if (se.contains("size"))
+        std::cout << ", " << se["size"].dump() << " voxels of " << se["spacing"].dump() << " mm";
       std::cout << ")\n";
-      if (se.contains("volume_error")) std::cout << "         volume: " << se["volume_error"].get<std::string>() << '\n';
+      if (se.contains("volume_error"))
+        std::cout << "         volume: " << se["volume_error"].get<std::string>() << '\n';
       if (se.contains("warnings"))
-        for (const auto& w : se["warnings"]) std::cout << "         warning: " << w.get<std::string>() << '\n';
+        for (const auto& w : se["warnings"])
+          std::cout << "         warning: " << w.get<std::string>() << '\n';
     }
   }
   for (const auto& e : errors) std::cout << "  error: " << e.file.string() << ": " << e.reason << '\n';
@@ -240,8 +255,8 @@ int runInfo(const fs::path& path, bool json) {
 }
 
 Status writePng(const sc::Image8& img, const fs::path& out) {
-  cv::Mat mat(static_cast<int>(img.height), static_cast<int>(img.width), img.channels == 3 ? CV_8UC3 : CV_8UC1,
-              const_cast<std::uint8_t*>(img.pixels.data()));
+  cv::Mat mat(static_cast<int>(img.height), static_cast<int>(img.width),
+              img.channels == 3 ? CV_8UC3 : CV_8UC1, const_cast<std::uint8_t*>(img.pixels.data()));
   cv::Mat bgr;
   if (img.channels == 3) {
     cv::cvtColor(mat, bgr, cv::COLOR_RGB2BGR);
@@ -284,7 +299,8 @@ Result<sc::Window> parseWindow(const std::string& text) {
   }
 }
 
-int runExport(const fs::path& path, int slice, int frame, int seriesIndex, const std::string& windowText, const fs::path& out) {
+int runExport(const fs::path& path, int slice, int frame, int seriesIndex, const std::string& windowText,
+              const fs::path& out) {
   std::optional<sc::Window> window;
   if (!windowText.empty()) {
     auto w = parseWindow(windowText);
@@ -306,20 +322,24 @@ int runExport(const fs::path& path, int slice, int frame, int seriesIndex, const
   if (!cat) return fail(cat.message());
   const auto all = cat->allSeries();
   if (all.empty()) {
-    if (!cat->errors.empty()) return fail(cat->errors.front().file.string() + ": " + cat->errors.front().reason);
+    if (!cat->errors.empty())
+      return fail(cat->errors.front().file.string() + ": " + cat->errors.front().reason);
     return fail(path.string() + ": no DICOM images found");
   }
   if (seriesIndex >= 0 && static_cast<std::size_t>(seriesIndex) >= all.size())
-    return fail(path.string() + ": --series " + std::to_string(seriesIndex) + " out of range (the folder holds " + std::to_string(all.size()) + " series)");
+    return fail(path.string() + ": --series " + std::to_string(seriesIndex) +
+                " out of range (the folder holds " + std::to_string(all.size()) + " series)");
   if (all.size() > 1 && seriesIndex < 0)
-    return fail(path.string() + ": holds " + std::to_string(all.size()) + " series; give the folder of one series or --series N (0 = newest)");
+    return fail(path.string() + ": holds " + std::to_string(all.size()) +
+                " series; give the folder of one series or --series N (0 = newest)");
   SeriesRead r = readSeries(*all[seriesIndex < 0 ? 0 : static_cast<std::size_t>(seriesIndex)]);
   if (!r.errors.empty()) return fail(r.errors.front().file.string() + ": " + r.errors.front().reason);
   if (hasGeometry(r.images)) {
     auto v = sc::buildSeriesVolume(std::move(r.images));
     if (!v) return fail(v.message());
     if (static_cast<unsigned>(slice) >= v->slices)
-      return fail(path.string() + ": slice " + std::to_string(slice) + " out of range (the series has " + std::to_string(v->slices) + " slices)");
+      return fail(path.string() + ": slice " + std::to_string(slice) + " out of range (the series has " +
+                  std::to_string(v->slices) + " slices)");
     const std::size_t per = static_cast<std::size_t>(v->columns) * v->rows;
     const float* base = v->voxels.data() + per * static_cast<std::size_t>(slice);
     sc::Window w{};
@@ -331,14 +351,16 @@ int runExport(const fs::path& path, int slice, int frame, int seriesIndex, const
       const auto s = sc::computeStats(*v);
       w = sc::Window{(s.min + s.max) / 2.0, std::max(1.0, s.max - s.min + 1.0)};
     }
-    const std::uint8_t* pad = v->padding.empty() ? nullptr : v->padding.data() + per * static_cast<std::size_t>(slice);
+    const std::uint8_t* pad =
+        v->padding.empty() ? nullptr : v->padding.data() + per * static_cast<std::size_t>(slice);
     const sc::Image8 img = sc::renderGrey(base, v->columns, v->rows, w, v->invertedForDisplay, pad);
     if (auto st = writePng(img, out); !st) return fail(st.message());
     return 0;
   }
   sortByInstance(r.images);
   if (static_cast<std::size_t>(slice) >= r.images.size())
-    return fail(path.string() + ": image " + std::to_string(slice) + " out of range (the series has " + std::to_string(r.images.size()) + " images)");
+    return fail(path.string() + ": image " + std::to_string(slice) + " out of range (the series has " +
+                std::to_string(r.images.size()) + " images)");
   auto img = sc::renderFrame(r.images[static_cast<std::size_t>(slice)], static_cast<unsigned>(frame), window);
   if (!img) return fail(img.message());
   if (auto st = writePng(*img, out); !st) return fail(st.message());
@@ -378,10 +400,13 @@ void registerScan(CLI::App& app, Outcome& outcome) {
   exp->add_option("path", args->path, "File or series folder")->required();
   exp->add_option("--slice", args->slice, "Slice index (series: in increasing position along the normal)");
   exp->add_option("--frame", args->frame, "Frame of a multi-frame image");
-  exp->add_option("--series", args->series, "Folder with several series: which one, 0 = newest (series date, then time)");
+  exp->add_option("--series", args->series,
+                  "Folder with several series: which one, 0 = newest (series date, then time)");
   exp->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
   exp->add_option("--out", args->out, "Output PNG")->required();
-  exp->callback([&outcome, args] { outcome.status = runExport(args->path, args->slice, args->frame, args->series, args->window, args->out); });
+  exp->callback([&outcome, args] {
+    outcome.status = runExport(args->path, args->slice, args->frame, args->series, args->window, args->out);
+  });
 
   auto* ph = scan->add_subcommand("phantom", "Write the demo patient (CT, MR, 3 DX) as DICOM");
   ph->add_option("--out", args->out, "Output folder")->required();

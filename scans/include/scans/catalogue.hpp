@@ -29,8 +29,8 @@ struct CatalogueSeries {
   std::string date;         // YYYYMMDD: SeriesDate, else StudyDate, else ContentDate
   std::string time;
   int seriesNumber = 0;
-  std::size_t imageCount = 0;  // instances (files) in the series
-  std::size_t frameCount = 0;  // frames over all instances
+  std::size_t imageCount = 0;                // instances (files) in the series
+  std::size_t frameCount = 0;                // frames over all instances
   std::vector<std::filesystem::path> files;  // sorted by path (not slice order)
 };
 

@@ -18,13 +18,14 @@ struct DicomWriteOptions {
   std::string extraWindowCentre;    // further pairs after the header's window, e.g. "400"
   std::string extraWindowWidth;     // e.g. "1800"
   std::string imageType = "ORIGINAL\\PRIMARY";
-  std::string viewPosition;         // DX: "AP", "LL"
-  std::string patientOrientation;   // DX: "L\F"
+  std::string viewPosition;        // DX: "AP", "LL"
+  std::string patientOrientation;  // DX: "L\F"
 };
 
 // Stored value = (value - intercept) / slope, rounded; padding pixels get the
 // header's paddingValue. Values that do not fit Bits Stored are an error.
 // Writes to `path` via a temporary name and a rename.
-Status writeScanImage(const ScanImage& image, const std::filesystem::path& path, const DicomWriteOptions& options = {});
+Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
+                      const DicomWriteOptions& options = {});
 
 }  // namespace ts::scans

@@ -24,7 +24,8 @@ std::uint8_t applyWindow(double value, const Window& window);
 // window, else its VOI LUT, else min..max; MONOCHROME1 is inverted so that
 // display is always "high = bright"; padding pixels are black. Colour: RGB
 // scaled from Bits Stored to 8 bits (a given window applies per channel).
-Result<Image8> renderFrame(const ScanImage& image, unsigned frame, const std::optional<Window>& window = std::nullopt);
+Result<Image8> renderFrame(const ScanImage& image, unsigned frame,
+                           const std::optional<Window>& window = std::nullopt);
 
 // Renders a grey slice of modality values (e.g. a volume slice); padding
 // mask optional (same size, 1 = padding).

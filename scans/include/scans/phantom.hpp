@@ -18,8 +18,26 @@ namespace ts::scans::phantom {
 inline constexpr const char* kUidRoot = "2.25.168959166321096273654168891292586576915";
 
 enum class Tissue {
-  Air, Fat, Muscle, AbdominalFat, Bowel, Liver, Spleen, StomachWall, StomachGas, KidneyCortex, KidneyMedulla, RenalPelvis,
-  CorticalBone, CancellousBone, Disc, Csf, Aorta, Ivc, PortalVein, HepaticVein,
+  Air,
+  Fat,
+  Muscle,
+  AbdominalFat,
+  Bowel,
+  Liver,
+  Spleen,
+  StomachWall,
+  StomachGas,
+  KidneyCortex,
+  KidneyMedulla,
+  RenalPelvis,
+  CorticalBone,
+  CancellousBone,
+  Disc,
+  Csf,
+  Aorta,
+  Ivc,
+  PortalVein,
+  HepaticVein,
 };
 
 // Tissue at an LPS point (mm).

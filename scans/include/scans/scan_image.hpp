@@ -28,9 +28,9 @@ struct VoiLut {
 
 // Plane geometry of the first frame. Patient coordinates are DICOM LPS, mm.
 struct PlaneGeometry {
-  bool hasPosition = false;     // ImagePositionPatient present
-  bool hasOrientation = false;  // ImageOrientationPatient present
-  std::array<double, 3> position{0.0, 0.0, 0.0};  // centre of pixel (0,0)
+  bool hasPosition = false;                              // ImagePositionPatient present
+  bool hasOrientation = false;                           // ImageOrientationPatient present
+  std::array<double, 3> position{0.0, 0.0, 0.0};         // centre of pixel (0,0)
   std::array<double, 3> rowDirection{1.0, 0.0, 0.0};     // along a row (increasing column index)
   std::array<double, 3> columnDirection{0.0, 1.0, 0.0};  // down a column (increasing row index)
   // Distance between centres of adjacent columns (x) and rows (y), mm.
@@ -52,7 +52,7 @@ struct ScanHeader {
   std::string modality;
   std::string studyDescription;
   std::string seriesDescription;
-  std::string studyDate;   // YYYYMMDD as in the file ("" when absent)
+  std::string studyDate;  // YYYYMMDD as in the file ("" when absent)
   std::string studyTime;
   std::string seriesDate;
   std::string seriesTime;
@@ -96,7 +96,7 @@ struct ScanHeader {
 // conversion to RGB (no rescale), interleaved.
 struct ScanImage {
   ScanHeader header;
-  unsigned samples = 1;  // 1 (grey) or 3 (RGB) per pixel after conversion
+  unsigned samples = 1;     // 1 (grey) or 3 (RGB) per pixel after conversion
   unsigned sampleBits = 0;  // significant bits of the decoded samples (colour: 8 or 16 after a palette)
   // frames × rows × columns × samples, row-major, frame slowest.
   std::vector<float> values;

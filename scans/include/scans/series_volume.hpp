@@ -23,23 +23,23 @@ struct SeriesVolume {
   std::string seriesInstanceUid;
   std::string modality;
   std::string seriesDescription;
-  unsigned columns = 0;  // size x
-  unsigned rows = 0;     // size y
-  unsigned slices = 0;   // size z
+  unsigned columns = 0;                          // size x
+  unsigned rows = 0;                             // size y
+  unsigned slices = 0;                           // size z
   std::array<double, 3> spacing{1.0, 1.0, 1.0};  // x, y, z (mm); z = |step| (mean gap)
   std::array<double, 3> origin{0.0, 0.0, 0.0};   // centre of voxel (0,0,0), LPS mm
   std::array<double, 3> rowDirection{1.0, 0.0, 0.0};
   std::array<double, 3> columnDirection{0.0, 1.0, 0.0};
-  std::array<double, 3> normal{0.0, 0.0, 1.0};      // rowDirection × columnDirection
-  std::array<double, 3> sliceStep{0.0, 0.0, 1.0};   // mm between consecutive slices
-  std::array<double, 16> indexToPatient{};          // row-major 4×4
+  std::array<double, 3> normal{0.0, 0.0, 1.0};     // rowDirection × columnDirection
+  std::array<double, 3> sliceStep{0.0, 0.0, 1.0};  // mm between consecutive slices
+  std::array<double, 16> indexToPatient{};         // row-major 4×4
   std::vector<float> voxels;
   // Padding voxels (from Pixel Padding Value) are stored as `paddingFill`
   // (the smallest real value), flagged here (1 = padding); empty when none.
   std::vector<std::uint8_t> padding;
   float paddingFill = 0.0f;
-  std::optional<Window> window;            // first slice's file window
-  bool invertedForDisplay = false;         // MONOCHROME1
+  std::optional<Window> window;              // first slice's file window
+  bool invertedForDisplay = false;           // MONOCHROME1
   std::vector<std::string> sopInstanceUids;  // in slice order
   std::vector<std::filesystem::path> files;  // in slice order
   std::vector<std::string> warnings;         // non-uniform spacing, gantry tilt
