@@ -234,7 +234,7 @@ class Walker {
   }
 
  private:
-  static constexpr std::uint64_t kWindow = 64 * 1024;
+  static constexpr std::uint64_t kWindow = std::uint64_t{64} * 1024;
   std::istream& in_;
   std::uint64_t size_;
   std::vector<char> window_;

@@ -236,6 +236,7 @@ Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& 
     headers.push_back(std::move(h.value()));
   }
   std::vector<const ScanHeader*> ptrs;
+  ptrs.reserve(headers.size());
   for (const auto& h : headers) ptrs.push_back(&h);
   auto plan = planSeries(ptrs);
   if (!plan) return plan.error();

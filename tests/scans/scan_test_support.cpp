@@ -196,3 +196,9 @@ int runCommand(const std::string& command, std::string& output) {
 }
 
 }  // namespace ts::scans::test
+
+// Under LeakSanitizer (asan preset): GDCM 3.0.21 leaks small buffers on its
+// error paths (JPEG-LS header parsing of corrupt data, a failed
+// ImageChangeTransferSyntax::Change). Those are the library's, not ours.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libgdcm\n"; }
