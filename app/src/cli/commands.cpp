@@ -13,6 +13,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerDevices(app, outcome);
   registerRender(app, outcome);
   registerDemo(app, outcome);
+  registerTrack(app, outcome);
 }
 
 }  // namespace ts::cli
