@@ -17,6 +17,7 @@ void registerDevices(CLI::App& app, Outcome& outcome);
 void registerRender(CLI::App& app, Outcome& outcome);
 void registerDemo(CLI::App& app, Outcome& outcome);
 void registerTrack(CLI::App& app, Outcome& outcome);
+void registerSim(CLI::App& app, Outcome& outcome);
 // Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 

@@ -14,6 +14,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerRender(app, outcome);
   registerDemo(app, outcome);
   registerTrack(app, outcome);
+  registerSim(app, outcome);
 }
 
 }  // namespace ts::cli

@@ -1,0 +1,69 @@
+#pragma once
+// The simulated endoscope's motion script (docs/SIM.md, issue 3 §3): frame
+// format, the tools' keyframes (tip, entry, jaw angle, handle switches) and
+// optional scene knobs. Keyframes are interpolated linearly and held after
+// the last (and before the first).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/result.hpp"
+
+namespace ts::sim {
+
+struct Keyframe {
+  double t = 0;                         // s
+  Eigen::Vector3d tip{0, 0, 70};        // strip marker centre on the shaft axis, mm, camera frame
+  Eigen::Vector3d entry{-60, -40, 0};   // trocar: the shaft runs from the tip towards it
+  double jawDeg = 0;                    // opening angle between the two blades
+  std::array<bool, 2> switches{false, false};  // the handle's two buttons
+};
+
+struct ToolTrack {
+  std::string name;  // matches a tool in tools.toml
+  std::vector<Keyframe> keyframes;  // t strictly increasing, at least one
+};
+
+// Optional [scene] table; defaults in brackets.
+struct SceneOptions {
+  double noiseSigma = 2.0;        // Gaussian sensor noise, levels of 255 [2]
+  double vignetting = 0.35;       // brightness loss at the FOV edge, 0..1 [0.35]
+  double fovRadiusFrac = 0.48;    // FOV radius / min(width, height) when the calibration has none [0.48]
+  int motionBlur = 1;             // sub-frames averaged per frame, 1 = off [1]
+  double shutter = 0.5;           // exposure as a fraction of the frame period (motion blur) [0.5]
+  int supersample = 3;            // render at n x n and area-average (anti-aliasing) [3]
+  bool distortion = true;         // apply the calibration's distortion coefficients [true]
+  bool tissue = true;             // the abdomen meshes [true]
+  bool autoExposure = true;       // light reference distance follows the nearest tool tip [true]
+  double lightReferenceMm = 60;   // distance of unit light intensity when autoExposure is off [60]
+  double ambient = 0.12;          // [0.12]
+  double specular = 0.3;          // [0.3]
+  double shininess = 40;          // [40]
+  std::uint32_t seed = 1;         // noise and tissue texture [1]
+};
+
+struct MotionScript {
+  std::string source;  // file name, for messages
+  double durationS = 1;
+  double fps = 30;
+  int width = 640, height = 480;
+  SceneOptions scene;
+  std::vector<ToolTrack> tools;
+
+  [[nodiscard]] int frameCount() const;  // round(duration * fps), at least 1
+  [[nodiscard]] double frameTime(int frame) const { return frame / fps; }
+};
+
+// The pose of one tool at time t (s): linear between keyframes, held outside them.
+// Switches are not interpolated: the value of the last keyframe at or before t.
+Keyframe poseAt(const ToolTrack& track, double t);
+
+Result<MotionScript> parseMotionScript(std::string_view text, const std::string& sourceName);
+Result<MotionScript> loadMotionScript(const std::filesystem::path& path);
+
+}  // namespace ts::sim

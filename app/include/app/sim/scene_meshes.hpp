@@ -1,0 +1,46 @@
+#pragma once
+// Meshes of the simulated abdomen and instruments (docs/SIM.md). Organs are
+// deformed ellipsoids with per-vertex colour variation (mottling and bluish
+// veins) standing in for texture; a tool is a long grey shaft, the coloured
+// strip marker centred on the tip, a short distal housing and two jaw blades.
+// Tool meshes are built in the tool frame: origin at the tip (strip centre on
+// the axis), +z along the shaft towards the entry (trocar), blades towards -z.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <glm/glm.hpp>
+
+#include "app/vision/tool_spec.hpp"
+#include "engine/mesh.hpp"
+
+namespace ts::sim {
+
+struct Organ {
+  glm::vec3 centre;  // mm, camera frame
+  glm::vec3 radii;   // ellipsoid semi-axes, mm
+  glm::vec3 rgb;     // base albedo 0..1
+  float bumpiness;   // relative radial displacement amplitude
+};
+
+// The abdomen: organs whose nearest surfaces are 120-200 mm from the lens, behind the tools.
+std::vector<Organ> abdomenLayout();
+gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, int slices = 128, int stacks = 64);
+
+// The marker colour: the hue at the centre of the tool's range, saturation 0.9, value 1 (RGB 0..1).
+glm::vec3 markerColour(const vision::ToolSpec& tool);
+
+struct ToolGeometry {
+  double shaftLengthMm = 400;  // from the marker's proximal edge towards (and past) the entry
+  double housingMm = 2.0;      // shaft beyond the marker up to the jaw hinge
+  double jawLengthMm = 10.0;
+  double jawWidthFrac = 0.75;      // of the diameter
+  double jawThicknessFrac = 0.35;  // of the diameter
+};
+
+// Rotation whose columns are the tool frame's axes in the camera frame: z along
+// the shaft towards `entry`, x in the plane of the shaft and the view ray (the
+// jaw hinge axis), so the blades open across the image.
+Eigen::Matrix3d toolFrame(const Eigen::Vector3d& tip, const Eigen::Vector3d& entry);
+
+}  // namespace ts::sim

@@ -1,0 +1,102 @@
+#pragma once
+// The simulated endoscope (issue 3 §3, docs/SIM.md): renders the motion
+// script's scene with the engine (pinhole, supersampled), then on the CPU
+// applies lens distortion (cv::remap), vignetting, the circular FOV and
+// seeded Gaussian sensor noise, and reports the ground truth per tool.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "app/sim/motion_script.hpp"
+#include "app/sim/video_source.hpp"
+#include "app/vision/camera_intrinsics.hpp"
+#include "app/vision/tool_spec.hpp"
+#include "core/result.hpp"
+#include "engine/context.hpp"
+
+namespace ts::sim {
+
+struct ToolTruth {
+  std::string tool;
+  bool visible = false;              // in front of the camera and the tip's pixel inside the FOV circle
+  Eigen::Vector3d positionMm{0, 0, 0};  // strip centre on the axis, camera frame
+  Eigen::Vector3d axis{0, 0, 1};     // unit, from the tip towards the entry
+  Eigen::Vector2d pixel{0, 0};       // projection of positionMm, with the camera's distortion
+  double breadthPx = 0;              // distance between the two silhouette lines at the tip (undistorted, x fx)
+  double jawDeg = 0;
+  std::array<bool, 2> switches{false, false};
+};
+
+struct SimFrame {
+  cv::Mat image;  // BGR8, the script's size
+  std::vector<ToolTruth> truth;
+  int index = 0;
+  double timeMs = 0;
+};
+
+// The camera at the script's frame size: the calibration scaled when its size differs.
+vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height);
+
+// Truth for one tool pose (no rendering).
+ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool, const Keyframe& pose);
+
+class Simulator {
+ public:
+  // `tools` must name every tool of the script; `camera` must have the script's size
+  // (see fitCameraToSize). Without an FOV circle in `camera`, one of radius
+  // fov_radius·min(w, h) at the image centre is used (and reported by camera()).
+  static Result<std::unique_ptr<Simulator>> create(const gfx::Context& ctx, MotionScript script,
+                                                   std::vector<vision::ToolSpec> tools,
+                                                   vision::CameraIntrinsics camera);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  [[nodiscard]] int frameCount() const { return script_.frameCount(); }
+  [[nodiscard]] const MotionScript& script() const { return script_; }
+  // The camera the frames are taken with (distortion cleared when the script turns it off).
+  [[nodiscard]] const vision::CameraIntrinsics& camera() const { return camera_; }
+
+  // Frame i: render at t = i / fps (averaging sub-frames with motion blur), then post-process.
+  Result<SimFrame> frame(int index);
+  // The two halves of frame(): the noise-free radiance (CV_32FC3, 0-255, distorted,
+  // before vignetting, FOV and noise) at time tS, and the sensor (vignetting, FOV,
+  // noise seeded by the script's seed and the frame index) turning it into BGR8.
+  Result<cv::Mat> renderRadiance(double tS);
+  [[nodiscard]] cv::Mat expose(const cv::Mat& radiance, int frameIndex) const;
+  [[nodiscard]] std::vector<ToolTruth> truthAt(double tS) const;
+
+ private:
+  Simulator() = default;
+  struct Gpu;
+  Status renderPinhole(double tS, cv::Mat& accumulate);
+
+  MotionScript script_;
+  std::vector<vision::ToolSpec> specs_;   // one per script tool, in script order
+  vision::CameraIntrinsics camera_;
+  std::unique_ptr<Gpu> gpu_;
+  int padX_ = 0, padY_ = 0;   // canvas margin rendered around the frame for distortion
+  cv::Mat mapX_, mapY_;       // output pixel -> canvas pixel (empty without distortion)
+  cv::Mat sensorGain_;        // CV_32F: vignetting x FOV coverage
+};
+
+// The simulator as a VideoSource (frames 0 .. frameCount-1).
+class SimulatorSource final : public VideoSource {
+ public:
+  explicit SimulatorSource(Simulator& sim) : sim_(sim) {}
+  Result<bool> next(VideoFrame& frame) override;
+  [[nodiscard]] int width() const override { return sim_.camera().width; }
+  [[nodiscard]] int height() const override { return sim_.camera().height; }
+  [[nodiscard]] const std::vector<ToolTruth>& lastTruth() const { return truth_; }
+
+ private:
+  Simulator& sim_;
+  int next_ = 0;
+  std::vector<ToolTruth> truth_;
+};
+
+}  // namespace ts::sim

@@ -1,0 +1,171 @@
+// toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames]
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "app/cli.hpp"
+#include "app/sim/simulator.hpp"
+#include "core/log.hpp"
+
+namespace ts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace tv = ts::vision;
+
+struct SimArgs {
+  std::string script, calibration, tools, out;
+  bool frames = false;
+};
+
+std::string fmt(double v, int prec) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", prec, v);
+  return buf;
+}
+
+// Files written under a temporary name and renamed once complete.
+struct Staged {
+  fs::path tmp, final;
+};
+
+Status commit(const std::vector<Staged>& files) {
+  for (const Staged& s : files) {
+    std::error_code ec;
+    if (fs::is_directory(s.final, ec)) fs::remove_all(s.final, ec);
+    fs::rename(s.tmp, s.final, ec);
+    if (ec) return makeError(s.final.string() + ": " + ec.message());
+  }
+  return {};
+}
+
+void discard(const std::vector<Staged>& files) {
+  for (const Staged& s : files) {
+    std::error_code ec;
+    fs::remove_all(s.tmp, ec);
+  }
+}
+
+int runSim(const SimArgs& a) {
+  auto script = sim::loadMotionScript(a.script);
+  if (!script) return fail(script.message());
+  auto tools = tv::loadToolSpecs(a.tools);
+  if (!tools) return fail(tools.message());
+  tv::CameraIntrinsics cam;
+  if (!a.calibration.empty()) {
+    auto c = tv::loadIntrinsics(a.calibration);
+    if (!c) return fail(c.message());
+    cam = *c;
+  } else {  // a 65° scope at the script's size
+    cam.width = script->width;
+    cam.height = script->height;
+    cam.fx = cam.fy = 500.0 * script->width / 640.0;
+    cam.cx = (script->width - 1) / 2.0;
+    cam.cy = (script->height - 1) / 2.0;
+  }
+  if (cam.width != script->width || cam.height != script->height) {
+    log::info("sim: calibration " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
+              " scaled to the script's " + std::to_string(script->width) + "x" + std::to_string(script->height));
+    cam = sim::fitCameraToSize(cam, script->width, script->height);
+  }
+  auto ctx = gfx::Context::create({});
+  if (!ctx) return fail(ctx.message());
+  auto simulator = sim::Simulator::create(**ctx, *script, *tools, cam);
+  if (!simulator) return fail(simulator.message());
+  sim::Simulator& s = **simulator;
+
+  const fs::path dir(a.out);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return fail(a.out + ": " + ec.message());
+  std::vector<Staged> staged{{dir / "truth.csv.part", dir / "truth.csv"}, {dir / "switches.csv.part", dir / "switches.csv"}};
+  std::ofstream truth(staged[0].tmp, std::ios::binary | std::ios::trunc), switches(staged[1].tmp, std::ios::binary | std::ios::trunc);
+  if (!truth || !switches) return fail(a.out + ": cannot be written");
+  truth << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm\n";
+  switches << "frame,t_ms,tool,switch1,switch2,jaw_deg\n";
+
+  bool frames = a.frames;
+  cv::VideoWriter video;
+  const fs::path videoTmp = dir / "video.part.mp4", framesTmp = dir / "frames.part";
+  if (!frames) {
+    video.open(videoTmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), script->fps,
+               cv::Size(script->width, script->height), true);
+    if (!video.isOpened()) {
+      std::cout << "sim: the mp4v codec is unavailable here, writing PNG frames to " << (dir / "frames").string()
+                << " instead\n";
+      frames = true;
+    } else {
+      staged.push_back({videoTmp, dir / "video.mp4"});
+    }
+  }
+  if (frames) {
+    fs::remove_all(framesTmp, ec);
+    fs::create_directories(framesTmp, ec);
+    if (ec) return fail(framesTmp.string() + ": " + ec.message());
+    staged.push_back({framesTmp, dir / "frames"});
+  }
+
+  const int n = s.frameCount();
+  for (int i = 0; i < n; ++i) {
+    auto f = s.frame(i);
+    if (!f) {
+      video.release();
+      discard(staged);
+      return fail(f.message());
+    }
+    if (frames) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d.png", i);
+      if (!cv::imwrite((framesTmp / name).string(), f->image)) {
+        discard(staged);
+        return fail((framesTmp / name).string() + ": cannot be written");
+      }
+    } else {
+      video.write(f->image);
+    }
+    for (const sim::ToolTruth& t : f->truth) {
+      truth << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.visible ? 1 : 0) << ',';
+      if (t.positionMm.z() > 1.0) {
+        truth << fmt(t.pixel.x(), 3) << ',' << fmt(t.pixel.y(), 3) << ',' << fmt(t.breadthPx, 3) << ','
+              << fmt(t.positionMm.x(), 3) << ',' << fmt(t.positionMm.y(), 3) << ',' << fmt(t.positionMm.z(), 3);
+      } else {
+        truth << ",,,,,";
+      }
+      truth << '\n';
+      switches << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.switches[0] ? 1 : 0) << ','
+               << (t.switches[1] ? 1 : 0) << ',' << fmt(t.jawDeg, 2) << '\n';
+    }
+  }
+  video.release();
+  truth.close();
+  switches.close();
+  if (!truth || !switches) {
+    discard(staged);
+    return fail(a.out + ": write failed");
+  }
+  if (auto st = commit(staged); !st) return fail(st.message());
+  std::cout << "sim: " << n << " frames -> " << (frames ? (dir / "frames").string() : (dir / "video.mp4").string())
+            << ", " << (dir / "truth.csv").string() << ", " << (dir / "switches.csv").string() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void registerSim(CLI::App& app, Outcome& outcome) {
+  auto args = std::make_shared<SimArgs>();
+  auto* sub = app.add_subcommand("sim", "Render a motion script with the simulated endoscope, with ground truth");
+  sub->add_option("SCRIPT", args->script, "motion script (TOML, docs/SIM.md)")->required();
+  sub->add_option("--calibration", args->calibration,
+                  "OpenCV FileStorage YAML (default: fx = fy = 500 px per 640 px width, centred)");
+  sub->add_option("--tools", args->tools, "tools.toml (colours, diameters)")->required();
+  sub->add_option("--out", args->out, "output directory")->required();
+  sub->add_flag("--frames", args->frames, "write PNG frames (DIR/frames/NNNNNN.png) instead of DIR/video.mp4");
+  sub->callback([&outcome, args] { outcome.status = runSim(*args); });
+}
+
+}  // namespace ts::cli

@@ -1,0 +1,255 @@
+#include "app/sim/motion_script.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace ts::sim {
+
+int MotionScript::frameCount() const { return std::max(1, static_cast<int>(std::lround(durationS * fps))); }
+
+Keyframe poseAt(const ToolTrack& track, double t) {
+  const auto& k = track.keyframes;
+  if (k.empty()) return {};
+  if (t <= k.front().t) return k.front();
+  if (t >= k.back().t) return k.back();
+  const auto hi = std::upper_bound(k.begin(), k.end(), t, [](double x, const Keyframe& f) { return x < f.t; });
+  const Keyframe& b = *hi;
+  const Keyframe& a = *(hi - 1);
+  const double s = (t - a.t) / (b.t - a.t);
+  Keyframe out;
+  out.t = t;
+  out.tip = a.tip + s * (b.tip - a.tip);
+  out.entry = a.entry + s * (b.entry - a.entry);
+  out.jawDeg = a.jawDeg + s * (b.jawDeg - a.jawDeg);
+  out.switches = a.switches;
+  return out;
+}
+
+namespace {
+
+std::string quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// Where a key lives, for messages: "script.toml: tool 0 'grasper': keyframe 2: tip: ...".
+struct Where {
+  std::string prefix;
+  Error err(const std::string& key, const std::string& why) const { return makeError(prefix + key + ": " + why); }
+};
+
+Status unknownKeys(const toml::table& t, const std::set<std::string>& known, const Where& w) {
+  for (auto&& [k, v] : t) {
+    (void)v;
+    if (!known.count(std::string(k.str()))) return w.err(std::string(k.str()), "unknown key");
+  }
+  return {};
+}
+
+Result<double> number(const toml::table& t, const std::string& key, const Where& w, double lo, double hi,
+                      std::optional<double> fallback = std::nullopt) {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (fallback) return *fallback;
+    return w.err(key, "missing");
+  }
+  if (!n->is_number()) return w.err(key, "expected a number");
+  const double v = *n->value<double>();
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream os;
+    os << "value " << v << " out of range [" << lo << ", " << hi << "]";
+    return w.err(key, os.str());
+  }
+  return v;
+}
+
+Result<bool> boolean(const toml::table& t, const std::string& key, const Where& w, bool fallback) {
+  const toml::node* n = t.get(key);
+  if (!n) return fallback;
+  if (!n->is_boolean()) return w.err(key, "expected true or false");
+  return *n->value<bool>();
+}
+
+Result<Eigen::Vector3d> vec3(const toml::table& t, const std::string& key, const Where& w) {
+  const toml::node* n = t.get(key);
+  if (!n) return w.err(key, "missing");
+  const toml::array* a = n->as_array();
+  if (!a) return w.err(key, "expected an array of 3 numbers");
+  if (a->size() != 3) return w.err(key, "expected 3 numbers, got " + std::to_string(a->size()));
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    const toml::node* e = a->get(static_cast<std::size_t>(i));
+    if (!e->is_number()) return w.err(key, "element " + std::to_string(i) + " is not a number");
+    v[i] = *e->value<double>();
+    if (!std::isfinite(v[i])) return w.err(key, "element " + std::to_string(i) + " is not finite");
+  }
+  return v;
+}
+
+Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
+  static const std::set<std::string> known{"noise_sigma", "vignetting", "fov_radius", "motion_blur", "shutter",
+                                           "supersample", "distortion", "tissue", "auto_exposure", "light_reference_mm",
+                                           "ambient", "specular", "shininess", "seed"};
+  if (auto st = unknownKeys(t, known, w); !st) return st.error();
+  SceneOptions o;
+#define TS_NUM(field, key, lo, hi)                                      \
+  {                                                                     \
+    auto v = number(t, key, w, lo, hi, static_cast<double>(o.field));   \
+    if (!v) return v.error();                                           \
+    o.field = static_cast<decltype(o.field)>(*v);                       \
+  }
+#define TS_BOOL(field, key)                  \
+  {                                          \
+    auto v = boolean(t, key, w, o.field);    \
+    if (!v) return v.error();                \
+    o.field = *v;                            \
+  }
+  TS_NUM(noiseSigma, "noise_sigma", 0.0, 50.0)
+  TS_NUM(vignetting, "vignetting", 0.0, 1.0)
+  TS_NUM(fovRadiusFrac, "fov_radius", 0.05, 2.0)
+  TS_NUM(shutter, "shutter", 0.0, 1.0)
+  TS_NUM(lightReferenceMm, "light_reference_mm", 1.0, 1000.0)
+  TS_NUM(ambient, "ambient", 0.0, 1.0)
+  TS_NUM(specular, "specular", 0.0, 4.0)
+  TS_NUM(shininess, "shininess", 1.0, 1000.0)
+  TS_BOOL(distortion, "distortion")
+  TS_BOOL(tissue, "tissue")
+  TS_BOOL(autoExposure, "auto_exposure")
+#undef TS_NUM
+#undef TS_BOOL
+  for (const char* key : {"motion_blur", "supersample", "seed"}) {
+    const toml::node* n = t.get(key);
+    if (!n) continue;
+    if (!n->is_integer()) return w.err(key, "expected an integer");
+    const std::int64_t v = *n->value<std::int64_t>();
+    const std::string k = key;
+    if (k == "motion_blur") {
+      if (v < 1 || v > 32) return w.err(k, "value " + std::to_string(v) + " out of range [1, 32]");
+      o.motionBlur = static_cast<int>(v);
+    } else if (k == "supersample") {
+      if (v < 1 || v > 4) return w.err(k, "value " + std::to_string(v) + " out of range [1, 4]");
+      o.supersample = static_cast<int>(v);
+    } else {
+      if (v < 0 || v > 0xffffffffLL) return w.err(k, "value " + std::to_string(v) + " out of range [0, 4294967295]");
+      o.seed = static_cast<std::uint32_t>(v);
+    }
+  }
+  return o;
+}
+
+Result<Keyframe> parseKeyframe(const toml::table& t, const Where& w) {
+  static const std::set<std::string> known{"t", "tip", "entry", "jaw_deg", "switch"};
+  if (auto st = unknownKeys(t, known, w); !st) return st.error();
+  Keyframe k;
+  auto time = number(t, "t", w, 0.0, 1e6);
+  if (!time) return time.error();
+  k.t = *time;
+  auto tip = vec3(t, "tip", w);
+  if (!tip) return tip.error();
+  k.tip = *tip;
+  auto entry = vec3(t, "entry", w);
+  if (!entry) return entry.error();
+  k.entry = *entry;
+  if ((k.entry - k.tip).norm() < 1.0) return w.err("entry", "must be at least 1 mm from tip");
+  auto jaw = number(t, "jaw_deg", w, 0.0, 120.0);
+  if (!jaw) return jaw.error();
+  k.jawDeg = *jaw;
+  const toml::node* s = t.get("switch");
+  if (!s) return w.err("switch", "missing");
+  const toml::array* a = s->as_array();
+  if (!a || a->size() != 2) return w.err("switch", "expected an array of 2 booleans");
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (!a->get(i)->is_boolean()) return w.err("switch", "element " + std::to_string(i) + " is not a boolean");
+    k.switches[i] = *a->get(i)->value<bool>();
+  }
+  return k;
+}
+
+}  // namespace
+
+Result<MotionScript> parseMotionScript(std::string_view text, const std::string& sourceName) {
+  toml::table root;
+  try {
+    root = toml::parse(text, sourceName);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << sourceName << ":" << e.source().begin.line << ": " << e.description();
+    return makeError(os.str());
+  }
+  const Where top{sourceName + ": "};
+  static const std::set<std::string> known{"duration_s", "fps", "width", "height", "tool", "scene"};
+  if (auto st = unknownKeys(root, known, top); !st) return st.error();
+  MotionScript s;
+  s.source = sourceName;
+  auto dur = number(root, "duration_s", top, 1e-3, 3600.0);
+  if (!dur) return dur.error();
+  s.durationS = *dur;
+  auto fps = number(root, "fps", top, 1.0, 1000.0);
+  if (!fps) return fps.error();
+  s.fps = *fps;
+  for (const char* key : {"width", "height"}) {
+    const toml::node* n = root.get(key);
+    if (!n) return top.err(key, "missing");
+    if (!n->is_integer()) return top.err(key, "expected an integer");
+    const std::int64_t v = *n->value<std::int64_t>();
+    if (v < 16 || v > 8192) return top.err(key, "value " + std::to_string(v) + " out of range [16, 8192]");
+    (std::string(key) == "width" ? s.width : s.height) = static_cast<int>(v);
+  }
+  if (const toml::node* sc = root.get("scene")) {
+    const toml::table* t = sc->as_table();
+    if (!t) return top.err("scene", "expected a table");
+    auto o = parseScene(*t, Where{sourceName + ": scene: "});
+    if (!o) return o.error();
+    s.scene = *o;
+  }
+  const toml::node* toolsNode = root.get("tool");
+  if (!toolsNode) return top.err("tool", "missing (no [[tool]] entries)");
+  const toml::array* tools = toolsNode->as_array();
+  if (!tools || tools->empty()) return top.err("tool", "expected [[tool]] entries");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < tools->size(); ++i) {
+    const toml::table* tt = tools->get(i)->as_table();
+    const std::string toolWhere = sourceName + ": tool " + std::to_string(i);
+    if (!tt) return makeError(toolWhere + ": expected a table");
+    ToolTrack track;
+    const toml::node* nameNode = tt->get("name");
+    if (!nameNode) return makeError(toolWhere + ": name: missing");
+    if (!nameNode->is_string() || nameNode->value<std::string>()->empty())
+      return makeError(toolWhere + ": name: expected a non-empty string");
+    track.name = *nameNode->value<std::string>();
+    const Where tw{toolWhere + " " + quote(track.name) + ": "};
+    if (!names.insert(track.name).second) return tw.err("name", "duplicate tool");
+    if (auto st = unknownKeys(*tt, {"name", "keyframes"}, tw); !st) return st.error();
+    const toml::node* kn = tt->get("keyframes");
+    if (!kn) return tw.err("keyframes", "missing");
+    const toml::array* ka = kn->as_array();
+    if (!ka || ka->empty()) return tw.err("keyframes", "expected a non-empty array of tables");
+    for (std::size_t j = 0; j < ka->size(); ++j) {
+      const Where kw{tw.prefix + "keyframe " + std::to_string(j) + ": "};
+      const toml::table* kt = ka->get(j)->as_table();
+      if (!kt) return makeError(kw.prefix + "expected a table { t = ..., tip = [...], ... }");
+      auto k = parseKeyframe(*kt, kw);
+      if (!k) return k.error();
+      if (!track.keyframes.empty() && !(k->t > track.keyframes.back().t)) {
+        std::ostringstream os;
+        os << "must increase (" << k->t << " after " << track.keyframes.back().t << ")";
+        return kw.err("t", os.str());
+      }
+      track.keyframes.push_back(*k);
+    }
+    s.tools.push_back(std::move(track));
+  }
+  return s;
+}
+
+Result<MotionScript> loadMotionScript(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(path.string() + ": cannot be read");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return parseMotionScript(os.str(), path.string());
+}
+
+}  // namespace ts::sim

@@ -1,0 +1,334 @@
+#include "app/sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/sim/scene_meshes.hpp"
+#include "engine/offscreen_target.hpp"
+#include "engine/renderer.hpp"
+
+namespace ts::sim {
+
+namespace tv = ts::vision;
+
+struct Simulator::Gpu {
+  std::unique_ptr<gfx::OffscreenTarget> target;
+  std::unique_ptr<gfx::Renderer> renderer;
+  std::vector<gfx::MeshHandle> organs;
+  std::vector<gfx::MeshHandle> markers;  // one per script tool
+  std::vector<gfx::MeshHandle> shafts;   // per tool (diameters differ)
+  std::vector<gfx::MeshHandle> housings;
+  std::vector<gfx::MeshHandle> jaws;
+  ToolGeometry geometry;
+  int canvasW = 0, canvasH = 0, supersample = 1;
+  gfx::FrameContent content;
+  cv::Mat hiFloat, lowFloat;
+};
+
+vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height) {
+  if (camera.width == width && camera.height == height) return camera;
+  vision::CameraIntrinsics c = camera;
+  const double sx = static_cast<double>(width) / camera.width, sy = static_cast<double>(height) / camera.height;
+  c.fx *= sx;
+  c.fy *= sy;
+  c.cx = (camera.cx + 0.5) * sx - 0.5;
+  c.cy = (camera.cy + 0.5) * sy - 0.5;
+  c.width = width;
+  c.height = height;
+  if (c.fov) {
+    c.fov->cx = (c.fov->cx + 0.5) * sx - 0.5;
+    c.fov->cy = (c.fov->cy + 0.5) * sy - 0.5;
+    c.fov->radius *= std::sqrt(sx * sy);
+  }
+  return c;
+}
+
+ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool, const Keyframe& pose) {
+  ToolTruth t;
+  t.tool = tool.name;
+  t.positionMm = pose.tip;
+  t.axis = (pose.entry - pose.tip).normalized();
+  t.jawDeg = pose.jawDeg;
+  t.switches = pose.switches;
+  const Eigen::Vector3d& c = pose.tip;
+  if (c.z() <= 1.0) return t;  // behind the near plane: not visible, no pixel
+  t.pixel = camera.project(c);
+  const tv::FovCircle fov = camera.fovOrFrame();
+  t.visible = std::hypot(t.pixel.x() - fov.cx, t.pixel.y() - fov.cy) <= fov.radius &&
+              t.pixel.x() >= -0.5 && t.pixel.y() >= -0.5 && t.pixel.x() <= camera.width - 0.5 &&
+              t.pixel.y() <= camera.height - 0.5;
+  // Silhouette: the two planes through the lens tangent to the shaft cylinder.
+  const double r = 0.5 * tool.diameterMm;
+  const Eigen::Vector3d p0 = c - c.dot(t.axis) * t.axis;  // lens -> nearest point of the axis line
+  const double h = p0.norm();
+  if (h > r) {
+    const Eigen::Vector3d e1 = p0 / h, e2 = t.axis.cross(e1);
+    const double cp = r / h, sp = std::sqrt(1.0 - cp * cp);
+    const Eigen::Vector3d xp(c.x() / c.z(), c.y() / c.z(), 1.0);
+    double sum = 0;
+    for (const double s : {1.0, -1.0}) {
+      const Eigen::Vector3d n = cp * e1 + s * sp * e2;
+      sum += std::abs(n.dot(xp)) / std::hypot(n.x(), n.y());
+    }
+    t.breadthPx = sum * camera.fx;
+  }
+  return t;
+}
+
+Simulator::~Simulator() {
+  if (gpu_ && gpu_->renderer) gpu_->renderer->waitIdle();
+}
+
+namespace {
+
+glm::mat4 toGlm(const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
+  glm::mat4 m(1.0f);
+  for (int c = 0; c < 3; ++c) {
+    for (int k = 0; k < 3; ++k) m[c][k] = static_cast<float>(r(k, c));
+    m[3][c] = static_cast<float>(t[c]);
+  }
+  return m;
+}
+
+glm::mat4 along(float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, z)); }
+
+}  // namespace
+
+Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, MotionScript script,
+                                                      std::vector<vision::ToolSpec> tools,
+                                                      vision::CameraIntrinsics camera) {
+  if (camera.width != script.width || camera.height != script.height) {
+    return makeError(script.source + ": width/height " + std::to_string(script.width) + "x" +
+                     std::to_string(script.height) + " differ from the camera's " + std::to_string(camera.width) +
+                     "x" + std::to_string(camera.height));
+  }
+  std::unique_ptr<Simulator> sim(new Simulator());
+  const SceneOptions& o = script.scene;
+  for (const ToolTrack& track : script.tools) {
+    const auto it = std::find_if(tools.begin(), tools.end(), [&](const tv::ToolSpec& s) { return s.name == track.name; });
+    if (it == tools.end()) {
+      std::string known;
+      for (const auto& s : tools) known += (known.empty() ? "" : ", ") + s.name;
+      return makeError(script.source + ": tool '" + track.name + "': name: not in the tools file (it has: " + known +
+                       ")");
+    }
+    sim->specs_.push_back(*it);
+  }
+  if (!o.distortion) camera.distortion.clear();
+  if (!camera.fov) {
+    camera.fov = tv::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
+                               o.fovRadiusFrac * std::min(camera.width, camera.height)};
+  }
+  sim->camera_ = camera;
+  const int w = camera.width, h = camera.height;
+  const tv::FovCircle fov = *camera.fov;
+
+  // Distortion: each output pixel looks up the pinhole canvas where its ray lands.
+  if (camera.hasDistortion()) {
+    sim->mapX_.create(h, w, CV_32F);
+    sim->mapY_.create(h, w, CV_32F);
+    double minX = 0, minY = 0, maxX = w - 1, maxY = h - 1;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        float mx = -1e4f, my = -1e4f;
+        if (std::hypot(x - fov.cx, y - fov.cy) <= fov.radius + 3.0) {
+          const Eigen::Vector2d n = camera.pixelToNormalized({x, y});
+          const double px = camera.fx * n.x() + camera.cx, py = camera.fy * n.y() + camera.cy;
+          minX = std::min(minX, px), maxX = std::max(maxX, px);
+          minY = std::min(minY, py), maxY = std::max(maxY, py);
+          mx = static_cast<float>(px), my = static_cast<float>(py);
+        }
+        sim->mapX_.at<float>(y, x) = mx;
+        sim->mapY_.at<float>(y, x) = my;
+      }
+    }
+    const auto pad = [](double lo, double hi, int size) {
+      const double need = std::max({0.0, -lo, hi - (size - 1)}) + 2.0;
+      return static_cast<int>(std::ceil(std::min(need, size / 2.0)));
+    };
+    sim->padX_ = pad(minX, maxX, w);
+    sim->padY_ = pad(minY, maxY, h);
+    sim->mapX_ += static_cast<float>(sim->padX_);
+    sim->mapY_ += static_cast<float>(sim->padY_);
+  }
+
+  // Sensor gain: vignetting (1 - v·(r/R)²) times the FOV disc's coverage (1 px ramp).
+  sim->sensorGain_.create(h, w, CV_32F);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double r = std::hypot(x - fov.cx, y - fov.cy);
+      const double cover = std::clamp(fov.radius - r + 0.5, 0.0, 1.0);
+      const double q = std::min(r / fov.radius, 1.0);
+      sim->sensorGain_.at<float>(y, x) = static_cast<float>(cover * (1.0 - o.vignetting * q * q));
+    }
+  }
+
+  auto gpu = std::make_unique<Gpu>();
+  gpu->supersample = o.supersample;
+  gpu->canvasW = w + 2 * sim->padX_;
+  gpu->canvasH = h + 2 * sim->padY_;
+  const int s = gpu->supersample;
+  auto target = gfx::OffscreenTarget::create(
+      ctx, {static_cast<std::uint32_t>(gpu->canvasW * s), static_cast<std::uint32_t>(gpu->canvasH * s)});
+  if (!target) return makeError("sim: " + target.message());
+  gpu->target = std::move(target).value();
+  gfx::Intrinsics hi;
+  hi.fx = camera.fx * s;
+  hi.fy = camera.fy * s;
+  hi.cx = s * (camera.cx + sim->padX_ + 0.5) - 0.5;
+  hi.cy = s * (camera.cy + sim->padY_ + 0.5) - 0.5;
+  hi.width = gpu->canvasW * s;
+  hi.height = gpu->canvasH * s;
+  auto renderer = gfx::Renderer::create(ctx, *gpu->target, hi);
+  if (!renderer) return makeError("sim: " + renderer.message());
+  gpu->renderer = std::move(renderer).value();
+  gfx::Renderer& r = *gpu->renderer;
+
+  if (o.tissue) {
+    const auto organs = abdomenLayout();
+    for (std::size_t i = 0; i < organs.size(); ++i) {
+      auto m = r.addMesh(makeOrganMesh(organs[i], o.seed * 31u + static_cast<std::uint32_t>(i)));
+      if (!m) return makeError("sim: " + m.message());
+      gpu->organs.push_back(*m);
+    }
+  }
+  const glm::vec4 steel(0.56f, 0.57f, 0.60f, 1.0f), darkSteel(0.42f, 0.43f, 0.46f, 1.0f);
+  const ToolGeometry& g = gpu->geometry;
+  for (const tv::ToolSpec& spec : sim->specs_) {
+    const float rad = static_cast<float>(0.5 * spec.diameterMm), wid = static_cast<float>(spec.markerWidthMm);
+    const float d = static_cast<float>(spec.diameterMm);
+    auto marker = r.addMesh(gfx::makeCylinder(rad, wid, glm::vec4(markerColour(spec), 1.0f), 128));
+    auto shaft = r.addMesh(gfx::makeCylinder(rad, static_cast<float>(g.shaftLengthMm), steel, 128));
+    auto housing = r.addMesh(gfx::makeCylinder(rad, static_cast<float>(g.housingMm), steel, 128));
+    auto jaw = r.addMesh(gfx::makeBox(
+        {d * static_cast<float>(g.jawWidthFrac), d * static_cast<float>(g.jawThicknessFrac),
+         static_cast<float>(g.jawLengthMm)},
+        darkSteel));
+    if (!marker || !shaft || !housing || !jaw) return makeError("sim: cannot upload the tool meshes");
+    gpu->markers.push_back(*marker);
+    gpu->shafts.push_back(*shaft);
+    gpu->housings.push_back(*housing);
+    gpu->jaws.push_back(*jaw);
+  }
+  sim->gpu_ = std::move(gpu);
+  sim->script_ = std::move(script);
+  return sim;
+}
+
+std::vector<ToolTruth> Simulator::truthAt(double tS) const {
+  std::vector<ToolTruth> out;
+  for (std::size_t i = 0; i < script_.tools.size(); ++i)
+    out.push_back(computeTruth(camera_, specs_[i], poseAt(script_.tools[i], tS)));
+  return out;
+}
+
+Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
+  Gpu& g = *gpu_;
+  gfx::FrameContent& f = g.content;
+  f.clear();
+  f.clearColor = glm::vec4(0, 0, 0, 1);
+  const SceneOptions& o = script_.scene;
+  for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, glm::mat4(1.0f), glm::vec4(1.0f)});
+  double nearest = 1e9;
+  for (std::size_t i = 0; i < script_.tools.size(); ++i) {
+    const Keyframe k = poseAt(script_.tools[i], tS);
+    if (k.tip.z() > 5.0) nearest = std::min(nearest, k.tip.z());
+    const tv::ToolSpec& spec = specs_[i];
+    const glm::mat4 tool = toGlm(toolFrame(k.tip, k.entry), k.tip);
+    const float w = static_cast<float>(spec.markerWidthMm), housing = static_cast<float>(g.geometry.housingMm);
+    const float shaft = static_cast<float>(g.geometry.shaftLengthMm), jawLen = static_cast<float>(g.geometry.jawLengthMm);
+    const float thick = static_cast<float>(spec.diameterMm * g.geometry.jawThicknessFrac);
+    f.meshes.push_back({g.markers[i], tool, glm::vec4(1.0f)});
+    f.meshes.push_back({g.shafts[i], tool * along(0.5f * w + 0.5f * shaft), glm::vec4(1.0f)});
+    f.meshes.push_back({g.housings[i], tool * along(-0.5f * w - 0.5f * housing), glm::vec4(1.0f)});
+    const float half = static_cast<float>(glm::radians(0.5 * k.jawDeg));
+    const glm::mat4 hinge = tool * along(-0.5f * w - housing);
+    for (const float side : {1.0f, -1.0f}) {
+      const glm::mat4 blade = hinge * glm::rotate(glm::mat4(1.0f), side * half, glm::vec3(1, 0, 0)) *
+                              glm::translate(glm::mat4(1.0f), glm::vec3(0, side * 0.5f * thick, -0.5f * jawLen));
+      f.meshes.push_back({g.jaws[i], blade, glm::vec4(1.0f)});
+    }
+  }
+  // Automatic light control: unit intensity at the nearest tool tip (else the fixed reference).
+  f.lighting.referenceMm = static_cast<float>(o.autoExposure && nearest < 1e8 ? std::clamp(nearest, 15.0, 400.0)
+                                                                              : o.lightReferenceMm);
+  f.lighting.ambient = static_cast<float>(o.ambient);
+  f.lighting.specular = static_cast<float>(o.specular);
+  f.lighting.shininess = static_cast<float>(o.shininess);
+  auto img = g.renderer->renderAndRead(f);
+  if (!img) return makeError("sim: " + img.message());
+  img->convertTo(g.hiFloat, CV_32FC3);
+  if (g.supersample > 1) {
+    cv::resize(g.hiFloat, g.lowFloat, cv::Size(g.canvasW, g.canvasH), 0, 0, cv::INTER_AREA);
+  } else {
+    g.hiFloat.copyTo(g.lowFloat);
+  }
+  if (accumulate.empty()) accumulate = cv::Mat::zeros(g.canvasH, g.canvasW, CV_32FC3);
+  accumulate += g.lowFloat;
+  return {};
+}
+
+Result<cv::Mat> Simulator::renderRadiance(double tS) {
+  const SceneOptions& o = script_.scene;
+  cv::Mat acc;
+  const int n = std::max(1, o.motionBlur);
+  for (int k = 0; k < n; ++k) {
+    const double t = n == 1 ? tS : tS + ((k + 0.5) / n - 0.5) * o.shutter / script_.fps;
+    if (auto st = renderPinhole(t, acc); !st) return st.error();
+  }
+  if (n > 1) acc *= 1.0 / n;
+  if (mapX_.empty()) return acc;
+  cv::Mat out;
+  cv::remap(acc, out, mapX_, mapY_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return out;
+}
+
+cv::Mat Simulator::expose(const cv::Mat& radiance, int frameIndex) const {
+  cv::Mat gain3, lit;
+  cv::merge(std::vector<cv::Mat>{sensorGain_, sensorGain_, sensorGain_}, gain3);
+  cv::multiply(radiance, gain3, lit);
+  const double sigma = script_.scene.noiseSigma;
+  if (sigma > 0) {
+    // Deterministic: the stream depends only on the seed and the frame index.
+    cv::RNG rng((static_cast<std::uint64_t>(script_.scene.seed) << 32) ^
+                (static_cast<std::uint64_t>(frameIndex) * 0x9E3779B97F4A7C15ull) ^ 0x5DEECE66Dull);
+    cv::Mat noise(lit.size(), CV_32FC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+    cv::Mat inside;
+    cv::compare(sensorGain_, 0.0, inside, cv::CMP_GT);
+    cv::add(lit, noise, lit, inside);
+  }
+  cv::Mat out;
+  lit.convertTo(out, CV_8UC3);  // rounds and saturates
+  return out;
+}
+
+Result<SimFrame> Simulator::frame(int index) {
+  const double t = script_.frameTime(index);
+  auto radiance = renderRadiance(t);
+  if (!radiance) return radiance.error();
+  SimFrame f;
+  f.image = expose(*radiance, index);
+  f.truth = truthAt(t);
+  f.index = index;
+  f.timeMs = 1000.0 * t;
+  return f;
+}
+
+Result<bool> SimulatorSource::next(VideoFrame& frame) {
+  if (next_ >= sim_.frameCount()) return false;
+  auto f = sim_.frame(next_);
+  if (!f) return f.error();
+  frame.bgr = f->image;
+  frame.index = f->index;
+  frame.timeMs = f->timeMs;
+  truth_ = std::move(f->truth);
+  ++next_;
+  return true;
+}
+
+}  // namespace ts::sim

@@ -1,0 +1,214 @@
+// Rendered frames of the simulated endoscope (engine, lavapipe): the marker
+// lands on its true pixel, the FOV outside is black, the noise is seeded.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "app/sim/simulator.hpp"
+#include "vulkan_fixture.hpp"
+
+namespace ts::sim {
+namespace {
+
+vision::ToolSpec blueTool() {
+  vision::ToolSpec s;
+  s.name = "grasper";
+  s.hueLoDeg = 200;
+  s.hueHiDeg = 250;
+  return s;
+}
+
+vision::CameraIntrinsics camera(int w, int h) {
+  vision::CameraIntrinsics c;
+  c.width = w;
+  c.height = h;
+  c.fx = c.fy = 500.0 * w / 640.0;
+  c.cx = (w - 1) / 2.0;
+  c.cy = (h - 1) / 2.0;
+  return c;
+}
+
+MotionScript staticScript(int w, int h, const Eigen::Vector3d& tip, const Eigen::Vector3d& entry) {
+  MotionScript s;
+  s.source = "test";
+  s.width = w;
+  s.height = h;
+  s.durationS = 1;
+  ToolTrack t;
+  t.name = "grasper";
+  Keyframe k;
+  k.tip = tip;
+  k.entry = entry;
+  k.jawDeg = 25;
+  t.keyframes.push_back(k);
+  s.tools.push_back(t);
+  return s;
+}
+
+// Centroid of the pixels that pass the tool's colour test.
+cv::Point2d markerCentroid(const cv::Mat& bgr, const vision::ToolSpec& spec, int* count) {
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int y = 0; y < bgr.rows; ++y) {
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      if (spec.acceptsColour(p[0], p[1], p[2])) sx += x, sy += y, ++n;
+    }
+  }
+  *count = n;
+  return n ? cv::Point2d(sx / n, sy / n) : cv::Point2d(-1, -1);
+}
+
+class SimRender : public ts::testing::VulkanTest {};
+
+TEST_F(SimRender, MarkerCentroidOnTheTruthPixel) {
+  // The shaft across the view, so the strip's visible half is centred on its axis.
+  for (const Eigen::Vector3d& tip : {Eigen::Vector3d(6, -4, 50), Eigen::Vector3d(-12, 8, 80)}) {
+    MotionScript s = staticScript(320, 240, tip, tip + Eigen::Vector3d(-80, -50, 0));
+    s.scene.noiseSigma = 0;
+    auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+    ASSERT_TRUE(sim.ok()) << sim.message();
+    auto f = (*sim)->frame(0);
+    ASSERT_TRUE(f.ok()) << f.message();
+    ASSERT_EQ(f->image.type(), CV_8UC3);
+    ASSERT_EQ(f->image.size(), cv::Size(320, 240));
+    ASSERT_EQ(f->truth.size(), 1u);
+    ASSERT_TRUE(f->truth[0].visible);
+    int n = 0;
+    const cv::Point2d c = markerCentroid(f->image, blueTool(), &n);
+    // The strip is 2 mm x 5 mm: its area in px is about breadth x (2/5) breadth.
+    const double b = f->truth[0].breadthPx;
+    EXPECT_GT(n, 0.6 * 0.4 * b * b);
+    EXPECT_LT(n, 1.4 * 0.4 * b * b);
+    EXPECT_NEAR(c.x, f->truth[0].pixel.x(), 1.0);
+    EXPECT_NEAR(c.y, f->truth[0].pixel.y(), 1.0);
+  }
+}
+
+TEST_F(SimRender, MarkerOnTheTruthPixelWithDistortion) {
+  vision::CameraIntrinsics cam = camera(320, 240);
+  cam.distortion = {-0.28, 0.06, 0, 0, 0};
+  const Eigen::Vector3d tip(18, 10, 50);  // far off axis, where k1 moves it by several px
+  MotionScript s = staticScript(320, 240, tip, tip + Eigen::Vector3d(-80, 50, 0));
+  s.scene.noiseSigma = 0;
+  auto sim = Simulator::create(ctx(), s, {blueTool()}, cam);
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  auto f = (*sim)->frame(0);
+  ASSERT_TRUE(f.ok()) << f.message();
+  const Eigen::Vector2d pinhole(cam.fx * tip.x() / tip.z() + cam.cx, cam.fy * tip.y() / tip.z() + cam.cy);
+  ASSERT_GT((f->truth[0].pixel - pinhole).norm(), 5.0);  // the distortion matters here
+  int n = 0;
+  const cv::Point2d c = markerCentroid(f->image, blueTool(), &n);
+  ASSERT_GT(n, 20);
+  EXPECT_NEAR(c.x, f->truth[0].pixel.x(), 1.0);
+  EXPECT_NEAR(c.y, f->truth[0].pixel.y(), 1.0);
+}
+
+TEST_F(SimRender, OutsideTheFovIsBlackAndTheTissueIsLit) {
+  MotionScript s = staticScript(320, 240, {0, 0, 60}, {-60, -40, 0});
+  s.scene.supersample = 1;
+  auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  const vision::FovCircle fov = *(*sim)->camera().fov;
+  EXPECT_NEAR(fov.radius, 0.48 * 240, 1e-9);
+  auto f = (*sim)->frame(0);
+  ASSERT_TRUE(f.ok()) << f.message();
+  int outside = 0, outsideLit = 0, inside = 0, insideLit = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      const double r = std::hypot(x - fov.cx, y - fov.cy);
+      const cv::Vec3b p = f->image.at<cv::Vec3b>(y, x);
+      const bool lit = p[0] + p[1] + p[2] > 0;
+      if (r > fov.radius + 0.5) ++outside, outsideLit += lit;
+      if (r < fov.radius - 2) ++inside, insideLit += (p[0] + p[1] + p[2] > 30);
+    }
+  }
+  EXPECT_GT(outside, 10000);
+  EXPECT_EQ(outsideLit, 0);
+  EXPECT_GT(insideLit, 0.95 * inside);  // tissue fills the view, no black holes
+  // Tissue is reddish: mean R > G, B inside the FOV.
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8U);
+  cv::circle(mask, cv::Point(160, 120), 100, cv::Scalar(255), cv::FILLED);
+  const cv::Scalar m = cv::mean(f->image, mask);
+  EXPECT_GT(m[2], m[1]);
+  EXPECT_GT(m[2], m[0]);
+}
+
+TEST_F(SimRender, NoiseIsSeededAndHasItsSigma) {
+  MotionScript s = staticScript(320, 240, {0, 0, 60}, {-60, -40, 0});
+  s.scene.supersample = 1;
+  s.scene.noiseSigma = 3.0;
+  s.scene.seed = 7;
+  auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  auto radiance = (*sim)->renderRadiance(0.0);
+  ASSERT_TRUE(radiance.ok()) << radiance.message();
+  const cv::Mat a = (*sim)->expose(*radiance, 0), b = (*sim)->expose(*radiance, 0), c = (*sim)->expose(*radiance, 1);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
+  auto again = (*sim)->frame(0);  // the whole path is deterministic too
+  ASSERT_TRUE(again.ok()) << again.message();
+  EXPECT_EQ(cv::norm(again->image, a, cv::NORM_INF), 0.0);
+
+  s.scene.seed = 8;
+  auto other = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  ASSERT_TRUE(other.ok()) << other.message();
+  EXPECT_GT(cv::norm((*other)->expose(*radiance, 0), a, cv::NORM_L1), 0.0);
+
+  // Noise statistics against the noise-free exposure, away from clipping.
+  s.scene.noiseSigma = 0;
+  auto clean = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  ASSERT_TRUE(clean.ok()) << clean.message();
+  const cv::Mat z = (*clean)->expose(*radiance, 0);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      for (int ch = 0; ch < 3; ++ch) {
+        const int v0 = z.at<cv::Vec3b>(y, x)[ch];
+        if (v0 < 20 || v0 > 235) continue;
+        const double d = a.at<cv::Vec3b>(y, x)[ch] - v0;
+        sum += d, sum2 += d * d, ++n;
+      }
+    }
+  }
+  ASSERT_GT(n, 10000);
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 0.1);
+  EXPECT_NEAR(sd, 3.0, 0.3);
+}
+
+TEST_F(SimRender, MotionBlurSmearsAMovingMarker) {
+  MotionScript s = staticScript(320, 240, {-30, 0, 60}, {-110, -40, 10});
+  Keyframe end = s.tools[0].keyframes[0];
+  end.t = 1.0;
+  end.tip = {30, 0, 60};  // 60 mm/s: 2 mm per frame at 30 fps, 8 px
+  end.entry = {-50, -40, 10};
+  s.tools[0].keyframes.push_back(end);
+  s.scene.noiseSigma = 0;
+  s.scene.tissue = false;
+  s.scene.supersample = 2;
+  auto sharp = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  s.scene.motionBlur = 8;
+  s.scene.shutter = 1.0;
+  auto blurred = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+  ASSERT_TRUE(sharp.ok() && blurred.ok());
+  auto a = (*sharp)->frame(15), b = (*blurred)->frame(15);
+  ASSERT_TRUE(a.ok() && b.ok());
+  // Blur spreads the marker over more columns; the truth (mid-exposure) stays put.
+  const auto columns = [](const cv::Mat& img) {
+    int lo = img.cols, hi = -1;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+        if (p[0] > 40 && p[0] > p[2] + 40) lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+    return hi - lo;
+  };
+  EXPECT_GE(columns(b->image), columns(a->image) + 3);
+  EXPECT_EQ(a->truth[0].pixel, b->truth[0].pixel);
+}
+
+}  // namespace
+}  // namespace ts::sim
