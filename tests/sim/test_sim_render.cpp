@@ -86,23 +86,55 @@ TEST_F(SimRender, MarkerCentroidOnTheTruthPixel) {
   }
 }
 
-TEST_F(SimRender, MarkerOnTheTruthPixelWithDistortion) {
+// The distorted frame is the pinhole frame moved by the lens model: the marker's
+// centroid with distortion is where the distortion takes the pinhole centroid.
+TEST_F(SimRender, DistortionMovesTheMarkerByTheLensModel) {
   vision::CameraIntrinsics cam = camera(320, 240);
   cam.distortion = {-0.28, 0.06, 0, 0, 0};
   const Eigen::Vector3d tip(18, 10, 50);  // far off axis, where k1 moves it by several px
   MotionScript s = staticScript(320, 240, tip, tip + Eigen::Vector3d(-80, 50, 0));
   s.scene.noiseSigma = 0;
-  auto sim = Simulator::create(ctx(), s, {blueTool()}, cam);
-  ASSERT_TRUE(sim.ok()) << sim.message();
-  auto f = (*sim)->frame(0);
-  ASSERT_TRUE(f.ok()) << f.message();
-  const Eigen::Vector2d pinhole(cam.fx * tip.x() / tip.z() + cam.cx, cam.fy * tip.y() / tip.z() + cam.cy);
-  ASSERT_GT((f->truth[0].pixel - pinhole).norm(), 5.0);  // the distortion matters here
-  int n = 0;
-  const cv::Point2d c = markerCentroid(f->image, blueTool(), &n);
-  ASSERT_GT(n, 20);
-  EXPECT_NEAR(c.x, f->truth[0].pixel.x(), 1.0);
-  EXPECT_NEAR(c.y, f->truth[0].pixel.y(), 1.0);
+  auto distorted = Simulator::create(ctx(), s, {blueTool()}, cam);
+  s.scene.distortion = false;
+  auto pinhole = Simulator::create(ctx(), s, {blueTool()}, cam);
+  ASSERT_TRUE(distorted.ok() && pinhole.ok());
+  EXPECT_TRUE((*pinhole)->camera().distortion.empty());
+  auto fd = (*distorted)->frame(0), fp = (*pinhole)->frame(0);
+  ASSERT_TRUE(fd.ok() && fp.ok());
+  int nd = 0, np = 0;
+  const cv::Point2d cd = markerCentroid(fd->image, blueTool(), &nd), cp = markerCentroid(fp->image, blueTool(), &np);
+  ASSERT_GT(nd, 20);
+  ASSERT_GT(np, 20);
+  const Eigen::Vector2d moved =
+      cam.project(Eigen::Vector3d((cp.x - cam.cx) / cam.fx, (cp.y - cam.cy) / cam.fy, 1.0));
+  ASSERT_GT((moved - Eigen::Vector2d(cp.x, cp.y)).norm(), 3.0);  // the distortion matters here (~4.7 px)
+  EXPECT_NEAR(cd.x, moved.x(), 0.3);
+  EXPECT_NEAR(cd.y, moved.y(), 0.3);
+  EXPECT_NEAR(cd.x, fd->truth[0].pixel.x(), 2.0);  // the strip's visible half vs its centre on the axis
+  EXPECT_NEAR(cd.y, fd->truth[0].pixel.y(), 2.0);
+}
+
+// Supersampling keeps the pixel grid: the marker does not move with the factor.
+TEST_F(SimRender, SupersamplingKeepsThePixelGrid) {
+  const Eigen::Vector3d tip(-7, 5, 60);
+  MotionScript s = staticScript(320, 240, tip, tip + Eigen::Vector3d(-60, -70, -30));
+  s.scene.noiseSigma = 0;
+  s.scene.tissue = false;
+  std::vector<cv::Point2d> c;
+  for (const int n : {1, 2, 4}) {
+    s.scene.supersample = n;
+    auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
+    ASSERT_TRUE(sim.ok()) << sim.message();
+    auto f = (*sim)->frame(0);
+    ASSERT_TRUE(f.ok()) << f.message();
+    int count = 0;
+    c.push_back(markerCentroid(f->image, blueTool(), &count));
+    ASSERT_GT(count, 50);
+  }
+  EXPECT_NEAR(c[1].x, c[2].x, 0.15);
+  EXPECT_NEAR(c[1].y, c[2].y, 0.15);
+  EXPECT_NEAR(c[0].x, c[2].x, 0.3);
+  EXPECT_NEAR(c[0].y, c[2].y, 0.3);
 }
 
 TEST_F(SimRender, OutsideTheFovIsBlackAndTheTissueIsLit) {

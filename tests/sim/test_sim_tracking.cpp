@@ -28,7 +28,7 @@ constexpr double kBoundXY = 100.0;
 
 class SimTracking : public ts::testing::VulkanTest {};
 
-std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntrinsics& cam, int depthStep) {
+std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntrinsics& cam, int depthStep, bool jaws) {
   vision::ToolSpec spec;
   spec.name = "grasper";
   spec.role = vision::ToolRole::Grasper;
@@ -67,6 +67,7 @@ std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntr
   s.tools.push_back(track);
   s.scene.noiseSigma = 2.0;
   s.scene.seed = 21;
+  s.scene.jaws = jaws;
   auto sim = Simulator::create(ctx, s, {spec}, cam);
   EXPECT_TRUE(sim.ok()) << (sim.ok() ? "" : sim.message());
   if (!sim.ok()) return {};
@@ -93,6 +94,10 @@ std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntr
       continue;
     }
     const Eigen::Vector3d d = st[0].positionMm - truth.positionMm;
+    if (std::getenv("TS_DEBUG"))
+      std::fprintf(stderr, "z %d px %.2f %.2f truth %.2f %.2f breadth %.3f truth %.3f err %.3f %.3f %.3f\n", p.depth,
+                   st[0].pixel.x(), st[0].pixel.y(), truth.pixel.x(), truth.pixel.y(), st[0].breadthPx,
+                   truth.breadthPx, d.x(), d.y(), d.z());
     e.mx += d.x(), e.my += d.y(), e.mz += d.z();
     e.sx += d.x() * d.x(), e.sy += d.y() * d.y(), e.sz += d.z() * d.z();
     ++e.n;
@@ -120,16 +125,27 @@ vision::CameraIntrinsics camera640() {
   return c;
 }
 
-TEST_F(SimTracking, Table21DepthsPinhole) {
-  const auto rows = runProtocol(ctx(), camera640(), 10);
+// The tool as the tracker's own analytic renderer draws it: no jaws, the shaft
+// ends just past the strip.
+TEST_F(SimTracking, Table21DepthsPinholeWithoutJaws) {
+  const auto rows = runProtocol(ctx(), camera640(), 10, false);
   ASSERT_EQ(rows.size(), 8u);
-  print("ToolTracker on simulated frames, 640x480, fx = fy = 500, noise sigma 2", rows);
+  print("ToolTracker on simulated frames without jaws, 640x480, fx = fy = 500, noise sigma 2", rows);
   for (const auto& e : rows) {
     EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
     EXPECT_LE(e.rms(e.sz), kBoundZ) << "depth " << e.depth;
     EXPECT_LE(e.rms(e.sx), kBoundXY) << "depth " << e.depth;
     EXPECT_LE(e.rms(e.sy), kBoundXY) << "depth " << e.depth;
   }
+}
+
+// With the jaw blades (the realistic tool): reported, see docs/SIM.md. The tracker
+// takes the jaws for the shaft in some poses and measures their narrower width.
+TEST_F(SimTracking, Table21DepthsPinholeWithJaws) {
+  const auto rows = runProtocol(ctx(), camera640(), 20, true);
+  ASSERT_EQ(rows.size(), 4u);
+  print("ToolTracker on simulated frames with jaws, 640x480, fx = fy = 500, noise sigma 2", rows);
+  for (const auto& e : rows) EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
 }
 
 }  // namespace

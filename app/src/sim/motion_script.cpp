@@ -90,8 +90,8 @@ Result<Eigen::Vector3d> vec3(const toml::table& t, const std::string& key, const
 
 Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
   static const std::set<std::string> known{"noise_sigma", "vignetting", "fov_radius", "motion_blur", "shutter",
-                                           "supersample", "distortion", "tissue", "auto_exposure", "light_reference_mm",
-                                           "ambient", "specular", "shininess", "seed"};
+                                           "supersample", "distortion", "tissue", "jaws", "auto_exposure", "light_reference_mm",
+                                           "tissue_exposure_mm", "ambient", "specular", "shininess", "seed"};
   if (auto st = unknownKeys(t, known, w); !st) return st.error();
   SceneOptions o;
 #define TS_NUM(field, key, lo, hi)                                      \
@@ -111,11 +111,13 @@ Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
   TS_NUM(fovRadiusFrac, "fov_radius", 0.05, 2.0)
   TS_NUM(shutter, "shutter", 0.0, 1.0)
   TS_NUM(lightReferenceMm, "light_reference_mm", 1.0, 1000.0)
+  TS_NUM(tissueExposureMm, "tissue_exposure_mm", 0.0, 1000.0)
   TS_NUM(ambient, "ambient", 0.0, 1.0)
   TS_NUM(specular, "specular", 0.0, 4.0)
   TS_NUM(shininess, "shininess", 1.0, 1000.0)
   TS_BOOL(distortion, "distortion")
   TS_BOOL(tissue, "tissue")
+  TS_BOOL(jaws, "jaws")
   TS_BOOL(autoExposure, "auto_exposure")
 #undef TS_NUM
 #undef TS_BOOL

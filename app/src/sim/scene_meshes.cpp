@@ -64,7 +64,7 @@ gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, int slices, 
       const float mo = 0.88f + 0.08f * mottle(dir);
       glm::vec3 c = organ.rgb * mo;
       const float vb = std::abs(veins(dir));  // thin bands where the field crosses zero
-      const float veinWeight = std::clamp(1.0f - vb / 0.08f, 0.0f, 1.0f) * 0.7f;
+      const float veinWeight = std::clamp(1.0f - vb / 0.15f, 0.0f, 1.0f) * 0.6f;
       c = glm::mix(c, vein, veinWeight);
       v.color = glm::vec4(glm::clamp(c, glm::vec3(0), glm::vec3(1)), 1.0f);
       m.vertices.push_back(v);

@@ -232,11 +232,19 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
   f.clear();
   f.clearColor = glm::vec4(0, 0, 0, 1);
   const SceneOptions& o = script_.scene;
-  for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, glm::mat4(1.0f), glm::vec4(1.0f)});
   double nearest = 1e9;
+  for (const ToolTrack& track : script_.tools) {
+    const Keyframe k = poseAt(track, tS);
+    if (k.tip.z() > 5.0) nearest = std::min(nearest, k.tip.z());
+  }
+  // Automatic light control: unit intensity at the nearest tool tip (else the fixed reference).
+  const double reference = o.autoExposure && nearest < 1e8 ? std::clamp(nearest, 15.0, 400.0) : o.lightReferenceMm;
+  const double tissueGain =
+      o.tissueExposureMm > reference ? std::min(8.0, std::pow(o.tissueExposureMm / reference, 2.0)) : 1.0;
+  const glm::vec4 tissueTint(glm::vec3(static_cast<float>(tissueGain)), 1.0f);
+  for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, glm::mat4(1.0f), tissueTint});
   for (std::size_t i = 0; i < script_.tools.size(); ++i) {
     const Keyframe k = poseAt(script_.tools[i], tS);
-    if (k.tip.z() > 5.0) nearest = std::min(nearest, k.tip.z());
     const tv::ToolSpec& spec = specs_[i];
     const glm::mat4 tool = toGlm(toolFrame(k.tip, k.entry), k.tip);
     const float w = static_cast<float>(spec.markerWidthMm), housing = static_cast<float>(g.geometry.housingMm);
@@ -248,14 +256,13 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
     const float half = static_cast<float>(glm::radians(0.5 * k.jawDeg));
     const glm::mat4 hinge = tool * along(-0.5f * w - housing);
     for (const float side : {1.0f, -1.0f}) {
+      if (!o.jaws) break;
       const glm::mat4 blade = hinge * glm::rotate(glm::mat4(1.0f), side * half, glm::vec3(1, 0, 0)) *
                               glm::translate(glm::mat4(1.0f), glm::vec3(0, side * 0.5f * thick, -0.5f * jawLen));
       f.meshes.push_back({g.jaws[i], blade, glm::vec4(1.0f)});
     }
   }
-  // Automatic light control: unit intensity at the nearest tool tip (else the fixed reference).
-  f.lighting.referenceMm = static_cast<float>(o.autoExposure && nearest < 1e8 ? std::clamp(nearest, 15.0, 400.0)
-                                                                              : o.lightReferenceMm);
+  f.lighting.referenceMm = static_cast<float>(reference);
   f.lighting.ambient = static_cast<float>(o.ambient);
   f.lighting.specular = static_cast<float>(o.specular);
   f.lighting.shininess = static_cast<float>(o.shininess);

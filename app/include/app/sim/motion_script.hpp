@@ -39,8 +39,12 @@ struct SceneOptions {
   int supersample = 3;            // render at n x n and area-average (anti-aliasing) [3]
   bool distortion = true;         // apply the calibration's distortion coefficients [true]
   bool tissue = true;             // the abdomen meshes [true]
+  bool jaws = true;               // the two jaw blades (false: the shaft ends 2 mm past the strip) [true]
   bool autoExposure = true;       // light reference distance follows the nearest tool tip [true]
   double lightReferenceMm = 60;   // distance of unit light intensity when autoExposure is off [60]
+  // The organs are lit as if the light control aimed at this distance (a gain on their
+  // albedo, capped at 8, so the background stays legible when a tool is close); 0 = physical [120]
+  double tissueExposureMm = 120;
   double ambient = 0.12;          // [0.12]
   double specular = 0.3;          // [0.3]
   double shininess = 40;          // [40]
