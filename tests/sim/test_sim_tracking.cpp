@@ -170,5 +170,21 @@ TEST_F(SimTracking, Table21DepthsPinholeWithJaws) {
   for (const auto& e : rows) EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
 }
 
+// A wide scope, k1 = -0.28 (issue 3 §4): the simulator distorts the pinhole render,
+// the tracker undistorts its edge points.
+TEST_F(SimTracking, Table21DepthsDistortedWithoutJaws) {
+  vision::CameraIntrinsics cam = camera640();
+  cam.distortion = {-0.28, 0, 0, 0, 0};
+  const auto rows = runProtocol(ctx(), cam, 20, false);
+  ASSERT_EQ(rows.size(), 4u);
+  print("ToolTracker on simulated frames without jaws, k1 = -0.28, 640x480, fx = fy = 500, noise sigma 2", rows);
+  for (const auto& e : rows) {
+    EXPECT_LE(e.lost, 1) << "depth " << e.depth;
+    EXPECT_LE(e.medianAbsZ(), kMedianAbsZ) << "depth " << e.depth;
+    EXPECT_LE(e.rms(e.sx), kBoundXY) << "depth " << e.depth;
+    EXPECT_LE(e.rms(e.sy), kBoundXY) << "depth " << e.depth;
+  }
+}
+
 }  // namespace
 }  // namespace ts::sim
