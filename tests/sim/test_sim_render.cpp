@@ -242,5 +242,40 @@ TEST_F(SimRender, MotionBlurSmearsAMovingMarker) {
   EXPECT_EQ(a->truth[0].pixel, b->truth[0].pixel);
 }
 
+TEST_F(SimRender, SimulatorSourceYieldsEveryFrameThenEnds) {
+  MotionScript s = staticScript(160, 120, {0, 0, 60}, {-60, -40, 0});
+  s.durationS = 0.1;  // 3 frames at 30 fps
+  s.scene.supersample = 1;
+  auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(160, 120));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  SimulatorSource source(**sim);
+  EXPECT_EQ(source.width(), 160);
+  EXPECT_EQ(source.height(), 120);
+  VideoFrame f;
+  for (int i = 0; i < 3; ++i) {
+    auto more = source.next(f);
+    ASSERT_TRUE(more.ok()) << more.message();
+    ASSERT_TRUE(*more);
+    EXPECT_EQ(f.index, i);
+    EXPECT_NEAR(f.timeMs, 1000.0 * i / 30.0, 1e-9);
+    EXPECT_EQ(f.bgr.size(), cv::Size(160, 120));
+    ASSERT_EQ(source.lastTruth().size(), 1u);
+    EXPECT_TRUE(source.lastTruth()[0].visible);
+  }
+  auto end = source.next(f);
+  ASSERT_TRUE(end.ok());
+  EXPECT_FALSE(*end);
+}
+
+// A script tool that the tools file does not declare is an error naming it.
+TEST_F(SimRender, UnknownToolIsAnError) {
+  MotionScript s = staticScript(160, 120, {0, 0, 60}, {-60, -40, 0});
+  s.source = "move.toml";
+  s.tools[0].name = "hook";
+  auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(160, 120));
+  ASSERT_FALSE(sim.ok());
+  EXPECT_EQ(sim.message(), "move.toml: tool 'hook': name: not in the tools file (it has: grasper)");
+}
+
 }  // namespace
 }  // namespace ts::sim
