@@ -86,6 +86,47 @@ TEST_F(SimRender, MarkerCentroidOnTheTruthPixel) {
   }
 }
 
+// The rendered strip is the strip: the pixels passing the colour test are those
+// whose centre's ray meets the cylinder first within the marker's width (an
+// independent ray cast), for the tilted shaft of the accuracy protocol.
+TEST_F(SimRender, StripMaskMatchesARayCast) {
+  const vision::CameraIntrinsics cam = camera(640, 480);
+  const Eigen::Vector3d axis = Eigen::Vector3d(-1, -0.6, -0.5).normalized();
+  for (const double depth : {40.0, 90.0}) {
+    const Eigen::Vector3d tip(0, 0, depth);
+    MotionScript s = staticScript(640, 480, tip, tip + 120.0 * axis);
+    s.scene.noiseSigma = 0;
+    s.scene.tissue = false;
+    s.scene.jaws = false;
+    s.scene.supersample = 4;
+    auto sim = Simulator::create(ctx(), s, {blueTool()}, cam);
+    ASSERT_TRUE(sim.ok()) << sim.message();
+    auto f = (*sim)->frame(0);
+    ASSERT_TRUE(f.ok()) << f.message();
+    int rendered = 0;
+    const cv::Point2d cr = markerCentroid(f->image, blueTool(), &rendered);
+    double sx = 0, sy = 0;
+    int cast = 0;
+    const double r = 2.5;
+    for (int y = 0; y < 480; ++y) {
+      for (int x = 0; x < 640; ++x) {
+        const Eigen::Vector3d d((x - cam.cx) / cam.fx, (y - cam.cy) / cam.fy, 1.0);
+        const Eigen::Vector3d dp = d - d.dot(axis) * axis, op = -tip + tip.dot(axis) * axis;
+        const double qa = dp.dot(dp), qb = 2 * dp.dot(op), qc = op.dot(op) - r * r, disc = qb * qb - 4 * qa * qc;
+        if (disc < 0) continue;
+        const double t = (-qb - std::sqrt(disc)) / (2 * qa);
+        if (std::abs((t * d - tip).dot(axis)) <= 1.0) sx += x, sy += y, ++cast;
+      }
+    }
+    ASSERT_GT(cast, 100);
+    EXPECT_NEAR(rendered, cast, 0.03 * cast) << depth;
+    EXPECT_NEAR(cr.x, sx / cast, 0.1) << depth;
+    EXPECT_NEAR(cr.y, sy / cast, 0.1) << depth;
+    // The blob centroid is several px from the strip centre here: what the tracker must correct.
+    EXPECT_GT(std::hypot(cr.x - f->truth[0].pixel.x(), cr.y - f->truth[0].pixel.y()), 3.0) << depth;
+  }
+}
+
 // The distorted frame is the pinhole frame moved by the lens model: the marker's
 // centroid with distortion is where the distortion takes the pinhole centroid.
 TEST_F(SimRender, DistortionMovesTheMarkerByTheLensModel) {
