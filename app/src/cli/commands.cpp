@@ -16,6 +16,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerScan(app, outcome);
   registerCalibrate(app, outcome);
   registerTrack(app, outcome);
+  registerSim(app, outcome);
 }
 
 }  // namespace ts::cli
