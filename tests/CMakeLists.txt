@@ -13,7 +13,10 @@ function(toolsight_test)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60
+  # TOOLSIGHT_VALIDATION=1: the toolsight binary run by CLI tests validates too and
+  # exits non-zero on any validation message (in-process tests use VulkanTest).
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "TOOLSIGHT_VALIDATION=1"
+    DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 

@@ -11,6 +11,7 @@
 
 namespace ts::gfx {
 namespace {
+std::atomic<std::uint32_t> g_totalValidationMessages{0};
 
 const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
@@ -42,6 +43,8 @@ std::string versionString(std::uint32_t v) {
 
 }  // namespace
 
+std::uint32_t totalValidationMessages() { return g_totalValidationMessages.load(); }
+
 bool validationRequestedByEnvironment() {
   const char* v = std::getenv("TOOLSIGHT_VALIDATION");
   return v != nullptr && std::strcmp(v, "1") == 0;
@@ -53,6 +56,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
   auto* ctx = static_cast<Context*>(self);
   const bool isError = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
   ctx->validationMessages_.fetch_add(1);
+  g_totalValidationMessages.fetch_add(1);
   std::string text = std::string("vulkan: ") + (data->pMessageIdName ? data->pMessageIdName : "") + ": " +
                      (data->pMessage ? data->pMessage : "");
   if (isError) {

@@ -78,4 +78,8 @@ class Context {
 // True when TOOLSIGHT_VALIDATION=1 is set in the environment.
 bool validationRequestedByEnvironment();
 
+// Validation messages reported by every context of this process so far
+// (the CLI turns a non-zero count into a failing exit status).
+std::uint32_t totalValidationMessages();
+
 }  // namespace ts::gfx
