@@ -78,6 +78,7 @@ TEST(GoldenFiles, EveryReferenceBelongsToASceneAndHasATolerance) {
   for (const auto& e : fs::directory_iterator(kGolden)) {
     const std::string stem = e.path().stem().string();
     const std::string ext = e.path().extension().string();
+    if (e.is_directory()) continue;  // other suites' references (e.g. scanview/)
     if (ext != ".png" && ext != ".json") {
       ADD_FAILURE() << e.path() << ": unexpected file in tests/golden/";
       continue;
@@ -103,17 +104,20 @@ class GoldenCompareCanFail : public ts::testing::VulkanTest {
  protected:
   void SetUp() override {
     VulkanTest::SetUp();
-    fs::remove_all(kSelfTestFailures);
+    // One folder per test: ctest runs these in parallel.
+    dir_ = kSelfTestFailures / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
     frame_ = render(ctx(), kProbe);
     ASSERT_FALSE(frame_.empty());
     auto t = ts::testing::readTolerance(kGolden / (kProbe + ".json"));
     ASSERT_TRUE(t.ok()) << t.message();
     tolerance_ = *t;
     // The unbroken frame passes, so a failure below is the perturbation's doing.
-    ASSERT_TRUE(ts::testing::matchesGolden(frame_, kGolden, kProbe, kSelfTestFailures));
+    ASSERT_TRUE(ts::testing::matchesGolden(frame_, kGolden, kProbe, dir_));
   }
   cv::Mat frame_;
   ts::testing::GoldenTolerance tolerance_;
+  fs::path dir_;
 };
 
 TEST_F(GoldenCompareCanFail, OneWrongTenByTenBlockFailsAndLeavesActualAndDiffImages) {
@@ -122,11 +126,11 @@ TEST_F(GoldenCompareCanFail, OneWrongTenByTenBlockFailsAndLeavesActualAndDiffIma
   cv::Mat roi = broken(block);
   cv::bitwise_xor(roi, cv::Scalar::all(128), roi);  // every channel of every block pixel moves by 128 levels
 
-  const auto r = ts::testing::matchesGolden(broken, kGolden, kProbe, kSelfTestFailures);
+  const auto r = ts::testing::matchesGolden(broken, kGolden, kProbe, dir_);
   EXPECT_FALSE(r);
   const std::string msg = r.message();
-  const fs::path actualPath = kSelfTestFailures / (kProbe + ".actual.png");
-  const fs::path diffPath = kSelfTestFailures / (kProbe + ".diff.png");
+  const fs::path actualPath = dir_ / (kProbe + ".actual.png");
+  const fs::path diffPath = dir_ / (kProbe + ".diff.png");
   EXPECT_NE(msg.find(actualPath.string()), std::string::npos) << msg;
   EXPECT_NE(msg.find(diffPath.string()), std::string::npos) << msg;
 
@@ -159,13 +163,13 @@ TEST_F(GoldenCompareCanFail, SmallShiftOfEveryPixelFailsOnTheFailingFraction) {
   ASSERT_GE(tolerance_.max_abs_diff, 3.0 / 255.0);
   cv::Mat shifted;
   cv::add(frame_, cv::Scalar::all(3), shifted);
-  EXPECT_FALSE(ts::testing::matchesGolden(shifted, kGolden, kProbe, kSelfTestFailures));
+  EXPECT_FALSE(ts::testing::matchesGolden(shifted, kGolden, kProbe, dir_));
 }
 
 TEST_F(GoldenCompareCanFail, OtherSizeFails) {
   cv::Mat half;
   cv::resize(frame_, half, frame_.size() / 2, 0, 0, cv::INTER_AREA);
-  const auto r = ts::testing::matchesGolden(half, kGolden, kProbe, kSelfTestFailures);
+  const auto r = ts::testing::matchesGolden(half, kGolden, kProbe, dir_);
   EXPECT_FALSE(r);
   EXPECT_NE(std::string(r.message()).find("size differs"), std::string::npos) << r.message();
 }
