@@ -86,6 +86,47 @@ void BM_FrameOverVideo(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameOverVideo)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same frame split into its parts (arg 2: 1 video only, 2 lines+markers only, 3 text only),
+// to see where the frame time goes.
+void BM_FramePart(benchmark::State& state) {
+  Rig r = makeRig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const int part = static_cast<int>(state.range(2));
+  ts::gfx::FrameContent f;
+  ts::gfx::FrameContent full;
+  int frame = 0;
+  auto build = [&](int i) {
+    f.clear();
+    full.clear();
+    fillOverlay(full, r, i);
+    if (part == 1) f.video = &r.videos[static_cast<std::size_t>(i % 3)];
+    f.overlay.setCamera(r.k);
+    if (part == 2) {
+      std::mt19937 rng(static_cast<unsigned>(i));
+      std::uniform_real_distribution<double> ux(0, r.k.width - 1), uy(0, r.k.height - 1);
+      for (int k = 0; k < 200; ++k) {
+        const std::array<glm::dvec2, 2> seg{glm::dvec2(ux(rng), uy(rng)), glm::dvec2(ux(rng), uy(rng))};
+        f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
+      }
+      for (int k = 0; k < 50; ++k) f.overlay.marker({ux(rng), uy(rng)}, ts::gfx::MarkerShape::Plus, 12, 2, glm::vec4(1));
+    }
+    if (part == 3) {
+      for (const auto& t : full.overlay.texts()) f.overlay.text(t.text, t.baseline, t.sizePx, t.color);
+    }
+  };
+  for (int i = 0; i < 4; ++i) {
+    build(i);
+    (void)r.renderer->render(f);
+  }
+  r.renderer->waitIdle();
+  for (auto _ : state) {
+    build(frame++);
+    if (!r.renderer->render(f).ok()) state.SkipWithError("render failed");
+    r.renderer->waitIdle();
+  }
+}
+BENCHMARK(BM_FramePart)->ArgNames({"w", "h", "part"})->Args({640, 480, 1})->Args({640, 480, 2})->Args({640, 480, 3})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_ClearOnly(benchmark::State& state) {
   Rig r = makeRig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   ts::gfx::FrameContent f;
