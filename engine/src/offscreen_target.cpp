@@ -12,7 +12,8 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(const Context& 
   t->extent_ = extent;
   for (std::uint32_t i = 0; i < slots; ++i) {
     auto img = GpuImage::create2D(ctx, extent, vk::Format::eR8G8B8A8Unorm,
-                                  vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc,
+                                  vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc |
+                                      vk::ImageUsageFlagBits::eTransferDst,
                                   vk::ImageAspectFlagBits::eColor);
     if (!img) return img.error();
     t->images_.push_back(std::move(img).value());

@@ -166,7 +166,11 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
     countAllocation();
   }
   if (frame.video != nullptr) {
-    if (auto st = uploadVideo(slot, *frame.video); !st) return st;
+    // Same size and no undistortion: copy the frame into the target, no full-screen pass.
+    const bool direct = static_cast<std::uint32_t>(frame.video->cols) == ext.width &&
+                        static_cast<std::uint32_t>(frame.video->rows) == ext.height &&
+                        !(frame.undistortVideo && shared_->hasRemap) && target_.acceptsCopies();
+    if (auto st = uploadVideo(slot, *frame.video, direct); !st) return st;
   }
   for (const auto& v : frame.volumes) {
     if (v.volume >= volumes_.size()) return makeError("volume handle " + std::to_string(v.volume) + " is not known");
@@ -241,7 +245,8 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   const vk::Extent2D ext = target_.extent();
   cb.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
 
-  if (slot.videoUploadPending) {
+  const bool directVideo = frame.video != nullptr && slot.videoUploadPending && slot.videoDirect;
+  if (slot.videoUploadPending && !slot.videoDirect) {
     transition(cb, *slot.video.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
                vk::ImageLayout::eTransferDstOptimal, S::eFragmentShader, A::eNone, S::eCopy, A::eTransferWrite);
     const vk::BufferImageCopy region{.bufferOffset = 0, .bufferRowLength = 0, .bufferImageHeight = 0,
@@ -254,9 +259,23 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
     slot.videoUploadPending = false;
   }
 
-  transition(cb, image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
-             vk::ImageLayout::eColorAttachmentOptimal, S::eColorAttachmentOutput | S::eCopy, A::eNone,
-             S::eColorAttachmentOutput, A::eColorAttachmentWrite | A::eColorAttachmentRead);
+  if (directVideo) {
+    transition(cb, image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+               vk::ImageLayout::eTransferDstOptimal, S::eColorAttachmentOutput | S::eCopy, A::eNone, S::eCopy,
+               A::eTransferWrite);
+    const vk::BufferImageCopy region{.bufferOffset = 0, .bufferRowLength = 0, .bufferImageHeight = 0,
+                                     .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                                     .imageOffset = {0, 0, 0}, .imageExtent = {ext.width, ext.height, 1}};
+    cb.copyBufferToImage(*slot.videoStaging.buffer, image.image, vk::ImageLayout::eTransferDstOptimal, region);
+    transition(cb, image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferDstOptimal,
+               vk::ImageLayout::eColorAttachmentOptimal, S::eCopy, A::eTransferWrite, S::eColorAttachmentOutput,
+               A::eColorAttachmentWrite | A::eColorAttachmentRead);
+    slot.videoUploadPending = false;
+  } else {
+    transition(cb, image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+               vk::ImageLayout::eColorAttachmentOptimal, S::eColorAttachmentOutput | S::eCopy, A::eNone,
+               S::eColorAttachmentOutput, A::eColorAttachmentWrite | A::eColorAttachmentRead);
+  }
   transition(cb, *slot.depth.image, vk::ImageAspectFlagBits::eDepth, vk::ImageLayout::eUndefined,
              vk::ImageLayout::eDepthAttachmentOptimal, S::eEarlyFragmentTests | S::eLateFragmentTests, A::eNone,
              S::eEarlyFragmentTests | S::eLateFragmentTests,
@@ -265,7 +284,7 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   const auto& cc = frame.clearColor;
   vk::RenderingAttachmentInfo color{.imageView = image.view,
                                     .imageLayout = vk::ImageLayout::eColorAttachmentOptimal,
-                                    .loadOp = vk::AttachmentLoadOp::eClear,
+                                    .loadOp = directVideo ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eClear,
                                     .storeOp = vk::AttachmentStoreOp::eStore,
                                     .clearValue = vk::ClearValue{.color = vk::ClearColorValue{.float32 = std::array<float, 4>{cc.r, cc.g, cc.b, cc.a}}}};
   vk::RenderingAttachmentInfo depth{.imageView = *slot.depth.view,
@@ -283,7 +302,7 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   const float viewport[2] = {static_cast<float>(ext.width), static_cast<float>(ext.height)};
 
   // 1. Video (the clear colour already fills the target when there is none).
-  if (frame.video != nullptr && slot.hasVideo) {
+  if (frame.video != nullptr && slot.hasVideo && !directVideo) {
     VideoPush push{};
     std::memcpy(push.clearColor, &cc, sizeof(push.clearColor));
     push.viewport[0] = viewport[0];
@@ -412,7 +431,8 @@ Status Renderer::submitFrame(FrameContent& frame, bool readback, bool* rendered,
     record(slot, image, frame, readback);
     ctx_.device().resetFences(*slot.fence);
     const vk::CommandBufferSubmitInfo cbi{.commandBuffer = *slot.cb};
-    const vk::SemaphoreSubmitInfo waitInfo{.semaphore = *slot.acquired, .stageMask = S::eColorAttachmentOutput};
+    // The image is first written by a copy (direct video) or as a colour attachment.
+    const vk::SemaphoreSubmitInfo waitInfo{.semaphore = *slot.acquired, .stageMask = S::eColorAttachmentOutput | S::eCopy};
     const vk::Semaphore done = target_.renderDoneSemaphore(image.index);
     const vk::SemaphoreSubmitInfo signalInfo{.semaphore = done, .stageMask = S::eAllCommands};
     const bool window = target_.usesAcquireSemaphore();

@@ -24,6 +24,7 @@ struct FrameSlot {
   cv::Size videoSize{0, 0};
   bool hasVideo = false;
   bool videoUploadPending = false;
+  bool videoDirect = false;  // the frame is copied straight into the target (same size, no undistortion)
   vk::raii::DescriptorSet videoSet{nullptr};
   GpuBuffer overlayVertices, textVertices, translucentVertices;
   std::uint32_t textVertexCount = 0, translucentVertexCount = 0;

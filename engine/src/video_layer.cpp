@@ -12,19 +12,20 @@
 
 namespace ts::gfx {
 
-Status Renderer::uploadVideo(FrameSlot& slot, const cv::Mat& bgr) {
+Status Renderer::uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct) {
   if (bgr.empty() || bgr.type() != CV_8UC3) {
     return makeError("video frame: expected a non-empty BGR8 image (CV_8UC3)");
   }
-  if (slot.videoSize != bgr.size()) {
-    const vk::Extent2D ext{static_cast<std::uint32_t>(bgr.cols), static_cast<std::uint32_t>(bgr.rows)};
+  const vk::Extent2D ext{static_cast<std::uint32_t>(bgr.cols), static_cast<std::uint32_t>(bgr.rows)};
+  const vk::DeviceSize bytes = static_cast<vk::DeviceSize>(ext.width) * ext.height * 4;
+  auto grown = ensureCapacity(ctx_, slot, slot.videoStaging, bytes, vk::BufferUsageFlagBits::eTransferSrc);
+  if (!grown) return grown.error();
+  if (*grown) countAllocation();
+  if (!direct && slot.videoSize != bgr.size()) {
     auto img = GpuImage::create2D(ctx_, ext, vk::Format::eR8G8B8A8Unorm,
                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
                                   vk::ImageAspectFlagBits::eColor);
     if (!img) return img.error();
-    const vk::DeviceSize bytes = static_cast<vk::DeviceSize>(ext.width) * ext.height * 4;
-    auto grown = ensureCapacity(ctx_, slot, slot.videoStaging, bytes, vk::BufferUsageFlagBits::eTransferSrc);
-    if (!grown) return grown.error();
     if (*slot.video.image) slot.retiredImages.push_back(std::move(slot.video));
     slot.video = std::move(img).value();
     slot.videoSize = bgr.size();
@@ -35,10 +36,14 @@ Status Renderer::uploadVideo(FrameSlot& slot, const cv::Mat& bgr) {
                                .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &info},
         {});
   }
+  // Direct: in the target's own channel order (a swapchain may be BGRA); else RGBA for the sampled image.
+  const vk::Format tf = target_.format();
+  const bool bgra = direct && (tf == vk::Format::eB8G8R8A8Unorm || tf == vk::Format::eB8G8R8A8Srgb);
   cv::Mat staging(bgr.rows, bgr.cols, CV_8UC4, slot.videoStaging.mapped);
-  cv::cvtColor(bgr, staging, cv::COLOR_BGR2RGBA);  // writes in place: same size and type, no allocation
+  cv::cvtColor(bgr, staging, bgra ? cv::COLOR_BGR2BGRA : cv::COLOR_BGR2RGBA);  // in place: no allocation
   slot.hasVideo = true;
   slot.videoUploadPending = true;
+  slot.videoDirect = direct;
   return {};
 }
 

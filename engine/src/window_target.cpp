@@ -85,13 +85,15 @@ Status WindowTarget::recreate() {
                                    .imageExtent = extent_,
                                    .imageArrayLayers = 1,
                                    .imageUsage = vk::ImageUsageFlagBits::eColorAttachment |
-                                                 (caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferSrc),
+                                                 (caps.supportedUsageFlags & (vk::ImageUsageFlagBits::eTransferSrc |
+                                                                              vk::ImageUsageFlagBits::eTransferDst)),
                                    .imageSharingMode = vk::SharingMode::eExclusive,
                                    .preTransform = caps.currentTransform,
                                    .compositeAlpha = vk::CompositeAlphaFlagBitsKHR::eOpaque,
                                    .presentMode = vk::PresentModeKHR::eFifo,
                                    .clipped = VK_TRUE,
                                    .oldSwapchain = *swapchain_};
+    acceptsCopies_ = static_cast<bool>(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferDst);
     vk::raii::SwapchainKHR next(ctx_.device(), sci);
     views_.clear();
     renderDone_.clear();

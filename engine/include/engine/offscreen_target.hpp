@@ -20,6 +20,7 @@ class OffscreenTarget final : public RenderTarget {
   vk::Semaphore renderDoneSemaphore(std::uint32_t) const override { return VK_NULL_HANDLE; }
   vk::ImageLayout finalLayout() const override { return vk::ImageLayout::eTransferSrcOptimal; }
   Status present(const TargetImage&) override { return {}; }
+  bool acceptsCopies() const override { return true; }
 
  private:
   vk::Extent2D extent_{};

@@ -95,7 +95,7 @@ class Renderer {
  private:
   Renderer(const Context& ctx, RenderTarget& target);
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
-  Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr);
+  Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct);
   Status ensureAtlas();
   void recordVolumes(const vk::raii::CommandBuffer& cb, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);

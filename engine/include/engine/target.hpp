@@ -29,6 +29,8 @@ class RenderTarget {
   virtual vk::Semaphore renderDoneSemaphore(std::uint32_t imageIndex) const = 0;
   // Layout the image must be left in once the frame is recorded.
   virtual vk::ImageLayout finalLayout() const = 0;
+  // Whether images may be written by transfer commands (the direct video copy).
+  virtual bool acceptsCopies() const = 0;
   // Hands the image to the display (no-op off-screen). Out-of-date/suboptimal are handled, not errors.
   virtual Status present(const TargetImage& image) = 0;
 };

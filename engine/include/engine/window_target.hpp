@@ -30,6 +30,7 @@ class WindowTarget final : public RenderTarget {
   vk::Semaphore renderDoneSemaphore(std::uint32_t imageIndex) const override { return *renderDone_[imageIndex]; }
   vk::ImageLayout finalLayout() const override { return vk::ImageLayout::ePresentSrcKHR; }
   Status present(const TargetImage& image) override;
+  bool acceptsCopies() const override { return acceptsCopies_; }
 
   GLFWwindow* window() const { return window_; }
   bool shouldClose() const;
@@ -50,6 +51,7 @@ class WindowTarget final : public RenderTarget {
   vk::Format format_ = vk::Format::eB8G8R8A8Unorm;
   vk::Extent2D extent_{};
   bool stale_ = false;
+  bool acceptsCopies_ = false;
   std::uint32_t generation_ = 0;
 };
 
