@@ -5,7 +5,7 @@
 layout(set = 0, binding = 0) uniform sampler3D uVolume;  // R16 unorm
 layout(set = 0, binding = 1) uniform sampler3D uBlocks;  // RG16 unorm: min, max per block (nearest)
 layout(push_constant) uniform Push {
-  mat4 boxToCamera;
+  mat4 cameraToBox;  // inverse of the box's pose, computed on the CPU
   vec4 intrinsics;
   vec4 params;   // mode, steps, opacity, iso
   vec4 values;   // scale, offset, window centre, window width
@@ -37,7 +37,7 @@ void main() {
   // Ray through this pixel (pixel centre convention), in camera then box coordinates.
   vec2 px = gl_FragCoord.xy - 0.5;
   vec3 dirCam = vec3((px.x - pc.intrinsics.z) / pc.intrinsics.x, (px.y - pc.intrinsics.w) / pc.intrinsics.y, 1.0);
-  mat4 inv = inverse(pc.boxToCamera);
+  mat4 inv = pc.cameraToBox;
   vec3 o = (inv * vec4(0.0, 0.0, 0.0, 1.0)).xyz;
   vec3 d = (inv * vec4(dirCam, 0.0)).xyz;
   // Slab test against [-0.5, 0.5]^3.
@@ -131,7 +131,7 @@ void main() {
                      texture(uVolume, uvw + vec3(0, 0, h.z)).r - texture(uVolume, uvw - vec3(0, 0, h.z)).r);
     // Normal in camera space (gradient transforms with the inverse transpose).
     vec3 n = normalize(transpose(mat3(inv)) * (-grad) + vec3(1e-9));
-    vec3 pCam = (pc.boxToCamera * vec4(hitP, 1.0)).xyz;
+    vec3 pCam = (inverse(inv) * vec4(hitP, 1.0)).xyz;  // once per hit pixel
     vec3 toEye = normalize(-pCam);
     if (dot(n, toEye) < 0.0) n = -n;
     float lambert = max(dot(n, toEye), 0.0);

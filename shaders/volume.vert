@@ -2,7 +2,7 @@
 // The volume's box (36 vertices from gl_VertexIndex); back faces are drawn so
 // the ray is found even when the camera is inside the box.
 layout(push_constant) uniform Push {
-  mat4 boxToCamera;   // unit box -> camera (mm)
+  mat4 cameraToBox;   // camera (mm) -> unit box; inverted once per draw on the CPU
   vec4 intrinsics;    // fx, fy, cx, cy
   vec4 params;        // mode, steps, opacity, iso
   vec4 values;        // value scale (per unit of normalised texel), offset, window centre, window width
@@ -12,7 +12,7 @@ const int kFaces[36] = int[36](0,1,3, 0,3,2, 4,6,7, 4,7,5, 0,4,5, 0,5,1, 2,3,7, 
 void main() {
   int c = kFaces[gl_VertexIndex];
   vec3 p = vec3((c & 1) != 0 ? 0.5 : -0.5, (c & 2) != 0 ? 0.5 : -0.5, (c & 4) != 0 ? 0.5 : -0.5);
-  vec4 cam = pc.boxToCamera * vec4(p, 1.0);
+  vec4 cam = inverse(pc.cameraToBox) * vec4(p, 1.0);  // 36 vertices: cheap
   float w = pc.extra.y, h = pc.extra.z;
   // Same projection as the meshes (pixel centre convention), but depth fixed at the near plane side.
   // w = z: the clipper removes what lies behind the camera; depth 0 (no depth test on volumes).

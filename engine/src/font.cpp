@@ -19,34 +19,33 @@ struct FontAtlas::Impl {
   }
 };
 
+char32_t decodeNextUtf8(std::string_view s, std::size_t& i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  int len = 0;
+  char32_t cp = 0;
+  if (c < 0x80) { cp = c; len = 1; }
+  else if ((c & 0xE0) == 0xC0) { cp = c & 0x1F; len = 2; }
+  else if ((c & 0xF0) == 0xE0) { cp = c & 0x0F; len = 3; }
+  else if ((c & 0xF8) == 0xF0) { cp = c & 0x07; len = 4; }
+  else { ++i; return 0xFFFD; }
+  if (i + static_cast<std::size_t>(len) > s.size()) {  // truncated at the end: consume the rest
+    i = s.size();
+    return 0xFFFD;
+  }
+  for (int k = 1; k < len; ++k) {
+    const auto cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+    if ((cc & 0xC0) != 0x80) { ++i; return 0xFFFD; }
+    cp = (cp << 6) | (cc & 0x3F);
+  }
+  const bool overlong = (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000);
+  if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) { ++i; return 0xFFFD; }
+  i += static_cast<std::size_t>(len);
+  return cp;
+}
+
 std::vector<char32_t> decodeUtf8(std::string_view s) {
   std::vector<char32_t> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    int len = 0;
-    char32_t cp = 0;
-    if (c < 0x80) { cp = c; len = 1; }
-    else if ((c & 0xE0) == 0xC0) { cp = c & 0x1F; len = 2; }
-    else if ((c & 0xF0) == 0xE0) { cp = c & 0x0F; len = 3; }
-    else if ((c & 0xF8) == 0xF0) { cp = c & 0x07; len = 4; }
-    else { out.push_back(0xFFFD); ++i; continue; }
-    if (i + static_cast<std::size_t>(len) > s.size()) { out.push_back(0xFFFD); break; }
-    bool ok = true;
-    for (int k = 1; k < len; ++k) {
-      const auto cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-      if ((cc & 0xC0) != 0x80) { ok = false; break; }
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    const bool overlong = (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000);
-    if (!ok || overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
-      out.push_back(0xFFFD);
-      ++i;
-      continue;
-    }
-    out.push_back(cp);
-    i += static_cast<std::size_t>(len);
-  }
+  for (std::size_t i = 0; i < s.size();) out.push_back(decodeNextUtf8(s, i));
   return out;
 }
 
@@ -109,8 +108,8 @@ void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, 
   const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
   float pen = std::round(baseline.x);
   const float by = std::round(baseline.y);
-  for (const char32_t cp : decodeUtf8(utf8)) {
-    const Glyph& g = glyph(cp, px);
+  for (std::size_t i = 0; i < utf8.size();) {  // decoded in place: no allocation per frame
+    const Glyph& g = glyph(decodeNextUtf8(utf8, i), px);
     if (g.w > 0 && g.h > 0) {
       const float x0 = pen + static_cast<float>(g.left - kPad), y0 = by - static_cast<float>(g.top + kPad);
       const float w = static_cast<float>(g.w + 2 * kPad), h = static_cast<float>(g.h + 2 * kPad);
@@ -128,7 +127,7 @@ void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, 
 float FontAtlas::measure(std::string_view utf8, float sizePx) {
   const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
   float pen = 0;
-  for (const char32_t cp : decodeUtf8(utf8)) pen += std::round(glyph(cp, px).advance);
+  for (std::size_t i = 0; i < utf8.size();) pen += std::round(glyph(decodeNextUtf8(utf8, i), px).advance);
   return pen;
 }
 

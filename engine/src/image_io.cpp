@@ -28,9 +28,10 @@ Result<cv::Mat> readImage(const std::filesystem::path& file) {
       break;
     }
     case 3: cv::cvtColor(raw, bgr, cv::COLOR_RGB2BGR); break;
-    default: {
-      cv::Mat rgb;
-      cv::cvtColor(raw.reshape(1, raw.rows * raw.cols).colRange(0, 3).clone().reshape(3, raw.rows), bgr, cv::COLOR_RGB2BGR);
+    default: {  // RGBA or more channels: the first three are R, G, B
+      bgr.create(raw.rows, raw.cols, CV_8UC3);
+      const int order[] = {0, 2, 1, 1, 2, 0};  // (source, destination): R to 2, G to 1, B to 0
+      cv::mixChannels(&raw, 1, &bgr, 1, order, 3);
       break;
     }
   }

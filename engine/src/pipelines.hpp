@@ -44,7 +44,7 @@ struct MeshPush {
 };
 
 struct VolumePush {
-  float boxToCamera[16];
+  float cameraToBox[16];  // inverse of VolumeDraw::boxToCamera
   float intrinsics[4];  // fx, fy, cx, cy
   float params[4];      // mode, steps, opacity, iso
   float values[4];      // value scale, offset, window centre, width

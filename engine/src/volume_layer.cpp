@@ -92,7 +92,8 @@ void Renderer::recordVolumes(const vk::raii::CommandBuffer& cb, const FrameConte
     if (d.volume >= volumes_.size()) continue;  // checked in prepareSlot
     const VolumeGpu& v = *volumes_[d.volume];
     VolumePush push{};
-    std::memcpy(push.boxToCamera, &d.boxToCamera, sizeof(push.boxToCamera));
+    const glm::mat4 cameraToBox = glm::inverse(d.boxToCamera);  // once per draw, not per pixel
+    std::memcpy(push.cameraToBox, &cameraToBox, sizeof(push.cameraToBox));
     const float intr[4] = {static_cast<float>(camera_.fx), static_cast<float>(camera_.fy), static_cast<float>(camera_.cx),
                            static_cast<float>(camera_.cy)};
     const float params[4] = {static_cast<float>(d.mode), static_cast<float>(std::clamp(d.steps, 1, 2048)),

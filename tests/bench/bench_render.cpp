@@ -8,19 +8,11 @@
 
 #include <opencv2/core.hpp>
 
+#include "bench_context.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
 
 namespace {
-
-ts::gfx::Context& context() {
-  static std::unique_ptr<ts::gfx::Context> ctx = [] {
-    auto c = ts::gfx::Context::create({});
-    if (!c) std::abort();
-    return std::move(c).value();
-  }();
-  return *ctx;
-}
 
 struct Rig {
   std::unique_ptr<ts::gfx::OffscreenTarget> target;
@@ -36,8 +28,8 @@ Rig makeRig(int w, int h) {
   r.k.fx = r.k.fy = 500.0 * w / 640.0;
   r.k.cx = (w - 1) / 2.0;
   r.k.cy = (h - 1) / 2.0;
-  r.target = std::move(ts::gfx::OffscreenTarget::create(context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
-  r.renderer = std::move(ts::gfx::Renderer::create(context(), *r.target, r.k)).value();
+  r.target = std::move(ts::gfx::OffscreenTarget::create(ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
+  r.renderer = std::move(ts::gfx::Renderer::create(ts::bench::context(), *r.target, r.k)).value();
   for (int i = 0; i < 3; ++i) {
     cv::Mat v(h, w, CV_8UC3);
     cv::randu(v, 0, 256);

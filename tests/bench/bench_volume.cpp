@@ -6,20 +6,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/render/volume_source.hpp"
+#include "bench_context.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
 #include "scans/phantom.hpp"
 
 namespace {
-
-ts::gfx::Context& volumeContext() {
-  static std::unique_ptr<ts::gfx::Context> ctx = [] {
-    auto c = ts::gfx::Context::create({});
-    if (!c) std::abort();
-    return std::move(c).value();
-  }();
-  return *ctx;
-}
 
 const ts::gfx::VolumeData& phantomCt() {
   static const ts::gfx::VolumeData v = ts::render::toVolumeData(ts::scans::phantom::ctVolume());
@@ -35,8 +27,8 @@ void BM_VolumeFrame(benchmark::State& state) {
   k.fx = k.fy = 500.0 * w / 640.0;
   k.cx = (w - 1) / 2.0;
   k.cy = (h - 1) / 2.0;
-  auto target = std::move(ts::gfx::OffscreenTarget::create(volumeContext(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
-  auto renderer = std::move(ts::gfx::Renderer::create(volumeContext(), *target, k)).value();
+  auto target = std::move(ts::gfx::OffscreenTarget::create(ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
+  auto renderer = std::move(ts::gfx::Renderer::create(ts::bench::context(), *target, k)).value();
   auto handle = renderer->addVolume(phantomCt());
   if (!handle) {
     state.SkipWithError(handle.message().c_str());
@@ -74,9 +66,9 @@ BENCHMARK(BM_VolumeFrame)
 void BM_VolumeUpload(benchmark::State& state) {
   const auto& v = phantomCt();
   ts::gfx::Intrinsics k;
-  auto target = std::move(ts::gfx::OffscreenTarget::create(volumeContext(), {64, 64})).value();
+  auto target = std::move(ts::gfx::OffscreenTarget::create(ts::bench::context(), {64, 64})).value();
   for (auto _ : state) {
-    auto renderer = std::move(ts::gfx::Renderer::create(volumeContext(), *target, k)).value();
+    auto renderer = std::move(ts::gfx::Renderer::create(ts::bench::context(), *target, k)).value();
     auto t0 = std::chrono::steady_clock::now();
     auto h = renderer->addVolume(v);
     auto t1 = std::chrono::steady_clock::now();

@@ -1,9 +1,9 @@
 // Scene-file parser (docs/SCENE.md). Validation is strict: unknown keys,
 // wrong types and out-of-range values are errors naming the JSON pointer.
+#include "core/text_file.hpp"
 #include "app/scene/scene.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -386,12 +386,9 @@ Result<Scene> loadScene(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) return makeError(name + ": is a directory, expected a scene file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return makeError(name + ": cannot read scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return makeError(name + ": cannot read scene file");
-  return parseScene(text.str(), name, file.parent_path());
+  const auto text = readTextFile(file);
+  if (!text) return makeError(name + ": cannot read scene file");
+  return parseScene(*text, name, file.parent_path());
 }
 
 }  // namespace ts::scene

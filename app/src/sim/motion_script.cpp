@@ -1,8 +1,8 @@
+#include "core/text_file.hpp"
 #include "app/sim/motion_script.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -247,11 +247,9 @@ Result<MotionScript> parseMotionScript(std::string_view text, const std::string&
 }
 
 Result<MotionScript> loadMotionScript(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path.string() + ": cannot be read");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return parseMotionScript(os.str(), path.string());
+  const auto text = readTextFile(path);
+  if (!text) return makeError(path.string() + ": cannot be read");
+  return parseMotionScript(*text, path.string());
 }
 
 }  // namespace ts::sim

@@ -1,7 +1,7 @@
+#include "core/text_file.hpp"
 #include "app/vision/tool_spec.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -133,11 +133,9 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
 }
 
 Result<std::vector<ToolSpec>> loadToolSpecs(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path.string() + ": cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseToolSpecs(ss.str(), path.string());
+  const auto text = readTextFile(path);
+  if (!text) return makeError(path.string() + ": cannot be read");
+  return parseToolSpecs(*text, path.string());
 }
 
 }  // namespace ts::vision

@@ -57,7 +57,9 @@ class FontAtlas {
   bool dirty_ = true;
 };
 
-// Decodes UTF-8; invalid sequences yield U+FFFD. Exposed for tests.
+// Decodes the code point at s[i] and advances i; invalid sequences yield U+FFFD.
+char32_t decodeNextUtf8(std::string_view s, std::size_t& i);
+// Decodes a whole string (tests, tools); the renderer uses decodeNextUtf8.
 std::vector<char32_t> decodeUtf8(std::string_view s);
 
 }  // namespace ts::gfx
