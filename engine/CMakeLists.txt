@@ -38,4 +38,6 @@ toolsight_embed_shaders(TARGET toolsight_engine SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/text.vert
   ${PROJECT_SOURCE_DIR}/shaders/text.frag
   ${PROJECT_SOURCE_DIR}/shaders/volume.vert
-  ${PROJECT_SOURCE_DIR}/shaders/volume.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/volume.frag
+  ${PROJECT_SOURCE_DIR}/shaders/volume_half.frag
+  ${PROJECT_SOURCE_DIR}/shaders/volume_up.frag)

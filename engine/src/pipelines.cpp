@@ -16,6 +16,8 @@
 #include "shaders/video.vert.h"
 #include "shaders/volume.frag.h"
 #include "shaders/volume.vert.h"
+#include "shaders/volume_half.frag.h"
+#include "shaders/volume_up.frag.h"
 
 namespace ts::gfx {
 namespace {
@@ -38,10 +40,13 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
                          std::span<const vk::VertexInputBindingDescription> bindings,
                          std::span<const vk::VertexInputAttributeDescription> attributes, vk::Format color,
                          bool depthTest, bool depthWrite, Blend blend,
-                         vk::CullModeFlags cull = vk::CullModeFlagBits::eNone) {
+                         vk::CullModeFlags cull = vk::CullModeFlagBits::eNone,
+                         vk::Format depthFormat = kDepthFormat,
+                         const vk::SpecializationInfo* fragmentConstants = nullptr) {
   const std::array stages{
       vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vs, .pName = "main"},
-      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fs, .pName = "main"}};
+      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *fs, .pName = "main",
+                                        .pSpecializationInfo = fragmentConstants}};
   vk::PipelineVertexInputStateCreateInfo vi{
       .vertexBindingDescriptionCount = static_cast<std::uint32_t>(bindings.size()),
       .pVertexBindingDescriptions = bindings.data(),
@@ -72,7 +77,7 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
                                         .pDynamicStates = dyn.data()};
   vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1,
                                             .pColorAttachmentFormats = &color,
-                                            .depthAttachmentFormat = kDepthFormat};
+                                            .depthAttachmentFormat = depthFormat};
   vk::GraphicsPipelineCreateInfo gp{.pNext = &rendering,
                                     .stageCount = static_cast<std::uint32_t>(stages.size()),
                                     .pStages = stages.data(),
@@ -100,9 +105,10 @@ vk::raii::DescriptorSetLayout samplerSetLayout(const vk::raii::Device& dev, std:
 }
 
 vk::raii::PipelineLayout pipelineLayout(const vk::raii::Device& dev, const vk::DescriptorSetLayout* set,
-                                        std::uint32_t pushBytes, vk::ShaderStageFlags pushStages) {
+                                        std::uint32_t pushBytes, vk::ShaderStageFlags pushStages,
+                                        std::uint32_t setCount = 1) {
   vk::PushConstantRange range{.stageFlags = pushStages, .offset = 0, .size = pushBytes};
-  return vk::raii::PipelineLayout(dev, vk::PipelineLayoutCreateInfo{.setLayoutCount = set ? 1u : 0u,
+  return vk::raii::PipelineLayout(dev, vk::PipelineLayoutCreateInfo{.setLayoutCount = set ? setCount : 0u,
                                                                     .pSetLayouts = set,
                                                                     .pushConstantRangeCount = 1,
                                                                     .pPushConstantRanges = &range});
@@ -122,6 +128,9 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
   p.overlayLayout = pipelineLayout(dev, nullptr, sizeof(ViewportPush), SS::eVertex);
   p.textLayout = pipelineLayout(dev, &atlasSet, sizeof(ViewportPush), SS::eVertex);
   p.volumeLayout = pipelineLayout(dev, &videoSet, sizeof(VolumePush), SS::eVertex | SS::eFragment);
+  const std::array upSets{videoSet, atlasSet};  // the volume's samplers, then the half-resolution image
+  p.volumeUpLayout = pipelineLayout(dev, upSets.data(), sizeof(VolumePush), SS::eVertex | SS::eFragment, 2);
+  p.colorFormat = colorFormat;
 
   const auto videoVs = module(dev, spv_video_vert), videoFs = module(dev, spv_video_frag);
   const auto meshVs = module(dev, spv_mesh_vert), meshFs = module(dev, spv_mesh_frag);
@@ -153,12 +162,36 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
       vk::VertexInputAttributeDescription{1, 0, vk::Format::eR32G32Sfloat, offsetof(TextVertexLayout, uv)},
       vk::VertexInputAttributeDescription{2, 0, vk::Format::eR32G32B32A32Sfloat, offsetof(TextVertexLayout, color)}};
   p.text = build(dev, p.textLayout, txVs, txFs, txBinding, txAttr, colorFormat, false, false, Blend::Alpha);
-  // Volumes: the box's far faces (front-facing in Vulkan's terms for the box's inward winding, see
-  // volume.vert), so rays are found with the camera outside or inside the box.
-  const auto volVs = module(dev, spv_volume_vert), volFs = module(dev, spv_volume_frag);
-  p.volume = build(dev, p.volumeLayout, volVs, volFs, {}, {}, colorFormat, false, false, Blend::Alpha,
-                   vk::CullModeFlagBits::eBack);
   return p;
+}
+
+const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePass pass, int mode) {
+  // Volumes: the box's far faces (front-facing in Vulkan's terms for the box's inward winding, see
+  // volume.vert), so rays are found with the camera outside or inside the box. The mode is a
+  // specialization constant: the compiler drops the other modes' code (lavapipe runs both
+  // sides of every branch under a mask, so that code would cost every pixel).
+  auto& slot = volumePipelines[static_cast<std::size_t>(pass) * 3 + static_cast<std::size_t>(mode)];
+  if (*slot) return slot;
+  const auto& dev = ctx.device();
+  const vk::SpecializationMapEntry entry{.constantID = 0, .offset = 0, .size = sizeof(int)};
+  const vk::SpecializationInfo spec{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(int), .pData = &mode};
+  const auto vs = module(dev, spv_volume_vert);
+  if (pass == VolumePass::Full) {
+    const auto fs = module(dev, spv_volume_frag);
+    slot = build(dev, volumeLayout, vs, fs, {}, {}, colorFormat, false, false, Blend::Alpha, vk::CullModeFlagBits::eBack,
+                 kDepthFormat, &spec);
+  } else if (pass == VolumePass::Half) {
+    // Half resolution into its own RGBA16F image (no depth, no blending).
+    const auto fs = module(dev, spv_volume_half_frag);
+    slot = build(dev, volumeLayout, vs, fs, {}, {}, kVolumeHalfFormat, false, false, Blend::None,
+                 vk::CullModeFlagBits::eBack, vk::Format::eUndefined, &spec);
+  } else {
+    // Full resolution over the target: upsample the half-resolution image, re-march where it is not smooth.
+    const auto fs = module(dev, spv_volume_up_frag);
+    slot = build(dev, volumeUpLayout, vs, fs, {}, {}, colorFormat, false, false, Blend::Alpha,
+                 vk::CullModeFlagBits::eBack, kDepthFormat, &spec);
+  }
+  return slot;
 }
 
 }  // namespace ts::gfx

@@ -1,6 +1,8 @@
 #pragma once
 // The renderer's graphics pipelines (dynamic rendering, one colour format,
 // D32 depth). Private to the engine.
+#include <array>
+
 #include <vulkan/vulkan_raii.hpp>
 
 #include "engine/context.hpp"
@@ -8,6 +10,7 @@
 namespace ts::gfx {
 
 inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+inline constexpr vk::Format kVolumeHalfFormat = vk::Format::eR16G16B16A16Sfloat;  // half-resolution volume march
 
 struct Pipelines {
   vk::raii::DescriptorSetLayout videoSetLayout{nullptr};  // video + remap samplers
@@ -17,15 +20,23 @@ struct Pipelines {
   vk::raii::PipelineLayout overlayLayout{nullptr};
   vk::raii::PipelineLayout textLayout{nullptr};
   vk::raii::PipelineLayout volumeLayout{nullptr};
+  vk::raii::PipelineLayout volumeUpLayout{nullptr};  // volume set + half-resolution image set
   vk::raii::Pipeline video{nullptr};
   vk::raii::Pipeline meshOpaque{nullptr};
   vk::raii::Pipeline meshTranslucent{nullptr};
   vk::raii::Pipeline overlayFlat{nullptr};
   vk::raii::Pipeline overlayDepth{nullptr};
   vk::raii::Pipeline text{nullptr};
-  vk::raii::Pipeline volume{nullptr};
+  vk::Format colorFormat = vk::Format::eUndefined;
+  // Volume pipelines per pass and mode, built on first use (lavapipe compiles each at creation).
+  enum class VolumePass { Full = 0, Half = 1, Up = 2 };
+  std::array<vk::raii::Pipeline, 9> volumePipelines{nullptr, nullptr, nullptr, nullptr, nullptr,
+                                                    nullptr, nullptr, nullptr, nullptr};
 
   static Pipelines create(const Context& ctx, vk::Format colorFormat);  // throws vk::SystemError
+  // Full: one ray per pixel; Half: half resolution into kVolumeHalfFormat; Up: the
+  // edge-aware upsampling over the target. Throws vk::SystemError.
+  const vk::raii::Pipeline& volumePipeline(const Context& ctx, VolumePass pass, int mode);
 };
 
 struct VideoPush {
@@ -48,7 +59,7 @@ struct VolumePush {
   float intrinsics[4];  // fx, fy, cx, cy
   float params[4];      // mode, steps, opacity, iso
   float values[4];      // value scale, offset, window centre, width
-  float extra[4];       // preset, viewport w, viewport h, unused
+  float extra[4];       // preset, viewport w, viewport h (full resolution), pixels per fragment (1 or 2)
 };
 static_assert(sizeof(VolumePush) == 128, "lavapipe guarantees 128 bytes of push constants");
 

@@ -175,6 +175,7 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
   for (const auto& v : frame.volumes) {
     if (v.volume >= volumes_.size()) return makeError("volume handle " + std::to_string(v.volume) + " is not known");
   }
+  if (auto st = ensureVolumeHalf(slot, frame); !st) return st;
   auto& sc = *scratch_;
   // Translucent triangles from every translucent draw, in camera space, sorted far to near.
   sc.triangles.clear();
@@ -281,6 +282,8 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
              S::eEarlyFragmentTests | S::eLateFragmentTests,
              A::eDepthStencilAttachmentWrite | A::eDepthStencilAttachmentRead);
 
+  recordVolumeHalf(slot, frame);
+
   const auto& cc = frame.clearColor;
   vk::RenderingAttachmentInfo color{.imageView = image.view,
                                     .imageLayout = vk::ImageLayout::eColorAttachmentOptimal,
@@ -350,7 +353,7 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
     cb.draw(slot.translucentVertexCount, 1, 0, 0);
   }
 
-  recordVolumes(cb, frame);
+  recordVolumes(slot, frame);
 
   // 3. Vector overlay, in the order items were added.
   const ViewportPush vpush{{viewport[0], viewport[1]}};

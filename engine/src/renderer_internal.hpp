@@ -28,6 +28,14 @@ struct FrameSlot {
   vk::raii::DescriptorSet videoSet{nullptr};
   GpuBuffer overlayVertices, textVertices, translucentVertices;
   std::uint32_t textVertexCount = 0, translucentVertexCount = 0;
+  // Half-resolution volume marches, one per volume drawn at half resolution (kVolumeHalfFormat).
+  struct VolumeHalf {
+    GpuImage image;
+    vk::raii::DescriptorPool pool{nullptr};
+    vk::raii::DescriptorSet set{nullptr};
+  };
+  std::vector<VolumeHalf> volumeHalf;
+  vk::Extent2D volumeHalfExtent{};
   GpuBuffer readback;
   vk::Format readbackFormat = vk::Format::eUndefined;
   vk::Extent2D readbackExtent{};

@@ -83,29 +83,148 @@ Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {
   return static_cast<VolumeHandle>(volumes_.size() - 1);
 }
 
-void Renderer::recordVolumes(const vk::raii::CommandBuffer& cb, const FrameContent& frame) {
+namespace {
+
+using S = vk::PipelineStageFlagBits2;
+using A = vk::AccessFlagBits2;
+
+VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, const Intrinsics& camera,
+                      vk::Extent2D ext, float extraW) {
+  VolumePush push{};
+  const glm::mat4 cameraToBox = glm::inverse(d.boxToCamera);  // once per draw, not per pixel
+  std::memcpy(push.cameraToBox, &cameraToBox, sizeof(push.cameraToBox));
+  const float intr[4] = {static_cast<float>(camera.fx), static_cast<float>(camera.fy), static_cast<float>(camera.cx),
+                         static_cast<float>(camera.cy)};
+  const float params[4] = {static_cast<float>(d.mode), static_cast<float>(std::clamp(d.steps, 1, 2048)),
+                           std::clamp(d.opacity, 0.0f, 1.0f), d.isoValue};
+  const float values[4] = {valueScale, valueOffset, d.windowCenter, d.windowWidth};
+  const float extra[4] = {static_cast<float>(d.preset), static_cast<float>(ext.width), static_cast<float>(ext.height),
+                          extraW};  // half pass: pixels per fragment; upsampling: agreement threshold
+  std::memcpy(push.intrinsics, intr, sizeof(intr));
+  std::memcpy(push.params, params, sizeof(params));
+  std::memcpy(push.values, values, sizeof(values));
+  std::memcpy(push.extra, extra, sizeof(extra));
+  return push;
+}
+
+// Index of the draw's mode among the pipelines built in ensureVolumeHalf.
+std::size_t modeIndex(const VolumeDraw& d) { return static_cast<std::size_t>(std::clamp(static_cast<int>(d.mode), 0, 2)); }
+
+vk::Extent2D halfExtent(vk::Extent2D ext) { return {(ext.width + 1) / 2, (ext.height + 1) / 2}; }
+
+}  // namespace
+
+Status Renderer::ensureVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
+  const std::size_t needed = static_cast<std::size_t>(
+      std::count_if(frame.volumes.begin(), frame.volumes.end(), [](const VolumeDraw& d) { return d.halfResolution; }));
+  try {
+    for (const auto& d : frame.volumes) {
+      const int mode = std::clamp(static_cast<int>(d.mode), 0, 2);
+      if (d.halfResolution) {
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode);
+      } else {
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode);
+      }
+    }
+  } catch (const vk::SystemError& e) {
+    return makeError(std::string("volume: pipeline: ") + e.what());
+  }
+  const vk::Extent2D ext = halfExtent(target_.extent());
+  if (slot.volumeHalfExtent != ext) {
+    // Resized target: every half-resolution image is replaced. This slot's fence has
+    // signalled, so their descriptor sets are no longer in use; the images are retired.
+    for (auto& h : slot.volumeHalf) slot.retiredImages.push_back(std::move(h.image));
+    slot.volumeHalf.clear();
+    slot.volumeHalfExtent = ext;
+  }
+  try {
+    while (slot.volumeHalf.size() < needed) {
+      FrameSlot::VolumeHalf h;
+      auto img = GpuImage::create2D(ctx_, ext, kVolumeHalfFormat,
+                                    vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eSampled,
+                                    vk::ImageAspectFlagBits::eColor);
+      if (!img) return img.error();
+      h.image = std::move(img).value();
+      const vk::DescriptorPoolSize size{vk::DescriptorType::eCombinedImageSampler, 1};
+      h.pool = vk::raii::DescriptorPool(ctx_.device(), vk::DescriptorPoolCreateInfo{
+                                                           .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                                           .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size});
+      const vk::DescriptorSetLayout layout = *pipelines_->atlasSetLayout;  // one fragment sampler
+      h.set = std::move(vk::raii::DescriptorSets(ctx_.device(), vk::DescriptorSetAllocateInfo{
+                                                                    .descriptorPool = *h.pool,
+                                                                    .descriptorSetCount = 1,
+                                                                    .pSetLayouts = &layout})[0]);
+      const vk::DescriptorImageInfo info{*shared_->linear, *h.image.view, vk::ImageLayout::eShaderReadOnlyOptimal};
+      ctx_.device().updateDescriptorSets(
+          vk::WriteDescriptorSet{.dstSet = *h.set, .dstBinding = 0, .descriptorCount = 1,
+                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &info},
+          {});
+      slot.volumeHalf.push_back(std::move(h));
+      countAllocation();
+    }
+  } catch (const vk::SystemError& e) {
+    return makeError(std::string("volume: half-resolution image: ") + e.what());
+  }
+  return {};
+}
+
+void Renderer::recordVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
+  const auto& cb = slot.cb;
+  const auto& pl = *pipelines_;
+  const vk::Extent2D ext = target_.extent(), half = slot.volumeHalfExtent;
+  std::size_t next = 0;
+  for (const auto& d : frame.volumes) {
+    if (!d.halfResolution) continue;
+    const VolumeGpu& v = *volumes_[d.volume];
+    const FrameSlot::VolumeHalf& h = slot.volumeHalf[next++];
+    // The previous frame of this slot read the image in its fragment shader.
+    transition(cb, *h.image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+               vk::ImageLayout::eColorAttachmentOptimal, S::eFragmentShader, A::eNone, S::eColorAttachmentOutput,
+               A::eColorAttachmentWrite);
+    const vk::RenderingAttachmentInfo color{
+        .imageView = *h.image.view,
+        .imageLayout = vk::ImageLayout::eColorAttachmentOptimal,
+        .loadOp = vk::AttachmentLoadOp::eClear,
+        .storeOp = vk::AttachmentStoreOp::eStore,
+        .clearValue = vk::ClearValue{.color = vk::ClearColorValue{.float32 = std::array<float, 4>{0, 0, 0, -1}}}};
+    cb.beginRendering(vk::RenderingInfo{.renderArea = {{0, 0}, half}, .layerCount = 1, .colorAttachmentCount = 1,
+                                        .pColorAttachments = &color});
+    // The full-resolution viewport halved: fragment (i, j) covers full-resolution pixels 2i..2i+1.
+    cb.setViewport(0, vk::Viewport{0.0f, 0.0f, 0.5f * static_cast<float>(ext.width), 0.5f * static_cast<float>(ext.height),
+                                   0.0f, 1.0f});
+    cb.setScissor(0, vk::Rect2D{{0, 0}, half});
+    cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[3 + modeIndex(d)]);
+    cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
+    cb.pushConstants<VolumePush>(*pl.volumeLayout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
+                                 0, volumePush(d, v.valueScale, v.valueOffset, camera_, ext, 2.0f));
+    cb.draw(36, 1, 0, 0);
+    cb.endRendering();
+    transition(cb, *h.image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eColorAttachmentOptimal,
+               vk::ImageLayout::eShaderReadOnlyOptimal, S::eColorAttachmentOutput, A::eColorAttachmentWrite,
+               S::eFragmentShader, A::eShaderSampledRead);
+  }
+}
+
+void Renderer::recordVolumes(const FrameSlot& slot, const FrameContent& frame) {
   if (frame.volumes.empty()) return;
+  const auto& cb = slot.cb;
   const auto& pl = *pipelines_;
   const vk::Extent2D ext = target_.extent();
-  cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volume);
+  const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+  std::size_t next = 0;
   for (const auto& d : frame.volumes) {
-    if (d.volume >= volumes_.size()) continue;  // checked in prepareSlot
-    const VolumeGpu& v = *volumes_[d.volume];
-    VolumePush push{};
-    const glm::mat4 cameraToBox = glm::inverse(d.boxToCamera);  // once per draw, not per pixel
-    std::memcpy(push.cameraToBox, &cameraToBox, sizeof(push.cameraToBox));
-    const float intr[4] = {static_cast<float>(camera_.fx), static_cast<float>(camera_.fy), static_cast<float>(camera_.cx),
-                           static_cast<float>(camera_.cy)};
-    const float params[4] = {static_cast<float>(d.mode), static_cast<float>(std::clamp(d.steps, 1, 2048)),
-                             std::clamp(d.opacity, 0.0f, 1.0f), d.isoValue};
-    const float values[4] = {v.valueScale, v.valueOffset, d.windowCenter, d.windowWidth};
-    const float extra[4] = {static_cast<float>(d.preset), static_cast<float>(ext.width), static_cast<float>(ext.height), 0};
-    std::memcpy(push.intrinsics, intr, sizeof(intr));
-    std::memcpy(push.params, params, sizeof(params));
-    std::memcpy(push.values, values, sizeof(values));
-    std::memcpy(push.extra, extra, sizeof(extra));
-    cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
-    cb.pushConstants<VolumePush>(*pl.volumeLayout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);
+    const VolumeGpu& v = *volumes_[d.volume];  // handles checked in prepareSlot
+    const VolumePush push = volumePush(d, v.valueScale, v.valueOffset, camera_, ext, std::max(d.upsampleTolerance, 0.0f));
+    if (d.halfResolution) {
+      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[6 + modeIndex(d)]);
+      cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeUpLayout, 0, {*v.set, *slot.volumeHalf[next++].set}, {});
+      cb.pushConstants<VolumePush>(*pl.volumeUpLayout, stages, 0, push);
+    } else {
+      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[modeIndex(d)]);
+      cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
+      cb.pushConstants<VolumePush>(*pl.volumeLayout, stages, 0, push);
+    }
     cb.draw(36, 1, 0, 0);
   }
 }

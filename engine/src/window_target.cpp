@@ -49,6 +49,23 @@ bool WindowTarget::shouldClose() const { return glfwWindowShouldClose(window_) =
 
 void WindowTarget::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
+bool WindowTarget::moveToMonitor(int index) {
+  int count = 0;
+  GLFWmonitor** monitors = glfwGetMonitors(&count);
+  if (monitors == nullptr || index < 0 || index >= count) return false;
+  int x = 0, y = 0, w = 0, h = 0;
+  glfwGetMonitorWorkarea(monitors[index], &x, &y, &w, &h);
+  int ww = 0, wh = 0;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwSetWindowPos(window_, x + std::max(0, (w - ww) / 2), y + std::max(0, (h - wh) / 2));
+  return true;
+}
+
+int monitorCount() {
+  int count = 0;
+  return glfwGetMonitors(&count) != nullptr ? count : 0;
+}
+
 Status WindowTarget::recreate() {
   try {
     int w = 0, h = 0;

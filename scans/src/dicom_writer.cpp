@@ -4,6 +4,8 @@
 #include <gdcmDataElement.h>
 #include <gdcmFile.h>
 #include <gdcmFileMetaInformation.h>
+#include <gdcmItem.h>
+#include <gdcmSequenceOfItems.h>
 #include <gdcmTransferSyntax.h>
 #include <gdcmWriter.h>
 
@@ -56,6 +58,30 @@ std::string dsList(std::initializer_list<double> values) {
   return out;
 }
 
+// A sequence of the given items as data element `tag` of `ds`.
+void putSequence(gdcm::DataSet& ds, std::uint16_t g, std::uint16_t e, const std::vector<gdcm::DataSet>& items) {
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems();
+  sq->SetLengthToUndefined();
+  for (const gdcm::DataSet& nested : items) {
+    gdcm::Item item;
+    item.SetVLToUndefined();
+    item.SetNestedDataSet(nested);
+    sq->AddItem(item);
+  }
+  gdcm::DataElement de(gdcm::Tag(g, e));
+  de.SetVR(gdcm::VR::SQ);
+  de.SetValue(*sq);
+  de.SetVLToUndefined();
+  ds.Replace(de);
+}
+
+// A data set holding one sequence of one item.
+gdcm::DataSet wrapped(std::uint16_t g, std::uint16_t e, const gdcm::DataSet& item) {
+  gdcm::DataSet out;
+  putSequence(out, g, e, {item});
+  return out;
+}
+
 }  // namespace
 
 Status writeScanImage(const ScanImage& image, const std::filesystem::path& path, const DicomWriteOptions& o) {
@@ -76,9 +102,15 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   const double hi = h.pixelSigned ? std::ldexp(1.0, static_cast<int>(h.bitsStored) - 1) - 1.0
                                   : std::ldexp(1.0, static_cast<int>(h.bitsStored)) - 1.0;
   const bool grey = image.samples == 1;
+  // Enhanced multi-frame: Shared and Per-frame Functional Groups instead of the
+  // classic geometry and rescale tags.
+  const bool enhanced = h.frames > 1 && h.framePositions.size() == h.frames;
+  const bool perFrameRescale = enhanced && grey && h.frameRescale.size() == h.frames;
+  const std::size_t perFrame = samples / h.frames;
   for (std::size_t i = 0; i < samples; ++i) {
-    double stored = grey ? std::round((image.values[i] - h.rescaleIntercept) / h.rescaleSlope)
-                         : std::round(image.values[i]);
+    const double slope = perFrameRescale ? h.frameRescale[i / perFrame][0] : h.rescaleSlope;
+    const double intercept = perFrameRescale ? h.frameRescale[i / perFrame][1] : h.rescaleIntercept;
+    double stored = grey ? std::round((image.values[i] - intercept) / slope) : std::round(image.values[i]);
     if (grey && h.paddingValue && image.isPadding(i)) stored = *h.paddingValue;
     if (stored < lo || stored > hi)
       return makeError(name + ": value " + std::to_string(image.values[i]) + " does not fit " +
@@ -128,9 +160,9 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   put(d, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(h.instanceNumber));
   if (!o.patientOrientation.empty()) put(d, 0x0020, 0x0020, gdcm::VR::CS, o.patientOrientation);
   const PlaneGeometry& g = h.geometry;
-  if (g.hasPosition)
+  if (g.hasPosition && !enhanced)
     put(d, 0x0020, 0x0032, gdcm::VR::DS, dsList({g.position[0], g.position[1], g.position[2]}));
-  if (g.hasOrientation)
+  if (g.hasOrientation && !enhanced)
     put(d, 0x0020, 0x0037, gdcm::VR::DS,
         dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0],
                 g.columnDirection[1], g.columnDirection[2]}));
@@ -144,7 +176,7 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   if (image.samples == 3) putUs(d, 0x0028, 0x0006, 0);
   putUs(d, 0x0028, 0x0010, h.rows);
   putUs(d, 0x0028, 0x0011, h.columns);
-  if (g.hasSpacing) {
+  if (g.hasSpacing && !enhanced) {
     const std::string sp = dsList({g.spacingY, g.spacingX});
     if (h.modality == "DX" || h.modality == "CR") put(d, 0x0018, 0x1164, gdcm::VR::DS, sp);
     put(d, 0x0028, 0x0030, gdcm::VR::DS, sp);
@@ -168,7 +200,31 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     put(d, 0x0028, 0x1051, gdcm::VR::DS, w);
     if (!o.windowExplanation.empty()) put(d, 0x0028, 0x1055, gdcm::VR::LO, o.windowExplanation);
   }
-  if (grey && (h.rescaleSlope != 1.0 || h.rescaleIntercept != 0.0 || h.modality == "CT")) {
+  if (enhanced) {
+    gdcm::DataSet measures, orientation;
+    if (g.hasSpacing) put(measures, 0x0028, 0x0030, gdcm::VR::DS, dsList({g.spacingY, g.spacingX}));
+    if (g.sliceThickness > 0.0) put(measures, 0x0018, 0x0050, gdcm::VR::DS, ds(g.sliceThickness));
+    put(orientation, 0x0020, 0x0037, gdcm::VR::DS,
+        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0], g.columnDirection[1],
+                g.columnDirection[2]}));
+    gdcm::DataSet shared;
+    putSequence(shared, 0x0028, 0x9110, {measures});
+    putSequence(shared, 0x0020, 0x9116, {orientation});
+    std::vector<gdcm::DataSet> frames;
+    for (unsigned f = 0; f < h.frames; ++f) {
+      gdcm::DataSet position, transform;
+      const auto& p = h.framePositions[f];
+      put(position, 0x0020, 0x0032, gdcm::VR::DS, dsList({p[0], p[1], p[2]}));
+      put(transform, 0x0028, 0x1052, gdcm::VR::DS, ds(perFrameRescale ? h.frameRescale[f][1] : h.rescaleIntercept));
+      put(transform, 0x0028, 0x1053, gdcm::VR::DS, ds(perFrameRescale ? h.frameRescale[f][0] : h.rescaleSlope));
+      put(transform, 0x0028, 0x1054, gdcm::VR::LO, h.modality == "CT" ? "HU" : "US");
+      gdcm::DataSet item = wrapped(0x0020, 0x9113, position);
+      putSequence(item, 0x0028, 0x9145, {transform});
+      frames.push_back(std::move(item));
+    }
+    putSequence(d, 0x5200, 0x9229, {shared});
+    putSequence(d, 0x5200, 0x9230, frames);
+  } else if (grey && (h.rescaleSlope != 1.0 || h.rescaleIntercept != 0.0 || h.modality == "CT")) {
     put(d, 0x0028, 0x1052, gdcm::VR::DS, ds(h.rescaleIntercept));
     put(d, 0x0028, 0x1053, gdcm::VR::DS, ds(h.rescaleSlope));
     if (h.modality == "CT") put(d, 0x0028, 0x1054, gdcm::VR::LO, "HU");

@@ -66,6 +66,81 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
+// The nested data set of item 1 of sequence `tag` in `ds`, or nullptr.
+const gdcm::DataSet* firstItem(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
+  if (!ds.FindDataElement(tag)) return nullptr;
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
+  if (!sq || sq->GetNumberOfItems() == 0) return nullptr;
+  return &sq->GetItem(1).GetNestedDataSet();
+}
+
+// Per-frame Functional Groups (5200,9230) of an enhanced multi-frame image:
+// Plane Position (0020,9113) and Pixel Value Transformation (0028,9145) of
+// every frame; a group absent from a frame's item comes from the Shared
+// Functional Groups (5200,9229). All or nothing: a position missing for any
+// frame leaves framePositions empty (the file is then not a volume).
+Status parsePerFrameGroups(const gdcm::DataSet& ds, ScanHeader& h) {
+  const gdcm::Tag perFrameTag(0x5200, 0x9230), sharedTag(0x5200, 0x9229);
+  const gdcm::DataSet* shared = firstItem(ds, sharedTag);
+  if (!ds.FindDataElement(perFrameTag)) return {};
+  gdcm::SmartPointer<gdcm::SequenceOfItems> perFrame = ds.GetDataElement(perFrameTag).GetValueAsSQ();
+  if (!perFrame) return {};
+  if (perFrame->GetNumberOfItems() != h.frames)
+    return makeError("Per-frame Functional Groups hold " + std::to_string(perFrame->GetNumberOfItems()) +
+                     " items for " + std::to_string(h.frames) + " frames");
+  const gdcm::Tag positionSq(0x0020, 0x9113), orientationSq(0x0020, 0x9116), transformSq(0x0028, 0x9145);
+  auto group = [&](const gdcm::DataSet& item, const gdcm::Tag& tag) {
+    const gdcm::DataSet* g = firstItem(item, tag);
+    return g != nullptr ? g : (shared != nullptr ? firstItem(*shared, tag) : nullptr);
+  };
+  // Pixel Measures and Plane Orientation, read here rather than through GDCM's
+  // helpers (which fall back to 1 mm when the SOP class is not one they know).
+  const gdcm::DataSet* firstFrame = &perFrame->GetItem(1).GetNestedDataSet();
+  if (const gdcm::DataSet* measures = group(*firstFrame, gdcm::Tag(0x0028, 0x9110))) {
+    const auto sp = numberValues(*measures, gdcm::Tag(0x0028, 0x0030));
+    if (sp.size() == 2 && sp[0] > 0.0 && sp[1] > 0.0 && std::isfinite(sp[0]) && std::isfinite(sp[1])) {
+      h.geometry.hasSpacing = true;
+      h.geometry.spacingY = sp[0];
+      h.geometry.spacingX = sp[1];
+    }
+    if (const auto th = firstNumber(*measures, gdcm::Tag(0x0018, 0x0050)); th && *th > 0.0)
+      h.geometry.sliceThickness = *th;
+  }
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<double, 2>> rescale;
+  std::vector<double> firstOrientation;
+  bool allRescale = true;
+  for (gdcm::SequenceOfItems::SizeType i = 1; i <= perFrame->GetNumberOfItems(); ++i) {
+    const gdcm::DataSet& item = perFrame->GetItem(i).GetNestedDataSet();
+    if (const gdcm::DataSet* pos = group(item, positionSq)) {
+      const auto p = numberValues(*pos, gdcm::Tag(0x0020, 0x0032));
+      if (p.size() == 3 && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+        positions.push_back({p[0], p[1], p[2]});
+    }
+    if (const gdcm::DataSet* ori = group(item, orientationSq)) {
+      const auto o = numberValues(*ori, gdcm::Tag(0x0020, 0x0037));
+      if (firstOrientation.empty()) {
+        firstOrientation = o;
+      } else if (o.size() != firstOrientation.size()) {
+        h.frameOrientationsDiffer = true;
+      } else {
+        for (std::size_t k = 0; k < o.size(); ++k)
+          if (std::abs(o[k] - firstOrientation[k]) > 1e-4) h.frameOrientationsDiffer = true;
+      }
+    }
+    const gdcm::DataSet* tr = group(item, transformSq);
+    const auto slope = tr ? firstNumber(*tr, gdcm::Tag(0x0028, 0x1053)) : std::nullopt;
+    const auto intercept = tr ? firstNumber(*tr, gdcm::Tag(0x0028, 0x1052)) : std::nullopt;
+    if (slope && intercept && *slope != 0.0 && std::isfinite(*slope) && std::isfinite(*intercept))
+      rescale.push_back({*slope, *intercept});
+    else
+      allRescale = false;
+  }
+  if (positions.size() == h.frames) h.framePositions = std::move(positions);
+  if (allRescale && rescale.size() == h.frames) h.frameRescale = std::move(rescale);
+  return {};
+}
+
 }  // namespace
 
 Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem::path& path,
@@ -211,6 +286,9 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
     }
   }
   g.sliceThickness = firstNumber(ds, gdcm::Tag(0x0018, 0x0050)).value_or(0.0);
+  if (enhanced && h.frames > 1) {
+    if (auto st = parsePerFrameGroups(ds, h); !st) return st.error();
+  }
   return h;
 }
 

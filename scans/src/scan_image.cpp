@@ -262,8 +262,8 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   const std::size_t perFrame = static_cast<std::size_t>(h.rows) * h.columns;
   const bool planar = spp == 3 && decoded->GetPlanarConfiguration() == 1;
   const bool grey = spp == 1;
-  const double slope = grey ? h.rescaleSlope : 1.0;
-  const double intercept = grey ? h.rescaleIntercept : 0.0;
+  const double slopeAll = grey ? h.rescaleSlope : 1.0;
+  const double interceptAll = grey ? h.rescaleIntercept : 0.0;
   const bool padded = grey && h.paddingValue.has_value() && padding != nullptr;
   double padLo = 0, padHi = 0;
   if (padded) {
@@ -272,15 +272,19 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   }
   const unsigned ba = pf.GetBitsAllocated();
   const char* raw = buffer.data();
-  if (grey && !padded && ba == 16 && dec.shift == 0) {
+  // Enhanced multi-frame: each frame's own Rescale Slope/Intercept when the file gives them.
+  const bool perFrameRescale = grey && h.frameRescale.size() == h.frames;
+  if (grey && !padded && ba == 16 && dec.shift == 0 && !perFrameRescale) {
     // Fast path for the common 16-bit grey case.
     for (std::size_t i = 0; i < pixels; ++i) {
       std::uint16_t v;
       std::memcpy(&v, raw + 2 * i, 2);
-      values[i] = clampToFloat(dec.decode(v) * slope + intercept);
+      values[i] = clampToFloat(dec.decode(v) * slopeAll + interceptAll);
     }
   } else {
     for (std::size_t f = 0; f < h.frames; ++f) {
+      const double slope = perFrameRescale ? h.frameRescale[f][0] : slopeAll;
+      const double intercept = perFrameRescale ? h.frameRescale[f][1] : interceptAll;
       for (std::size_t p = 0; p < perFrame; ++p) {
         bool isPad = false;
         for (std::size_t c = 0; c < spp; ++c) {

@@ -43,7 +43,39 @@ std::array<double, 3> SeriesVolume::patientPosition(double i, double j, double k
 
 namespace {
 
-std::string fileName(const ScanHeader& h) { return h.path.string(); }
+std::string fileName(const ScanHeader& h) {
+  return h.frameOfFile ? h.path.string() + " frame " + std::to_string(*h.frameOfFile + 1) : h.path.string();
+}
+
+// The slices of a series: a single-frame header as it is; an enhanced
+// multi-frame header (Enhanced CT/MR) as one view per frame, each with its
+// frame's position (Per-frame Functional Groups) and frameOfFile set.
+Result<std::vector<ScanHeader>> sliceViews(const std::vector<const ScanHeader*>& headers) {
+  std::vector<ScanHeader> views;
+  for (const ScanHeader* hp : headers) {
+    const ScanHeader& h = *hp;
+    if (h.frames == 1) {
+      views.push_back(h);
+      continue;
+    }
+    if (h.framePositions.size() != h.frames)
+      return makeError(fileName(h) + ": multi-frame image without a position for every frame (Per-frame " +
+                       "Functional Groups / Plane Position): cannot place its frames in a volume");
+    if (h.frameOrientationsDiffer)
+      return makeError(fileName(h) + ": its frames mix orientations (Plane Orientation differs between frames)");
+    for (unsigned f = 0; f < h.frames; ++f) {
+      ScanHeader v = h;
+      v.frames = 1;
+      v.frameOfFile = f;
+      v.geometry.position = h.framePositions[f];
+      v.geometry.hasPosition = true;
+      v.framePositions.clear();
+      v.frameRescale.clear();
+      views.push_back(std::move(v));
+    }
+  }
+  return views;
+}
 
 // Validates a series' headers and lays out the volume (everything but the
 // voxels): order[s] = index of the header that becomes slice s.
@@ -59,9 +91,7 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   for (const ScanHeader* hp : headers) {
     const ScanHeader& h = *hp;
     if (h.isColour()) return makeError(fileName(h) + ": colour images cannot form a volume");
-    if (h.frames != 1)
-      return makeError(fileName(h) +
-                       ": multi-frame images are not assembled into volumes (one slice per file expected)");
+    if (h.frames != 1) return makeError(fileName(h) + ": multi-frame header given as one slice");
     if (!h.geometry.hasPosition || !h.geometry.hasOrientation)
       return makeError(fileName(h) +
                        ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
@@ -196,23 +226,34 @@ Result<SeriesVolume> buildSeriesVolume(std::vector<ScanImage> images) {
     if (im.samples != 1) return makeError(im.header.path.string() + ": colour images cannot form a volume");
     headers.push_back(&im.header);
   }
-  auto plan = planSeries(headers);
+  auto views = sliceViews(headers);
+  if (!views) return views.error();
+  // Which image and frame each view's pixels come from.
+  std::vector<std::pair<std::size_t, std::size_t>> source;
+  for (std::size_t i = 0; i < images.size(); ++i)
+    for (unsigned f = 0; f < images[i].header.frames; ++f) source.emplace_back(i, f);
+  std::vector<const ScanHeader*> ptrs;
+  for (const ScanHeader& v : *views) ptrs.push_back(&v);
+  auto plan = planSeries(ptrs);
   if (!plan) return plan.error();
   SeriesVolume v = std::move(plan->volume);
   const std::size_t perSlice = static_cast<std::size_t>(v.columns) * v.rows;
-  v.voxels.resize(perSlice * images.size());
+  const std::size_t count = ptrs.size();
+  v.voxels.resize(perSlice * count);
   bool anyPadding = false;
   for (const ScanImage& im : images) anyPadding = anyPadding || !im.padding.empty();
-  if (anyPadding) v.padding.assign(perSlice * images.size(), 0);
-  for (std::size_t s = 0; s < images.size(); ++s) {
-    ScanImage& im = images[plan->order[s]];
-    std::copy(im.values.begin(), im.values.end(),
+  if (anyPadding) v.padding.assign(perSlice * count, 0);
+  for (std::size_t s = 0; s < count; ++s) {
+    const auto [image, frame] = source[plan->order[s]];
+    const ScanImage& im = images[image];
+    const auto from = static_cast<std::ptrdiff_t>(frame * perSlice);
+    std::copy(im.values.begin() + from, im.values.begin() + from + static_cast<std::ptrdiff_t>(perSlice),
               v.voxels.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
     if (!im.padding.empty())
-      std::copy(im.padding.begin(), im.padding.end(),
+      std::copy(im.padding.begin() + from, im.padding.begin() + from + static_cast<std::ptrdiff_t>(perSlice),
                 v.padding.begin() + static_cast<std::ptrdiff_t>(s * perSlice));
-    std::vector<float>().swap(im.values);
   }
+  std::vector<ScanImage>().swap(images);
   fillPadding(v);
   logWarnings(v);
   return v;
@@ -235,31 +276,59 @@ Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& 
       return makeError("series " + h->seriesInstanceUid + ": volume exceeds the 2 GiB limit");
     headers.push_back(std::move(h.value()));
   }
+  std::vector<const ScanHeader*> fileHeaders;
+  fileHeaders.reserve(headers.size());
+  for (const auto& h : headers) fileHeaders.push_back(&h);
+  auto views = sliceViews(fileHeaders);
+  if (!views) return views.error();
   std::vector<const ScanHeader*> ptrs;
-  ptrs.reserve(headers.size());
-  for (const auto& h : headers) ptrs.push_back(&h);
+  ptrs.reserve(views->size());
+  for (const auto& h : *views) ptrs.push_back(&h);
   auto plan = planSeries(ptrs);
   if (!plan) return plan.error();
   SeriesVolume v = std::move(plan->volume);
-  // Pass 2: decode each slice straight into the volume.
+  // Pass 2: decode each single-frame slice straight into the volume; a multi-frame
+  // file is decoded once and its frames copied to their slices.
   const std::size_t perSlice = static_cast<std::size_t>(v.columns) * v.rows;
-  v.voxels.resize(perSlice * files.size());
+  const std::size_t count = ptrs.size();
+  v.voxels.resize(perSlice * count);
   const bool mayPad = std::any_of(headers.begin(), headers.end(),
                                   [](const ScanHeader& h) { return h.paddingValue.has_value(); });
-  if (mayPad) v.padding.assign(perSlice * files.size(), 0);
-  for (std::size_t s = 0; s < files.size(); ++s) {
-    const ScanHeader& planned = headers[plan->order[s]];
+  if (mayPad) v.padding.assign(perSlice * count, 0);
+  std::filesystem::path decodedPath;
+  std::vector<float> decodedValues;
+  std::vector<std::uint8_t> decodedPadding;
+  for (std::size_t s = 0; s < count; ++s) {
+    const ScanHeader& planned = *ptrs[plan->order[s]];
+    float* slice = v.voxels.data() + s * perSlice;
+    std::uint8_t* slicePad = mayPad ? v.padding.data() + s * perSlice : nullptr;
+    if (planned.frameOfFile && decodedPath == planned.path) {
+      const std::size_t from = *planned.frameOfFile * perSlice;
+      std::copy_n(decodedValues.begin() + static_cast<std::ptrdiff_t>(from), perSlice, slice);
+      if (slicePad) std::copy_n(decodedPadding.begin() + static_cast<std::ptrdiff_t>(from), perSlice, slicePad);
+      continue;
+    }
     auto opened = detail::openImage(planned.path);
     if (!opened) return opened.error();
+    const unsigned expectFrames = planned.frameOfFile ? opened->header.frames : 1u;
     if (opened->header.rows != planned.rows || opened->header.columns != planned.columns ||
-        opened->header.frames != 1 || opened->outputSamples() != 1 ||
-        opened->header.seriesInstanceUid != planned.seriesInstanceUid)
+        opened->header.frames != expectFrames || (planned.frameOfFile && *planned.frameOfFile >= expectFrames) ||
+        opened->outputSamples() != 1 || opened->header.seriesInstanceUid != planned.seriesInstanceUid)
       return makeError(planned.path.string() + ": changed while the series was being read");
     detail::DecodeInfo info;
-    if (auto st = detail::decodeInto(*opened, v.voxels.data() + s * perSlice,
-                                     mayPad ? v.padding.data() + s * perSlice : nullptr, info);
+    if (!planned.frameOfFile) {
+      if (auto st = detail::decodeInto(*opened, slice, slicePad, info); !st) return st.error();
+      continue;
+    }
+    decodedPath = planned.path;
+    decodedValues.assign(perSlice * expectFrames, 0.0f);
+    decodedPadding.assign(mayPad ? perSlice * expectFrames : 0, 0);
+    if (auto st = detail::decodeInto(*opened, decodedValues.data(), mayPad ? decodedPadding.data() : nullptr, info);
         !st)
       return st.error();
+    const std::size_t from = *planned.frameOfFile * perSlice;
+    std::copy_n(decodedValues.begin() + static_cast<std::ptrdiff_t>(from), perSlice, slice);
+    if (slicePad) std::copy_n(decodedPadding.begin() + static_cast<std::ptrdiff_t>(from), perSlice, slicePad);
   }
   fillPadding(v);
   logWarnings(v);

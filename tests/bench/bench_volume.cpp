@@ -1,7 +1,11 @@
 // Volume overlay: the phantom CT (256x256x96) ray-marched at 128 steps per ray
 // inside a box filling most of the view, over video, at 640x480 and 1920x1080
-// (upload of the video frame + draw + fence wait); and the volume upload.
+// (upload of the video frame + draw + fence wait), marched at half resolution with
+// edge-aware upsampling (half=1, the default) and one ray per pixel (half=0); and
+// the volume upload.
 #include <benchmark/benchmark.h>
+
+#include <ctime>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -13,6 +17,12 @@
 
 namespace {
 
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 const ts::gfx::VolumeData& phantomCt() {
   static const ts::gfx::VolumeData v = ts::render::toVolumeData(ts::scans::phantom::ctVolume());
   return v;
@@ -21,6 +31,7 @@ const ts::gfx::VolumeData& phantomCt() {
 void BM_VolumeFrame(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   const auto mode = static_cast<ts::gfx::VolumeMode>(state.range(2));
+  const bool half = state.range(3) != 0;
   ts::gfx::Intrinsics k;
   k.width = w;
   k.height = h;
@@ -43,23 +54,34 @@ void BM_VolumeFrame(benchmark::State& state) {
   d.preset = ts::gfx::VolumePreset::CtBone;
   d.isoValue = 250;
   d.steps = 128;
+  d.halfResolution = half;
   // The 384 x 384 x 144 mm phantom at 520 mm: the box covers most of a 65° view.
   d.boxToCamera = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 520)) *
                   glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(384, 384, 144));
   f.volumes.push_back(d);
   (void)renderer->render(f);
   renderer->waitIdle();
+  const double cpu0 = processCpuSeconds();
   for (auto _ : state) {
     if (!renderer->render(f).ok()) state.SkipWithError("render failed");
     renderer->waitIdle();
   }
+  // CPU time of every thread of the process (lavapipe's rasterizer threads included) per
+  // frame: steadier than wall time when other work shares the machine.
+  state.counters["process_cpu_ms"] = benchmark::Counter(
+      1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_VolumeFrame)
-    ->ArgNames({"w", "h", "mode"})
-    ->Args({640, 480, 0})
-    ->Args({640, 480, 1})
-    ->Args({640, 480, 2})
-    ->Args({1920, 1080, 1})
+    ->ArgNames({"w", "h", "mode", "half"})
+    ->Args({640, 480, 0, 1})
+    ->Args({640, 480, 1, 1})
+    ->Args({640, 480, 2, 1})
+    ->Args({1920, 1080, 1, 1})
+    // The reference, one ray per pixel, side by side with the half-resolution march.
+    ->Args({640, 480, 0, 0})
+    ->Args({640, 480, 1, 0})
+    ->Args({640, 480, 2, 0})
+    ->Args({1920, 1080, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

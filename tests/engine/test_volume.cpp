@@ -50,10 +50,11 @@ class VolumeTest : public ts::testing::VulkanTest {
     ASSERT_TRUE(h.ok()) << h.message();
     volume_ = *h;
   }
-  cv::Mat draw(const glm::mat4& box, ts::gfx::VolumeMode mode) {
+  cv::Mat draw(const glm::mat4& box, ts::gfx::VolumeMode mode, bool half = true) {
     ts::gfx::FrameContent f;
     ts::gfx::VolumeDraw d;
     d.volume = volume_;
+    d.halfResolution = half;
     d.boxToCamera = box;
     d.mode = mode;
     d.windowCenter = 500;
@@ -82,19 +83,23 @@ TEST_F(VolumeTest, SphereDiscIsCentredOnItsProjection) {
       boxPose({-10, 5, 140}, {0, 1, 0}, 0.6f, {64, 64, 64}),
       boxPose({8, -6, 170}, {1, 1, 0.3f}, 1.1f, {70, 60, 80}),
       boxPose({0, 0, 120}, {0.2f, -1, 0.5f}, 2.4f, {64, 64, 64})};
-  for (const auto mode : {ts::gfx::VolumeMode::Mip, ts::gfx::VolumeMode::Iso, ts::gfx::VolumeMode::Direct}) {
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const cv::Mat img = draw(poses[i], mode);
-      ASSERT_FALSE(img.empty());
-      cv::Mat g;
-      cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
-      cv::Mat mask = g > 40;
-      const cv::Moments m = cv::moments(mask, true);
-      ASSERT_GT(m.m00, 20.0) << "mode " << static_cast<int>(mode) << " pose " << i << ": no disc";
-      const glm::dvec3 c = glm::dvec3(glm::dmat4(poses[i]) * glm::dvec4(sphereCentreInBox(), 1.0));
-      const glm::dvec2 expect = ts::gfx::projectToPixel(k_, c);
-      EXPECT_NEAR(m.m10 / m.m00, expect.x, 1.0) << "mode " << static_cast<int>(mode) << " pose " << i;
-      EXPECT_NEAR(m.m01 / m.m00, expect.y, 1.0) << "mode " << static_cast<int>(mode) << " pose " << i;
+  for (const bool half : {true, false}) {
+    for (const auto mode : {ts::gfx::VolumeMode::Mip, ts::gfx::VolumeMode::Iso, ts::gfx::VolumeMode::Direct}) {
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        const std::string what = "mode " + std::to_string(static_cast<int>(mode)) + " pose " + std::to_string(i) +
+                                 (half ? " (half resolution)" : " (full resolution)");
+        const cv::Mat img = draw(poses[i], mode, half);
+        ASSERT_FALSE(img.empty());
+        cv::Mat g;
+        cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+        cv::Mat mask = g > 40;
+        const cv::Moments m = cv::moments(mask, true);
+        ASSERT_GT(m.m00, 20.0) << what << ": no disc";
+        const glm::dvec3 c = glm::dvec3(glm::dmat4(poses[i]) * glm::dvec4(sphereCentreInBox(), 1.0));
+        const glm::dvec2 expect = ts::gfx::projectToPixel(k_, c);
+        EXPECT_NEAR(m.m10 / m.m00, expect.x, 1.0) << what;
+        EXPECT_NEAR(m.m01 / m.m00, expect.y, 1.0) << what;
+      }
     }
   }
 }

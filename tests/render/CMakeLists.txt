@@ -13,3 +13,8 @@ toolsight_test(NAME test_render_cli SOURCES test_render_cli.cpp
   LIBS toolsight_app OpenImageIO::OpenImageIO LABELS render)
 target_compile_definitions(test_render_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_render_cli toolsight)
+
+# Half-resolution volume march against one ray per pixel (the phantom CT and MR).
+toolsight_test(NAME test_volume_half SOURCES test_volume_half.cpp
+  LIBS toolsight_app LABELS render)
+target_include_directories(test_volume_half PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "scan_test_support.hpp"
 #include "scans/display.hpp"
@@ -89,6 +90,33 @@ TEST(ScanCli, InfoListsFailedFilesAndFailsOnABadFile) {
   ASSERT_EQ(tool("scan info " + q(dir / "DX" / "broken"), out), 2);
   EXPECT_EQ(out, "error: " + (dir / "DX" / "broken").string() +
                      ": not a DICOM file (no DICM marker and no recognisable first element)\n");
+}
+
+// `scan view --out`: the scan view of the CT series rendered once off-screen
+// (the window path is tested under Xvfb in test_window); bad arguments fail
+// with one line and exit 2, writing nothing.
+TEST(ScanCli, ViewRendersTheScanViewOffscreen) {
+  const fs::path dir = test::tempDir("cli-view");
+  std::string out;
+  const fs::path png = dir / "view.png";
+  ASSERT_EQ(tool("scan view " + q(test::phantomDir() / "CT") + " --size 512x384 --out " + q(png), out), 0) << out;
+  const cv::Mat img = cv::imread(png.string());
+  ASSERT_EQ(img.cols, 512);
+  ASSERT_EQ(img.rows, 384);
+  // The slice fills the middle; the corners hold black letterbox (labels aside).
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::mean(grey(cv::Rect(156, 92, 200, 200)))[0], 20.0);
+  EXPECT_EQ(grey.at<unsigned char>(383 - 30, 30), 0);
+
+  const fs::path none = dir / "none.png";
+  EXPECT_EQ(tool("scan view " + q(test::phantomDir() / "CT") + " --series 7 --out " + q(none), out), 2);
+  EXPECT_NE(out.find("--series 7 out of range"), std::string::npos) << out;
+  EXPECT_EQ(tool("scan view " + q(test::phantomDir() / "CT") + " --size 12x12 --out " + q(none), out), 2);
+  EXPECT_NE(out.find("--size 12x12"), std::string::npos) << out;
+  EXPECT_EQ(tool("scan view " + q(dir / "missing") + " --out " + q(none), out), 2);
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {

@@ -161,3 +161,93 @@ TEST(SeriesVolume, ToUint16ScalesNonIntegerValues) {
 
 }  // namespace
 }  // namespace ts::scans
+
+namespace ts::scans {
+namespace {
+
+// An Enhanced CT (one multi-frame file, geometry in the functional groups):
+// frames stored in shuffled position order, each with its own rescale, must
+// come back as the volume of the same slices written one per file.
+TEST(SeriesVolume, EnhancedMultiFrameFileIsAVolume) {
+  const unsigned count = 7;
+  const auto slices = obliqueSeries(count, 1.5);
+  std::vector<unsigned> frameOrder(count);
+  std::iota(frameOrder.begin(), frameOrder.end(), 0u);
+  std::mt19937 rng(11);
+  std::shuffle(frameOrder.begin(), frameOrder.end(), rng);
+  ScanImage mf;
+  mf.header = slices[0].header;
+  mf.samples = 1;
+  mf.sampleBits = 16;
+  ScanHeader& h = mf.header;
+  h.sopClassUid = "1.2.840.10008.5.1.4.1.1.2.1";  // Enhanced CT Image Storage
+  h.sopInstanceUid = "1.2.3.4.9.1";
+  h.seriesInstanceUid = "1.2.3.4.9";
+  h.frames = count;
+  for (unsigned f = 0; f < count; ++f) {
+    const ScanImage& src = slices[frameOrder[f]];
+    h.framePositions.push_back(src.header.geometry.position);
+    h.frameRescale.push_back({f % 2 == 0 ? 1.0 : 0.5, -1024.0 + 10.0 * f});
+    mf.values.insert(mf.values.end(), src.values.begin(), src.values.end());
+  }
+  // Values must be representable with each frame's rescale: round to the frame's slope.
+  for (unsigned f = 0; f < count; ++f)
+    for (std::size_t p = 0; p < 120; ++p) {
+      float& v = mf.values[f * 120 + p];
+      const double slope = h.frameRescale[f][0], icpt = h.frameRescale[f][1];
+      v = static_cast<float>(std::round((v - icpt) / slope) * slope + icpt);
+    }
+  const fs::path dir = test::tempDir("enhanced");
+  const fs::path file = dir / "enhanced.dcm";
+  ASSERT_TRUE(writeScanImage(mf, file).ok());
+
+  // The header read back: per-frame positions and rescale from the functional groups.
+  auto header = readScanHeader(file);
+  ASSERT_TRUE(header.ok()) << header.message();
+  ASSERT_EQ(header->frames, count);
+  ASSERT_EQ(header->framePositions.size(), count);
+  ASSERT_EQ(header->frameRescale.size(), count);
+  EXPECT_TRUE(header->geometry.hasOrientation);
+  EXPECT_NEAR(header->geometry.spacingX, 0.8, 1e-9);
+  EXPECT_NEAR(header->geometry.spacingY, 0.7, 1e-9);
+
+  auto v = loadSeriesVolume({file});
+  ASSERT_TRUE(v.ok()) << v.message();
+  ASSERT_EQ(v->slices, count);
+  for (unsigned k = 0; k < count; ++k) {
+    const unsigned f = static_cast<unsigned>(std::find(frameOrder.begin(), frameOrder.end(), k) - frameOrder.begin());
+    for (unsigned j = 0; j < 10; ++j)
+      for (unsigned i = 0; i < 12; ++i) ASSERT_EQ(v->at(i, j, k), mf.values[f * 120 + j * 12 + i]) << "slice " << k;
+    const Vec3 p = v->patientPosition(0, 0, k);
+    const Vec3 expected = at({10, -20, 30}, 1.5 * k);
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected[c], 1e-4);
+  }
+  EXPECT_NEAR(v->spacing[2], 1.5, 1e-4);
+  // The same volume through the decoded image (the path the scan command takes).
+  auto image = readScanImage(file);
+  ASSERT_TRUE(image.ok()) << image.message();
+  std::vector<ScanImage> images;
+  images.push_back(std::move(image).value());
+  auto built = buildSeriesVolume(std::move(images));
+  ASSERT_TRUE(built.ok()) << built.message();
+  EXPECT_EQ(built->voxels, v->voxels);
+}
+
+TEST(SeriesVolume, MultiFrameWithoutPerFramePositionsIsRefused) {
+  const auto slices = obliqueSeries(3, 1.5);
+  ScanImage mf;
+  mf.header = slices[0].header;
+  mf.header.frames = 3;
+  mf.samples = 1;
+  mf.sampleBits = 16;
+  for (const auto& s : slices) mf.values.insert(mf.values.end(), s.values.begin(), s.values.end());
+  const fs::path file = test::tempDir("multiframe-nopos") / "mf.dcm";
+  ASSERT_TRUE(writeScanImage(mf, file).ok());
+  auto v = loadSeriesVolume({file});
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.message().find("mf.dcm"), std::string::npos) << v.message();
+  EXPECT_NE(v.message().find("position for every frame"), std::string::npos) << v.message();
+}
+
+}  // namespace
+}  // namespace ts::scans

@@ -47,6 +47,33 @@ TEST(ScanView, NavigatesSlicesInPositionOrder) {
   EXPECT_EQ(view.positionLabel(), "");
 }
 
+TEST(ScanView, CommandsStepAndWindow) {
+  ScanView view;
+  view.apply(ts::scanview::ScanCommand::Next);  // nothing open: no effect, no crash
+  EXPECT_FALSE(view.isOpen());
+  ASSERT_TRUE(view.openVolume(ts::scans::phantom::ctVolume(), "20261201").ok());
+  const auto opened = view.window();
+  const std::size_t start = view.index();
+  view.apply(ts::scanview::ScanCommand::Next);
+  view.apply(ts::scanview::ScanCommand::Next);
+  view.apply(ts::scanview::ScanCommand::Previous);
+  EXPECT_EQ(view.index(), start + 1);
+  view.apply(ts::scanview::ScanCommand::WiderWindow);
+  EXPECT_DOUBLE_EQ(view.window().width, opened.width * 1.25);
+  view.apply(ts::scanview::ScanCommand::NarrowerWindow);
+  view.apply(ts::scanview::ScanCommand::NarrowerWindow);
+  EXPECT_DOUBLE_EQ(view.window().width, opened.width / 1.25);
+  view.apply(ts::scanview::ScanCommand::LevelUp);
+  EXPECT_DOUBLE_EQ(view.window().centre, opened.centre + 0.1 * opened.width / 1.25);
+  view.apply(ts::scanview::ScanCommand::LevelDown);
+  view.apply(ts::scanview::ScanCommand::LevelDown);
+  EXPECT_LT(view.window().centre, opened.centre);
+  view.apply(ts::scanview::ScanCommand::ResetWindow);
+  EXPECT_DOUBLE_EQ(view.window().centre, opened.centre);
+  EXPECT_DOUBLE_EQ(view.window().width, opened.width);
+  EXPECT_EQ(view.index(), start + 1);  // the window reset leaves the slice alone
+}
+
 TEST(ScanView, XRayImagesAreCountedAsImages) {
   ScanView view;
   ASSERT_TRUE(view.openImages(ts::scans::phantom::dxImages()).ok());

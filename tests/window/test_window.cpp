@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/render/scene_render.hpp"
+#include "app/scanview/scan_view.hpp"
+#include "scans/phantom.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/window_target.hpp"
 #include "vulkan_fixture.hpp"
@@ -97,6 +99,77 @@ TEST_F(WindowTest, PresentsResizesAndMatchesOffscreen) {
   cv::minMaxLoc(diff.reshape(1), nullptr, &maxDiff);
   EXPECT_LE(maxDiff, 1.0) << "window and off-screen renders differ";
   renderer->reset();
+  EXPECT_EQ(ctx().validationMessages(), before) << "Vulkan validation reported messages";
+}
+
+// Thesis §4: the surgeon's augmented view and the scan view side by side, two
+// windows (two swapchains) on one device, each with its own renderer; the
+// scan view steps through slices while both present, and its presented frame
+// equals the off-screen render of the same view.
+TEST_F(WindowTest, SurgeonViewAndScanViewInTwoWindows) {
+  const auto before = ctx().validationMessages();
+  auto s = ts::scene::loadScene(std::string(TOOLSIGHT_SOURCE_DIR) + "/tests/scenes/12_full_frame.json");
+  ASSERT_TRUE(s.ok()) << s.message();
+  auto mainWin = ts::gfx::WindowTarget::create(ctx(), 640, 480, "ToolSight");
+  ASSERT_TRUE(mainWin.ok()) << mainWin.message();
+  auto scanWin = ts::gfx::WindowTarget::create(ctx(), 512, 384, "ToolSight scan view");
+  ASSERT_TRUE(scanWin.ok()) << scanWin.message();
+  // Xvfb has one screen: there is no second monitor, and the call says so.
+  EXPECT_EQ((*scanWin)->moveToMonitor(ts::gfx::monitorCount()), false);
+  EXPECT_TRUE((*scanWin)->moveToMonitor(0));
+
+  auto mainRenderer = ts::gfx::Renderer::create(ctx(), **mainWin, ts::render::sceneCamera(*s, 640, 480));
+  ASSERT_TRUE(mainRenderer.ok()) << mainRenderer.message();
+  ts::gfx::Intrinsics scanCamera;
+  scanCamera.width = 512;
+  scanCamera.height = 384;
+  auto scanRenderer = ts::gfx::Renderer::create(ctx(), **scanWin, scanCamera);
+  ASSERT_TRUE(scanRenderer.ok()) << scanRenderer.message();
+
+  ts::gfx::FrameContent mainFrame, scanFrame;
+  cv::Mat background, canvas;
+  ASSERT_TRUE(ts::render::buildFrame(**mainRenderer, *s, mainFrame, background).ok());
+  ts::scanview::ScanView view;
+  ASSERT_TRUE(view.openVolume(ts::scans::phantom::ctVolume(), "20261201").ok());
+  int mainShown = 0, scanShown = 0;
+  for (int i = 0; i < 40; ++i) {
+    glfwPollEvents();
+    if (i % 4 == 0) view.apply(ts::scanview::ScanCommand::Next);
+    view.compose(512, 384, canvas, scanFrame);
+    bool drawnMain = false, drawnScan = false;
+    ASSERT_TRUE((*mainRenderer)->render(mainFrame, &drawnMain).ok());
+    ASSERT_TRUE((*scanRenderer)->render(scanFrame, &drawnScan).ok());
+    mainShown += drawnMain ? 1 : 0;
+    scanShown += drawnScan ? 1 : 0;
+  }
+  EXPECT_GE(mainShown, 38);
+  EXPECT_GE(scanShown, 38);
+  EXPECT_EQ(view.positionLabel(), "slice 59/96");
+
+  view.compose(512, 384, canvas, scanFrame);
+  cv::Mat shown;
+  for (int i = 0; i < 10 && shown.empty(); ++i) {
+    glfwPollEvents();
+    auto img = (*scanRenderer)->renderAndRead(scanFrame);
+    if (img.ok()) shown = *img;
+  }
+  ASSERT_FALSE(shown.empty());
+  auto off = ts::gfx::OffscreenTarget::create(ctx(), {512, 384});
+  ASSERT_TRUE(off.ok());
+  auto offRenderer = ts::gfx::Renderer::create(ctx(), **off, scanCamera);
+  ASSERT_TRUE(offRenderer.ok());
+  view.compose(512, 384, canvas, scanFrame);
+  auto offscreen = (*offRenderer)->renderAndRead(scanFrame);
+  ASSERT_TRUE(offscreen.ok()) << offscreen.message();
+  ASSERT_EQ(shown.size(), offscreen->size());
+  cv::Mat diff;
+  cv::absdiff(shown, *offscreen, diff);
+  double maxDiff = 0;
+  cv::minMaxLoc(diff.reshape(1), nullptr, &maxDiff);
+  EXPECT_LE(maxDiff, 1.0) << "the scan view window and its off-screen render differ";
+  offRenderer->reset();
+  scanRenderer->reset();
+  mainRenderer->reset();
   EXPECT_EQ(ctx().validationMessages(), before) << "Vulkan validation reported messages";
 }
 

@@ -17,6 +17,7 @@ void registerDevices(CLI::App& app, Outcome& outcome);
 void registerRender(CLI::App& app, Outcome& outcome);
 void registerDemo(CLI::App& app, Outcome& outcome);
 void registerScan(CLI::App& app, Outcome& outcome);
+void registerScanView(CLI::App* scan, Outcome& outcome);  // `scan view`, under `scan`
 void registerCalibrate(CLI::App& app, Outcome& outcome);
 void registerTrack(CLI::App& app, Outcome& outcome);
 void registerSim(CLI::App& app, Outcome& outcome);

@@ -408,6 +408,8 @@ void registerScan(CLI::App& app, Outcome& outcome) {
     outcome.status = runExport(args->path, args->slice, args->frame, args->series, args->window, args->out);
   });
 
+  registerScanView(scan, outcome);
+
   auto* ph = scan->add_subcommand("phantom", "Write the demo patient (CT, MR, 3 DX) as DICOM");
   ph->add_option("--out", args->out, "Output folder")->required();
   ph->callback([&outcome, args] { outcome.status = runPhantom(args->out); });

@@ -153,6 +153,7 @@ Status buildFrame(gfx::Renderer& renderer, const scene::Scene& s, gfx::FrameCont
             d.windowCenter = static_cast<float>(l.windowCenter);
             d.windowWidth = static_cast<float>(l.windowWidth);
             d.steps = l.steps;
+            d.halfResolution = l.halfResolution;
             frame.volumes.push_back(d);
           } else if constexpr (std::is_same_v<T, scene::TextLayer>) {
             frame.overlay.text(l.text, glm::vec2(ps(l.at)), static_cast<float>(l.size), rgba(l.color));

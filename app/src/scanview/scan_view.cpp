@@ -59,6 +59,7 @@ Status ScanView::openVolume(scans::SeriesVolume volume, std::string date) {
   }
   index_ = volume.slices / 2;
   volume_ = std::move(volume);
+  openedWindow_ = window_;
   return {};
 }
 
@@ -74,6 +75,7 @@ Status ScanView::openImages(std::vector<scans::ScanImage> images) {
   description_ = h.seriesDescription.empty() ? h.studyDescription : h.seriesDescription;
   date_ = h.bestDate();
   window_ = scans::defaultWindow(images_.front());
+  openedWindow_ = window_;
   index_ = 0;
   return {};
 }
@@ -96,6 +98,33 @@ void ScanView::previous() {
 }
 
 void ScanView::setWindow(const scans::Window& w) { window_ = {w.centre, std::max(w.width, 1e-6)}; }
+
+void ScanView::apply(ScanCommand command) {
+  if (!isOpen()) return;
+  switch (command) {
+    case ScanCommand::Next:
+      next();
+      break;
+    case ScanCommand::Previous:
+      previous();
+      break;
+    case ScanCommand::WiderWindow:
+      setWindow({window_.centre, window_.width * 1.25});
+      break;
+    case ScanCommand::NarrowerWindow:
+      setWindow({window_.centre, window_.width / 1.25});
+      break;
+    case ScanCommand::LevelUp:
+      setWindow({window_.centre + 0.1 * window_.width, window_.width});
+      break;
+    case ScanCommand::LevelDown:
+      setWindow({window_.centre - 0.1 * window_.width, window_.width});
+      break;
+    case ScanCommand::ResetWindow:
+      window_ = openedWindow_;
+      break;
+  }
+}
 
 std::string ScanView::positionLabel() const {
   if (!isOpen()) return "";

@@ -234,7 +234,7 @@ TextLayer readText(const Node& n) {
 }
 
 VolumeLayer readVolume(const Node& n, const std::filesystem::path& baseDir) {
-  n.allowOnlyKeys({"type", "source", "size", "pose", "mode", "preset", "opacity", "iso", "window", "steps"});
+  n.allowOnlyKeys({"type", "source", "size", "pose", "mode", "preset", "opacity", "iso", "window", "steps", "half_resolution"});
   VolumeLayer v;
   const Node src = n.member("source");
   v.source = src.nonEmptyString();
@@ -283,6 +283,7 @@ VolumeLayer readVolume(const Node& n, const std::filesystem::path& baseDir) {
     v.windowWidth = cw.y;
   }
   if (auto st = n.optionalMember("steps")) v.steps = st->integerInRange(8, 2048);
+  if (auto h = n.optionalMember("half_resolution")) v.halfResolution = h->boolean();
   return v;
 }
 

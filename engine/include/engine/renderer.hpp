@@ -97,7 +97,9 @@ class Renderer {
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct);
   Status ensureAtlas();
-  void recordVolumes(const vk::raii::CommandBuffer& cb, const FrameContent& frame);
+  Status ensureVolumeHalf(FrameSlot& slot, const FrameContent& frame);
+  void recordVolumeHalf(FrameSlot& slot, const FrameContent& frame);
+  void recordVolumes(const FrameSlot& slot, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
   Status submitFrame(FrameContent& frame, bool readback, bool* rendered, FrameSlot** used);
   void countAllocation() {

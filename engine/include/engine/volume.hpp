@@ -32,9 +32,16 @@ struct VolumeDraw {
   VolumePreset preset = VolumePreset::CtBone;
   float opacity = 1.0f;        // overall opacity multiplier, 0..1
   float isoValue = 300.0f;     // iso-surface threshold (volume units)
-  float windowCenter = 400.0f; // MIP grey window (volume units)
+  float windowCenter = 400.0f; // MIP grey window (volume units); the MR preset's intensity scale
   float windowWidth = 1800.0f;
   int steps = 128;             // samples along the box diagonal
+  // March at half resolution and upsample where the result is smooth, re-marching the
+  // pixels at edges (the box's silhouette, organ and iso-surface edges) at full resolution:
+  // about 3x faster. false: one ray per pixel everywhere (the reference).
+  bool halfResolution = true;
+  // Half resolution: a pixel takes the blend of its four half-resolution rays when they
+  // differ by at most this much (premultiplied colour and opacity, 0..1); else it marches.
+  float upsampleTolerance = 0.06f;
 };
 
 }  // namespace ts::gfx

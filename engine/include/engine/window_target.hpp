@@ -14,6 +14,8 @@ namespace ts::gfx {
 
 // glfwInit once per process; false (with a reason) when there is no display.
 Status initWindowing();
+// Monitors GLFW sees (after initWindowing); 0 when none.
+int monitorCount();
 
 class WindowTarget final : public RenderTarget {
  public:
@@ -35,6 +37,9 @@ class WindowTarget final : public RenderTarget {
   GLFWwindow* window() const { return window_; }
   bool shouldClose() const;
   void setSize(int width, int height);
+  // Centres the window in the work area of monitor `index` (0 = primary); false when
+  // there is no such monitor (the window stays where it is).
+  bool moveToMonitor(int index);
   std::uint32_t swapchainGeneration() const { return generation_; }
 
  private:

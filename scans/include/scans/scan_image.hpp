@@ -83,6 +83,15 @@ struct ScanHeader {
   std::optional<double> paddingRangeLimit;
 
   PlaneGeometry geometry;
+  // Enhanced multi-frame images (Enhanced CT/MR): per frame, from the Per-frame
+  // Functional Groups, the Image Position (Patient) of its pixel (0,0) and its
+  // Rescale Slope/Intercept; empty when the file has no such groups.
+  std::vector<std::array<double, 3>> framePositions;
+  std::vector<std::array<double, 2>> frameRescale;  // {slope, intercept}
+  bool frameOrientationsDiffer = false;  // per-frame Image Orientation not all equal
+  // Set only on the per-frame views series assembly makes of a multi-frame file:
+  // the frame of `path` this header stands for.
+  std::optional<unsigned> frameOfFile;
 
   // Display convention: MONOCHROME1 shows high values dark.
   [[nodiscard]] bool invertedForDisplay() const { return photometric == "MONOCHROME1"; }

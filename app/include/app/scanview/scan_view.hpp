@@ -25,6 +25,9 @@ namespace ts::scanview {
 // axes, strongest first, e.g. "L", "PH" for an oblique direction.
 std::string orientationLetters(const std::array<double, 3>& direction);
 
+// What the surgeon (ring menu, keys, pedal) can ask of an open scan view.
+enum class ScanCommand { Next, Previous, WiderWindow, NarrowerWindow, LevelUp, LevelDown, ResetWindow };
+
 class ScanView {
  public:
   // CT/MR entries open as a volume (slices in position order), X-ray entries
@@ -38,6 +41,10 @@ class ScanView {
   void next();
   void previous();
   void setWindow(const scans::Window& window);
+  // Applies a command: next/previous image or slice (stopping at the ends), the
+  // window width ×/÷ 1.25, the level ± 1/10 of the width, or back to the window
+  // the scan opened with. No effect when nothing is open.
+  void apply(ScanCommand command);
   [[nodiscard]] scans::Window window() const { return window_; }
   [[nodiscard]] std::size_t index() const { return index_; }
   [[nodiscard]] std::size_t count() const;
@@ -58,6 +65,7 @@ class ScanView {
   std::vector<std::pair<std::size_t, unsigned>> frames_;  // (image, frame) per shown image
   std::string modality_, description_, date_;
   scans::Window window_{};
+  scans::Window openedWindow_{};
   std::size_t index_ = 0;
 };
 
