@@ -1,7 +1,7 @@
 // Volume overlay: the phantom CT (256x256x96) ray-marched at 128 steps per ray
 // inside a box filling most of the view, over video, at 640x480 and 1920x1080
-// (upload of the video frame + draw + fence wait), marched at half resolution with
-// edge-aware upsampling (half=1, the default) and one ray per pixel (half=0); and
+// (upload of the video frame + draw + fence wait), one ray per pixel (half=0, the
+// default) and marched at half resolution with edge-aware upsampling (half=1); and
 // the volume upload.
 #include <benchmark/benchmark.h>
 

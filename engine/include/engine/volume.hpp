@@ -36,9 +36,10 @@ struct VolumeDraw {
   float windowWidth = 1800.0f;
   int steps = 128;             // samples along the box diagonal
   // March at half resolution and upsample where the result is smooth, re-marching the
-  // pixels at edges (the box's silhouette, organ and iso-surface edges) at full resolution:
-  // about 3x faster. false: one ray per pixel everywhere (the reference).
-  bool halfResolution = true;
+  // pixels at edges (the box's silhouette, organ and iso-surface edges) at full resolution.
+  // Pays on smooth content (4x fewer rays at best); on noisy CT filling the view most
+  // pixels re-march and it costs as much as one ray per pixel (docs/ARCHITECTURE.md).
+  bool halfResolution = false;
   // Half resolution: a pixel takes the blend of its four half-resolution rays when they
   // differ by at most this much (premultiplied colour and opacity, 0..1); else it marches.
   float upsampleTolerance = 0.06f;

@@ -112,7 +112,7 @@ struct VolumeLayer {
   double iso = 300.0;                  // iso-surface value (HU for CT)
   double windowCenter = 400.0, windowWidth = 1800.0;  // MIP grey window
   int steps = 128;                     // samples along the box diagonal
-  bool halfResolution = true;          // half-resolution march + edge-aware upsampling
+  bool halfResolution = false;         // half-resolution march + edge-aware upsampling
 };
 
 using Layer = std::variant<MeshLayer, LinesLayer, PolygonLayer, MarkerLayer, ArcLayer, SectorLayer, TextLayer, VolumeLayer>;
