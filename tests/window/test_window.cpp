@@ -7,6 +7,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
 #include "app/render/scene_render.hpp"
 #include "app/scanview/scan_view.hpp"
 #include "scans/phantom.hpp"
@@ -171,6 +175,26 @@ TEST_F(WindowTest, SurgeonViewAndScanViewInTwoWindows) {
   scanRenderer->reset();
   mainRenderer->reset();
   EXPECT_EQ(ctx().validationMessages(), before) << "Vulkan validation reported messages";
+}
+
+// `toolsight scan view` as a user runs it: the window opens (on the only
+// monitor Xvfb has, saying so), presents 10 frames with validation on (any
+// message would make the binary exit 3) and closes.
+TEST_F(WindowTest, ScanViewCommandOpensItsWindow) {
+  const std::filesystem::path dir = std::filesystem::path(TOOLSIGHT_BINARY_DIR) / "test-window-phantom";
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(ts::scans::phantom::write(dir).ok());
+  const std::string cmd = std::string(TOOLSIGHT_EXE) + " scan view '" + (dir / "CT").string() +
+                          "' --frames 10 --size 400x300 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[256];
+  while (fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  const int status = pclose(p);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  EXPECT_EQ(out, "scan view: one monitor only, the view opens on it\n");
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(WindowTest, RenderingWhileIconifiedDoesNotFail) {
