@@ -15,6 +15,8 @@ layout(push_constant) uniform Push {
 // The mode (0 MIP, 1 direct volume rendering, 2 iso-surface) is a
 // specialization constant: each pipeline holds only its own mode's code.
 layout(constant_id = 0) const int kMode = 0;
+// The transfer-function preset of direct volume rendering, likewise.
+layout(constant_id = 1) const int kPreset = 0;
 
 float toValue(float s) { return s * pc.values.x + pc.values.y; }
 
@@ -66,7 +68,7 @@ vec4 marchRay(vec2 px) {
   // Step: the box diagonal in `steps` samples (in box units along the ray).
   float dt = 1.7320508 / (float(steps) * length(d));
   vec3 blocks = vec3(textureSize(uBlocks, 0));
-  int preset = int(pc.extra.x);
+  const int preset = kPreset;
   float threshold = mode == 1 ? visibleFrom(preset) : iso;
   // MIP: values below the window's lower end all show black (transparent), so
   // blocks whose maximum lies below it are skipped like those below the best so far.

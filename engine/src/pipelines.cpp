@@ -165,16 +165,26 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
   return p;
 }
 
-const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePass pass, int mode) {
+std::array<vk::raii::Pipeline, 27> Pipelines::nullVolumePipelines() {
+  return {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
+}
+
+const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePass pass, int mode, int preset) {
   // Volumes: the box's far faces (front-facing in Vulkan's terms for the box's inward winding, see
-  // volume.vert), so rays are found with the camera outside or inside the box. The mode is a
-  // specialization constant: the compiler drops the other modes' code (lavapipe runs both
+  // volume.vert), so rays are found with the camera outside or inside the box. The mode and
+  // preset are specialization constants: the compiler drops the other modes' and presets' code (lavapipe runs both
   // sides of every branch under a mask, so that code would cost every pixel).
-  auto& slot = volumePipelines[static_cast<std::size_t>(pass) * 3 + static_cast<std::size_t>(mode)];
+  if (mode != 1) preset = 0;
+  auto& slot = volumePipelines[volumePipelineIndex(pass, mode, preset)];
   if (*slot) return slot;
   const auto& dev = ctx.device();
-  const vk::SpecializationMapEntry entry{.constantID = 0, .offset = 0, .size = sizeof(int)};
-  const vk::SpecializationInfo spec{.mapEntryCount = 1, .pMapEntries = &entry, .dataSize = sizeof(int), .pData = &mode};
+  const std::array<int, 2> constants{mode, preset};
+  const std::array entries{vk::SpecializationMapEntry{.constantID = 0, .offset = 0, .size = sizeof(int)},
+                           vk::SpecializationMapEntry{.constantID = 1, .offset = sizeof(int), .size = sizeof(int)}};
+  const vk::SpecializationInfo spec{.mapEntryCount = 2, .pMapEntries = entries.data(),
+                                    .dataSize = sizeof(constants), .pData = constants.data()};
   const auto vs = module(dev, spv_volume_vert);
   if (pass == VolumePass::Full) {
     const auto fs = module(dev, spv_volume_frag);

@@ -28,15 +28,20 @@ struct Pipelines {
   vk::raii::Pipeline overlayDepth{nullptr};
   vk::raii::Pipeline text{nullptr};
   vk::Format colorFormat = vk::Format::eUndefined;
-  // Volume pipelines per pass and mode, built on first use (lavapipe compiles each at creation).
+  // Volume pipelines per pass, mode and (direct volume rendering) preset, built on first use
+  // (lavapipe compiles each at creation); index volumePipelineIndex(pass, mode, preset).
   enum class VolumePass { Full = 0, Half = 1, Up = 2 };
-  std::array<vk::raii::Pipeline, 9> volumePipelines{nullptr, nullptr, nullptr, nullptr, nullptr,
-                                                    nullptr, nullptr, nullptr, nullptr};
+  std::array<vk::raii::Pipeline, 27> volumePipelines = nullVolumePipelines();
+  static std::array<vk::raii::Pipeline, 27> nullVolumePipelines();
+  static std::size_t volumePipelineIndex(VolumePass pass, int mode, int preset) {
+    return static_cast<std::size_t>(pass) * 9 + static_cast<std::size_t>(mode) * 3 +
+           static_cast<std::size_t>(mode == 1 ? preset : 0);
+  }
 
   static Pipelines create(const Context& ctx, vk::Format colorFormat);  // throws vk::SystemError
   // Full: one ray per pixel; Half: half resolution into kVolumeHalfFormat; Up: the
   // edge-aware upsampling over the target. Throws vk::SystemError.
-  const vk::raii::Pipeline& volumePipeline(const Context& ctx, VolumePass pass, int mode);
+  const vk::raii::Pipeline& volumePipeline(const Context& ctx, VolumePass pass, int mode, int preset);
 };
 
 struct VideoPush {

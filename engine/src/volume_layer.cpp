@@ -107,8 +107,11 @@ VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, 
   return push;
 }
 
-// Index of the draw's mode among the pipelines built in ensureVolumeHalf.
-std::size_t modeIndex(const VolumeDraw& d) { return static_cast<std::size_t>(std::clamp(static_cast<int>(d.mode), 0, 2)); }
+// The draw's pipeline among those built in ensureVolumeHalf.
+std::size_t pipelineIndex(Pipelines::VolumePass pass, const VolumeDraw& d) {
+  return Pipelines::volumePipelineIndex(pass, std::clamp(static_cast<int>(d.mode), 0, 2),
+                                        std::clamp(static_cast<int>(d.preset), 0, 2));
+}
 
 vk::Extent2D halfExtent(vk::Extent2D ext) { return {(ext.width + 1) / 2, (ext.height + 1) / 2}; }
 
@@ -120,11 +123,12 @@ Status Renderer::ensureVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
   try {
     for (const auto& d : frame.volumes) {
       const int mode = std::clamp(static_cast<int>(d.mode), 0, 2);
+      const int preset = std::clamp(static_cast<int>(d.preset), 0, 2);
       if (d.halfResolution) {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode);
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode, preset);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode, preset);
       } else {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode, preset);
       }
     }
   } catch (const vk::SystemError& e) {
@@ -194,7 +198,7 @@ void Renderer::recordVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
     cb.setViewport(0, vk::Viewport{0.0f, 0.0f, 0.5f * static_cast<float>(ext.width), 0.5f * static_cast<float>(ext.height),
                                    0.0f, 1.0f});
     cb.setScissor(0, vk::Rect2D{{0, 0}, half});
-    cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[3 + modeIndex(d)]);
+    cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Half, d)]);
     cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
     cb.pushConstants<VolumePush>(*pl.volumeLayout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
                                  0, volumePush(d, v.valueScale, v.valueOffset, camera_, ext, 2.0f));
@@ -217,11 +221,11 @@ void Renderer::recordVolumes(const FrameSlot& slot, const FrameContent& frame) {
     const VolumeGpu& v = *volumes_[d.volume];  // handles checked in prepareSlot
     const VolumePush push = volumePush(d, v.valueScale, v.valueOffset, camera_, ext, std::max(d.upsampleTolerance, 0.0f));
     if (d.halfResolution) {
-      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[6 + modeIndex(d)]);
+      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Up, d)]);
       cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeUpLayout, 0, {*v.set, *slot.volumeHalf[next++].set}, {});
       cb.pushConstants<VolumePush>(*pl.volumeUpLayout, stages, 0, push);
     } else {
-      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[modeIndex(d)]);
+      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Full, d)]);
       cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
       cb.pushConstants<VolumePush>(*pl.volumeLayout, stages, 0, push);
     }
