@@ -2,7 +2,9 @@
 // points per depth 30..100 mm, 640x480, fx = fy = 500, noise on.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -33,6 +35,24 @@ tv::ToolSpec blueTool() {
   s.minSaturation = 0.5;
   s.minValue = 0.12;
   return s;
+}
+
+// Distance between the two true silhouette lines at the tip's image, px
+// (normalised undistorted coordinates x fx): the tangent planes through the
+// camera centre have normals n = (r/D) p^ + /- sqrt(1 - (r/D)^2) (a x p^),
+// p the axis point's offset perpendicular to the axis, D = |p|.
+double trueBreadthPx(const tv::testing::AnalyticTool& t, const tv::CameraIntrinsics& cam) {
+  const Eigen::Vector3d a = t.towardsEntry.normalized();
+  const Eigen::Vector3d pp = t.tip - a * t.tip.dot(a);
+  const double dd = pp.norm(), r = 0.5 * t.diameterMm;
+  const Eigen::Vector3d ph = pp / dd, q = a.cross(ph);
+  const Eigen::Vector3d x{t.tip.x() / t.tip.z(), t.tip.y() / t.tip.z(), 1.0};
+  double sum = 0;
+  for (double sign : {-1.0, 1.0}) {
+    const Eigen::Vector3d n = (r / dd) * ph + sign * std::sqrt(1 - r * r / (dd * dd)) * q;
+    sum += std::abs(n.dot(x)) / std::hypot(n.x(), n.y());
+  }
+  return sum * cam.fx;
 }
 
 struct Errors {
@@ -81,6 +101,18 @@ std::vector<DepthRow> runTable(const tv::CameraIntrinsics& cam, const std::vecto
           continue;
         }
         const Eigen::Vector3d d = m.positionMm - t.tip;
+        if (std::getenv("TS_DEBUG"))
+          std::printf("  z %d (%d,%d) breadth %.3f truth %.3f err %.3f %.3f %.3f strip %.3f\n", depth, gx, gy,
+                      m.breadthPx, trueBreadthPx(t, cam), d.x(), d.y(), d.z(), m.stripWidthMm);
+        if (std::getenv("TS_DEBUG"))
+          std::printf("     axis err %.2f deg  along %.3f ray %.3f\n",
+                      std::acos(std::min(1.0, m.axis.dot(t.towardsEntry.normalized()))) * 180 / CV_PI,
+                      d.dot(t.towardsEntry.normalized()), d.dot(t.tip.normalized()));
+        if (std::getenv("TS_DEBUG")) {
+          const Eigen::Vector3d a = t.towardsEntry.normalized();
+          const Eigen::Vector3d ax = t.tip + a * a.dot(m.positionMm - t.tip);
+          std::printf("     true axis pt near pos %.3f %.3f %.3f\n", ax.x(), ax.y(), ax.z());
+        }
         e.sx += d.x() * d.x();
         e.sy += d.y() * d.y();
         e.sz += d.z() * d.z();

@@ -18,6 +18,43 @@ struct EdgeSet {
   std::vector<V2> lo, hi;  // pixel edge points on the -n and +n sides
 };
 
+bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
+
+// How far (in stations of half a breadth, at most kStations) the grey region
+// beyond the blob keeps the shaft's full breadth along d, from `start` (px
+// along d from c0) with the band's centre at `mid` across. The shaft runs on
+// to the FOV edge at full breadth (wider where it comes nearer the camera);
+// jaw blades beyond the strip are narrower (closed) or leave a gap (open),
+// and a shaft that ends past the strip gives way to tissue.
+template <class InFov>
+int fullBreadthRun(const cv::Mat& bgr, const V2& c0, const V2& d, double start, double mid, double hb,
+                   const InFov& inFov) {
+  constexpr int kStations = 16, kSide = 16;
+  const V2 n{-d.y(), d.x()};
+  const double step = std::max(1.0, 0.5 * hb), dq = hb / 10.0;
+  double centre = mid;
+  int run = 0;
+  for (int i = 0; i < kStations; ++i) {
+    const V2 q = c0 + d * (start + step * i) + n * centre;
+    if (!inFov(q, 1)) return kStations;  // reached the FOV edge at full breadth
+    if (!isGrey(sample(bgr, q.x(), q.y()))) break;
+    auto side = [&](double sign) {
+      int k = 0;
+      for (; k < kSide; ++k) {
+        const V2 p = q + n * (sign * (k + 1) * dq);
+        if (!inFov(p, 1)) return kSide;
+        if (!isGrey(sample(bgr, p.x(), p.y()))) break;
+      }
+      return k;
+    };
+    const int lo = side(-1.0), hi = side(+1.0);
+    if ((lo + hi + 1) * dq < 0.85 * 2.0 * hb) break;
+    centre += 0.5 * (hi - lo) * dq;
+    ++run;
+  }
+  return run;
+}
+
 }  // namespace
 
 double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera) {
@@ -73,6 +110,16 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   }
   const bool shaftFound = bestScore >= 0.6;
   if (!shaftFound) u = V2{-blob.principalAxis.y, blob.principalAxis.x};
+  if (shaftFound) {
+    // The grey found may be the jaws beyond the strip: the shaft is the side
+    // that keeps the full breadth.
+    const V2 nn{-u.y(), u.x()};
+    const auto [b0, b1] = extent(nn);
+    const double midN = 0.5 * (b0 + b1), halfB = 0.5 * (b1 - b0) + 0.5;
+    const int ahead = fullBreadthRun(bgr, c0, u, extent(u).second + 2.0, midN, halfB, inFov);
+    const int behind = fullBreadthRun(bgr, c0, V2(-u), extent(-u).second + 2.0, -midN, halfB, inFov);
+    if (behind > ahead) u = -u;
+  }
 
   // 2. Silhouette edge points, twice: the second pass scans perpendicular to
   //    the direction the first pass's edges give.
@@ -218,21 +265,34 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     const double s0 = a0 - 4.5, s1 = a1 + 4.5;
     if (!inFov(origin + u * s0, 1) || !inFov(origin + u * s1, 1)) continue;
     const Profile prof = sampleLine(bgr, origin, u, s0, s1);
-    const Unmixer ulo(markerColour, prof.mean(a0 - 4.0, a0 - 2.5));
-    const Unmixer uhi(markerColour, prof.mean(a1 + 2.5, a1 + 4.0));
-    if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) continue;
-    const double centre = 0.5 * (a0 + a1);
-    const std::size_t ia = prof.index(a0 - 2.5), ic = prof.index(centre), ib = prof.index(a1 + 2.5);
-    double outside = 0, inside = 0;
-    for (std::size_t i = ia; i <= ic; ++i) {
-      const double w = (i == ia || i == ic) ? 0.5 : 1.0;
-      outside += w * (1.0 - std::clamp(ulo.inside(prof.c[i]), -0.5, 1.5));
-    }
-    for (std::size_t i = ic; i <= ib; ++i) {
-      const double w = (i == ic || i == ib) ? 0.5 : 1.0;
-      inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
-    }
-    const double sLo = prof.s(ia) + outside * kStep, sHi = prof.s(ic) + inside * kStep;
+    const V3 outLo = prof.mean(a0 - 4.0, a0 - 2.5), outHi = prof.mean(a1 + 2.5, a1 + 4.0);
+    // Boundaries for a strip colour: the inside fraction integrated from
+    // 2.5 px outside the blob to the middle between them, from each side.
+    auto bounds = [&](const V3& stripColour, double centre, double& sLo, double& sHi) {
+      const Unmixer ulo(stripColour, outLo), uhi(stripColour, outHi);
+      if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) return false;
+      const std::size_t ia = prof.index(a0 - 2.5), ic = prof.index(centre), ib = prof.index(a1 + 2.5);
+      double outside = 0, inside = 0;
+      for (std::size_t i = ia; i <= ic; ++i) {
+        const double w = (i == ia || i == ic) ? 0.5 : 1.0;
+        outside += w * (1.0 - std::clamp(ulo.inside(prof.c[i]), -0.5, 1.5));
+      }
+      for (std::size_t i = ic; i <= ib; ++i) {
+        const double w = (i == ic || i == ib) ? 0.5 : 1.0;
+        inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
+      }
+      sLo = prof.s(ia) + outside * kStep;
+      sHi = prof.s(ic) + inside * kStep;
+      return sHi > sLo;
+    };
+    // First with the blob's mean colour, then with the strip's colour on this
+    // line from the middle of the band found: the blob's mean mixes in its
+    // edge pixels, so it is greyer than the strip, and pure strip pixels
+    // would unmix to more than 1 (a wider strip, a wrong tilt).
+    double sLo = 0, sHi = 0;
+    if (!bounds(markerColour, 0.5 * (a0 + a1), sLo, sHi)) continue;
+    const double core = std::max(0.5, 0.25 * (sHi - sLo)), centre = 0.5 * (sLo + sHi);
+    if (!bounds(prof.mean(centre - core, centre + core), centre, sLo, sHi)) continue;
     boundaryRays.emplace_back(camera.ray(origin + u * sLo), camera.ray(origin + u * sHi));
   }
   if (boundaryRays.size() < 2) return fail("strip boundaries not found");
