@@ -30,14 +30,20 @@ struct DepthErrors {
   }
 };
 
-// Bounds asserted: what the tracker reaches today on these frames (docs/SIM.md has
-// the table and the gap to the issue's targets, RMS z <= 0.5 mm and RMS x, y <= 0.25 mm).
-// Typical errors meet the z target (median |z| <= 0.62 mm at every depth, <= 0.3 mm
-// at 30-80 mm), but single gross depth outliers (10-40 mm) at 40, 90 and 100 mm
-// dominate the RMS there, and x has a ~0.2 mm bias.
-constexpr double kMedianAbsZ = 0.75;
-constexpr double kOutlierBoundZ = 2.5;  // RMS z, outliers included (40 mm: one pose about 4 mm off)
-constexpr double kBoundXY = 1.0;         // RMS x and y
+// Asserted: the issue's targets, RMS z <= 0.5 mm and RMS x, y <= 0.25 mm at every
+// depth, every pose acquired (docs/SIM.md has the tables: reached RMS z <= 0.38 mm,
+// x, y <= 0.08 mm, with and without jaws, pinhole and k1 = -0.28).
+constexpr double kTargetZ = 0.5;
+constexpr double kTargetXY = 0.25;
+
+void expectTargets(const std::vector<DepthErrors>& rows) {
+  for (const auto& e : rows) {
+    EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
+    EXPECT_LE(e.rms(e.sz), kTargetZ) << "depth " << e.depth;
+    EXPECT_LE(e.rms(e.sx), kTargetXY) << "depth " << e.depth;
+    EXPECT_LE(e.rms(e.sy), kTargetXY) << "depth " << e.depth;
+  }
+}
 
 class SimTracking : public ts::testing::VulkanTest {};
 
@@ -149,25 +155,16 @@ TEST_F(SimTracking, Table21DepthsPinholeWithoutJaws) {
   const auto rows = runProtocol(ctx(), camera640(), 10, false);
   ASSERT_EQ(rows.size(), 8u);
   print("ToolTracker on simulated frames without jaws, 640x480, fx = fy = 500, noise sigma 2", rows);
-  int lost = 0;
-  for (const auto& e : rows) {
-    lost += e.lost;
-    EXPECT_LE(e.lost, 1) << "depth " << e.depth;
-    EXPECT_LE(e.medianAbsZ(), kMedianAbsZ) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sz), kOutlierBoundZ) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sx), kBoundXY) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sy), kBoundXY) << "depth " << e.depth;
-  }
-  EXPECT_LE(lost, 2);  // today one pose at 30 mm and one at 100 mm are not acquired
+  expectTargets(rows);
 }
 
-// With the jaw blades (the realistic tool): reported, see docs/SIM.md. The tracker
-// takes the jaws for the shaft in some poses and measures their narrower width.
+// With the jaw blades (the realistic tool): the shaft is told from the jaws by
+// keeping its full breadth (it used to measure the blades' width: z 8-35 mm off).
 TEST_F(SimTracking, Table21DepthsPinholeWithJaws) {
-  const auto rows = runProtocol(ctx(), camera640(), 20, true);
-  ASSERT_EQ(rows.size(), 4u);
+  const auto rows = runProtocol(ctx(), camera640(), 10, true);
+  ASSERT_EQ(rows.size(), 8u);
   print("ToolTracker on simulated frames with jaws, 640x480, fx = fy = 500, noise sigma 2", rows);
-  for (const auto& e : rows) EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
+  expectTargets(rows);
 }
 
 // A wide scope, k1 = -0.28 (issue 3 §4): the simulator distorts the pinhole render,
@@ -178,12 +175,7 @@ TEST_F(SimTracking, Table21DepthsDistortedWithoutJaws) {
   const auto rows = runProtocol(ctx(), cam, 20, false);
   ASSERT_EQ(rows.size(), 4u);
   print("ToolTracker on simulated frames without jaws, k1 = -0.28, 640x480, fx = fy = 500, noise sigma 2", rows);
-  for (const auto& e : rows) {
-    EXPECT_LE(e.lost, 1) << "depth " << e.depth;
-    EXPECT_LE(e.medianAbsZ(), kMedianAbsZ) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sx), kBoundXY) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sy), kBoundXY) << "depth " << e.depth;
-  }
+  expectTargets(rows);
 }
 
 }  // namespace

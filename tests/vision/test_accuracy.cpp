@@ -50,6 +50,7 @@ double trueBreadthPx(const tv::testing::AnalyticTool& t, const tv::CameraIntrins
   double sum = 0;
   for (double sign : {-1.0, 1.0}) {
     const Eigen::Vector3d n = (r / dd) * ph + sign * std::sqrt(1 - r * r / (dd * dd)) * q;
+
     sum += std::abs(n.dot(x)) / std::hypot(n.x(), n.y());
   }
   return sum * cam.fx;
@@ -87,6 +88,8 @@ std::vector<DepthRow> runTable(const tv::CameraIntrinsics& cam, const std::vecto
         t.towardsEntry = {-1.0, -0.6, -0.5};
         sc.tools.push_back(t);
         const cv::Mat img = tv::testing::renderAnalytic(sc);
+        if (std::getenv("TS_DUMP"))
+          cv::imwrite("/tmp/acc_" + std::to_string(depth) + "_" + std::to_string(gx) + "_" + std::to_string(gy) + ".png", img);
         std::vector<tv::Blob> blobs;
         det.detect(img, cv::Rect(0, 0, img.cols, img.rows), 1, blobs);
         if (blobs.empty()) {
@@ -140,21 +143,9 @@ const std::vector<int> kDepths{30, 40, 50, 60, 70, 80, 90, 100};
 
 }  // namespace
 
-// What this implementation reaches (docs/TRACKING.md): 3-5x better than the
-// thesis in z, 4-6x in x, y, but NOT the issue's targets in z at every depth.
-TEST(Accuracy, Table21ProtocolReached) {
-  for (const DepthRow& r : runTable(camera640(), kDepths)) {
-    EXPECT_EQ(r.n, 9) << r.depth;
-    EXPECT_LE(r.rmsZ, 0.75) << "depth " << r.depth;
-    EXPECT_LE(r.rmsX, 0.30) << "depth " << r.depth;
-    EXPECT_LE(r.rmsY, 0.30) << "depth " << r.depth;
-  }
-}
-
-// The issue's targets: RMS z <= 0.5 mm, RMS x, y <= 0.25 mm at every depth.
-// Not met yet (z reaches 0.55-0.62 mm at 70-100 mm); run with
-// --gtest_also_run_disabled_tests.
-TEST(Accuracy, DISABLED_Table21IssueTargets) {
+// The issue's targets: RMS z <= 0.5 mm, RMS x, y <= 0.25 mm at every depth
+// (reached: z <= 0.32 mm, x, y <= 0.09 mm; docs/TRACKING.md).
+TEST(Accuracy, Table21IssueTargets) {
   for (const DepthRow& r : runTable(camera640(), kDepths)) {
     EXPECT_EQ(r.n, 9) << r.depth;
     EXPECT_LE(r.rmsZ, 0.5) << "depth " << r.depth;
@@ -169,10 +160,104 @@ TEST(Accuracy, DistortedScopeK1) {
   tv::CameraIntrinsics cam = camera640();
   cam.distortion = {-0.28, 0.0, 0.0, 0.0, 0.0};
   const auto rows = runTable(cam, {50, 100});
+  // The issue's targets (reached: RMS z 0.43 / 0.36 mm at 50 / 100 mm, x, y <= 0.19 mm).
   for (const DepthRow& r : rows) {
     EXPECT_EQ(r.n, 9) << r.depth;
-    EXPECT_LE(r.rmsZ, 1.0) << "depth " << r.depth;
-    EXPECT_LE(r.rmsX, 0.4) << "depth " << r.depth;
-    EXPECT_LE(r.rmsY, 0.4) << "depth " << r.depth;
+    EXPECT_LE(r.rmsZ, 0.5) << "depth " << r.depth;
+    EXPECT_LE(r.rmsX, 0.25) << "depth " << r.depth;
+    EXPECT_LE(r.rmsY, 0.25) << "depth " << r.depth;
   }
+}
+
+// Issue 3 §4: random positions over 80 % of the FOV (the tip's image within
+// 0.8 of the FOV radius from its centre), depth 30-100 mm, the shaft 50-90 deg
+// from the view ray (towards the entry it comes nearer the camera), random
+// azimuth about the ray; seeded. Pinhole and k1 = -0.28.
+namespace {
+
+struct RandomResult {
+  double rmsX = 0, rmsY = 0, rmsZ = 0, rmsZNear = 0, rmsZFar = 0;
+  int n = 0, failed = 0;
+};
+
+RandomResult runRandom(const tv::CameraIntrinsics& cam, int count, std::uint32_t seed) {
+  const tv::ToolSpec spec = blueTool();
+  tv::ColourClassifier cls({spec});
+  tv::BlobDetector det(cls, *cam.fov);
+  cv::RNG rng(seed);
+  RandomResult out;
+  double sx = 0, sy = 0, sz = 0, szn = 0, szf = 0;
+  int nn = 0, nf = 0;
+  for (int i = 0; i < count; ++i) {
+    const double depth = rng.uniform(30.0, 100.0);
+    const double rad = 0.8 * cam.fov->radius * std::sqrt(rng.uniform(0.0, 1.0));
+    const double phi = rng.uniform(0.0, 2 * CV_PI);
+    const Eigen::Vector2d px{cam.fov->cx + rad * std::cos(phi), cam.fov->cy + rad * std::sin(phi)};
+    const Eigen::Vector3d ray = cam.ray(px);
+    tv::testing::AnalyticTool t;
+    t.tip = ray * (depth / ray.z());
+    const double theta = rng.uniform(50.0, 90.0) * CV_PI / 180.0, az = rng.uniform(0.0, 2 * CV_PI);
+    const Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d(0, 1, 0)).normalized(), e2 = ray.cross(e1).normalized();
+    t.towardsEntry = -std::cos(theta) * ray + std::sin(theta) * (std::cos(az) * e1 + std::sin(az) * e2);
+    tv::testing::AnalyticScene sc;
+    sc.camera = cam;
+    sc.seed = seed + static_cast<std::uint32_t>(i);
+    sc.tools.push_back(t);
+    const cv::Mat img = tv::testing::renderAnalytic(sc);
+    std::vector<tv::Blob> blobs;
+    det.detect(img, cv::Rect(0, 0, img.cols, img.rows), 1, blobs);
+    const tv::Blob* best = nullptr;
+    for (const auto& b : blobs) {
+      if (!b.touchesFovEdge && (!best || b.area > best->area)) best = &b;
+    }
+    const tv::MarkerMeasurement m = best ? tv::measureMarker(img, *best, spec, cam) : tv::MarkerMeasurement{};
+    if (!m.ok) {
+      ++out.failed;
+      continue;
+    }
+    const Eigen::Vector3d d = m.positionMm - t.tip;
+    if (std::getenv("TS_DEBUG"))
+      std::printf("  random %2d px %.0f %.0f z %.1f theta %.0f err %.3f %.3f %.3f\n", i, px.x(), px.y(), depth,
+                  theta * 180 / CV_PI, d.x(), d.y(), d.z());
+    sx += d.x() * d.x();
+    sy += d.y() * d.y();
+    sz += d.z() * d.z();
+    (depth < 65 ? szn : szf) += d.z() * d.z();
+    ++(depth < 65 ? nn : nf);
+    ++out.n;
+  }
+  if (out.n) {
+    out.rmsX = std::sqrt(sx / out.n);
+    out.rmsY = std::sqrt(sy / out.n);
+    out.rmsZ = std::sqrt(sz / out.n);
+  }
+  if (nn) out.rmsZNear = std::sqrt(szn / nn);
+  if (nf) out.rmsZFar = std::sqrt(szf / nf);
+  std::printf("random poses: n %d failed %d  RMS x %.3f y %.3f z %.3f (z 30-65 mm %.3f, 65-100 mm %.3f)\n", out.n,
+              out.failed, out.rmsX, out.rmsY, out.rmsZ, out.rmsZNear, out.rmsZFar);
+  return out;
+}
+
+}  // namespace
+
+// The issue's targets over all poses (reached: RMS x 0.07, y 0.10, z 0.42 mm;
+// z 0.16 mm at 30-65 mm, 0.53 mm at 65-100 mm).
+TEST(Accuracy, RandomPosesOverFov) {
+  const RandomResult r = runRandom(camera640(), 32, 2026);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_LE(r.rmsX, 0.25);
+  EXPECT_LE(r.rmsY, 0.25);
+  EXPECT_LE(r.rmsZ, 0.5);
+}
+
+// Reached: one of 32 poses not measured (a marker near the FOV edge); RMS x
+// 0.10, y 0.07, z 0.47 mm (0.16 mm at 30-65 mm, 0.60 mm at 65-100 mm).
+TEST(Accuracy, RandomPosesOverFovDistorted) {
+  tv::CameraIntrinsics cam = camera640();
+  cam.distortion = {-0.28, 0.0, 0.0, 0.0, 0.0};
+  const RandomResult r = runRandom(cam, 32, 2027);
+  EXPECT_LE(r.failed, 1);
+  EXPECT_LE(r.rmsX, 0.25);
+  EXPECT_LE(r.rmsY, 0.25);
+  EXPECT_LE(r.rmsZ, 0.5);
 }

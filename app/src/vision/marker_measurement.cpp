@@ -16,6 +16,7 @@ using namespace edges;  // NOLINT: the private helpers of this file
 
 struct EdgeSet {
   std::vector<V2> lo, hi;  // pixel edge points on the -n and +n sides
+  std::size_t stripLo = 0, stripHi = 0;  // the first ones, from the lines across the strip
 };
 
 bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
@@ -121,6 +122,14 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     if (behind > ahead) u = -u;
   }
 
+  V3 markerColour = V3::Zero();
+  for (const cv::Point& p : blob.pixels) {
+    const std::uint8_t* q = bgr.ptr<std::uint8_t>(p.y) + 3 * p.x;
+    markerColour += V3(q[0], q[1], q[2]);
+  }
+  markerColour /= static_cast<double>(blob.pixels.size());
+  const double markerSat = saturation(markerColour);
+
   // 2. Silhouette edge points, twice: the second pass scans perpendicular to
   //    the direction the first pass's edges give.
   EdgeSet edges;
@@ -149,6 +158,17 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       return std::make_pair(lo + 1.5, hi - 1.5);
     };
     const auto rLo = sideRange(b0), rHi = sideRange(b1);
+    // Near the ends of the strip's stretch of silhouette the strip is only a
+    // sliver at the silhouette (its boundary circle meets the silhouette
+    // tangentially) and the shaft's grey lies behind it, where refineEdge
+    // takes the inside colour: keep an edge only where the strip fills the
+    // 2-4.25 px behind it.
+    auto stripBehind = [&](const Profile& prof, double e, int sign) {
+      for (double sv = 2.0; sv <= 4.25; sv += kStep) {
+        if (saturation(prof.c[prof.index(e - sign * sv)]) < 0.7 * markerSat) return false;
+      }
+      return true;
+    };
     for (double t = std::min(rLo.first, rHi.first); t <= std::max(rLo.second, rHi.second) + 1e-9; t += 0.5) {
       const V2 origin = c0 + u * t + n * mid;
       if (!inFov(origin - n * reach, 1) || !inFov(origin + n * reach, 1)) continue;
@@ -156,12 +176,16 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       const auto coarse = coarseEdges(prof, hb);
       if (!coarse) continue;
       if (t >= rLo.first && t <= rLo.second) {
-        if (const auto e = refineEdge(prof, coarse->first, -1)) edges.lo.push_back(origin + n * *e);
+        const auto e = refineEdge(prof, coarse->first, -1);
+        if (e && stripBehind(prof, *e, -1)) edges.lo.push_back(origin + n * *e);
       }
       if (t >= rHi.first && t <= rHi.second) {
-        if (const auto e = refineEdge(prof, coarse->second, +1)) edges.hi.push_back(origin + n * *e);
+        const auto e = refineEdge(prof, coarse->second, +1);
+        if (e && stripBehind(prof, *e, +1)) edges.hi.push_back(origin + n * *e);
       }
     }
+    edges.stripLo = edges.lo.size();
+    edges.stripHi = edges.hi.size();
     if (shaftFound) {
       // Follow the shaft: each line is centred on the previous line's edges.
       const double len = std::clamp(5.0 * hb, 10.0, 120.0);
@@ -200,192 +224,213 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   }
   if (edges.lo.size() < 4 || edges.hi.size() < 4) return fail("too few silhouette edges");
 
-  // 3. Undistorted silhouette lines -> tangent planes -> cylinder axis.
-  auto normalise = [&](const std::vector<V2>& px) {
-    std::vector<V2> xs;
-    xs.reserve(px.size());
-    for (const V2& q : px) xs.push_back(camera.pixelToNormalized(q));
-    return xs;
-  };
-  const double pxTol = 0.1 / camera.fx;
-  const auto llo = fitLine(normalise(edges.lo), pxTol), lhi = fitLine(normalise(edges.hi), pxTol);
-  if (!llo || !lhi) return fail("silhouette lines do not fit");
-  const V2 bandMid = camera.pixelToNormalized(c0 + n * mid);
-  const V3 m{bandMid.x(), bandMid.y(), 1.0};
-  auto planeNormal = [&](const Line2& l) {
-    const V2 nn{-l.dir.y(), l.dir.x()};
-    V3 nrm{nn.x(), nn.y(), -nn.dot(l.point)};
-    nrm.normalize();
-    if (nrm.dot(m) > 0) nrm = -nrm;
-    return nrm;
-  };
-  const V3 n1 = planeNormal(*llo), n2 = planeNormal(*lhi);
-  const double r = 0.5 * spec.diameterMm;
-
-  // Depth, locally: the ray through the silhouettes' midpoint beside the
-  // strip meets the axis where it is r from both tangent planes:
-  // lambda = 2r / (sin a1 + sin a2). Needs no axis direction.
-  const V2 xc = camera.pixelToNormalized(c0);
-  auto foot = [&](const Line2& l) { return V2(l.point + l.dir * (xc - l.point).dot(l.dir)); };
-  const V2 xm = 0.5 * (foot(*llo) + foot(*lhi));
-  const V3 rho = V3(xm.x(), xm.y(), 1.0).normalized();
-  const double sinSum = std::abs(n1.dot(rho)) + std::abs(n2.dot(rho));
-  if (!(sinSum > 1e-9)) return fail("silhouettes do not bracket the strip");
-  const V3 x0 = rho * (2 * r / sinSum);
-  if (x0.z() <= 0) return fail("axis behind the camera");
-
-  // Axis direction: in the plane through the camera and the image axis line,
-  // a(tau) = cos(tau)·e1 + sin(tau)·rho. The silhouettes' convergence gives
-  // tau only poorly (n1 x n2 is ill-conditioned over a short shaft); the strip,
-  // whose width along the axis is known, gives it well: solve width(tau) = w.
-  V2 dn = llo->dir + (lhi->dir.dot(llo->dir) < 0 ? V2(-lhi->dir) : lhi->dir);
-  dn.normalize();
-  const V3 k = rho.cross(V3(xm.x() + 0.01 * dn.x(), xm.y() + 0.01 * dn.y(), 1.0).normalized()).normalized();
-  V3 e1 = k.cross(rho).normalized();
-  {
-    const V2 p0 = camera.project(x0), p1 = camera.project(x0 + e1 * 1.0);
-    if ((p1 - p0).dot(u) < 0) e1 = -e1;
-  }
-  V3 planesAxis = n1.cross(n2);
-  if (planesAxis.norm() < 1e-9) return fail("silhouette lines coincide");
-  planesAxis.normalize();
-  if (planesAxis.dot(e1) < 0) planesAxis = -planesAxis;
-  const double tau0 = std::atan2(planesAxis.dot(rho), planesAxis.dot(e1));
-
-  // Strip boundaries (pixels) along 9 lines parallel to the shaft.
-  V3 markerColour = V3::Zero();
-  for (const cv::Point& p : blob.pixels) {
-    const std::uint8_t* q = bgr.ptr<std::uint8_t>(p.y) + 3 * p.x;
-    markerColour += V3(q[0], q[1], q[2]);
-  }
-  markerColour /= static_cast<double>(blob.pixels.size());
-  std::vector<std::pair<V3, V3>> boundaryRays;
-  for (double o : {-0.6, -0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6}) {
-    const V2 origin = c0 + n * (mid + o * hb);
-    const double s0 = a0 - 4.5, s1 = a1 + 4.5;
-    if (!inFov(origin + u * s0, 1) || !inFov(origin + u * s1, 1)) continue;
-    const Profile prof = sampleLine(bgr, origin, u, s0, s1);
-    const V3 outLo = prof.mean(a0 - 4.0, a0 - 2.5), outHi = prof.mean(a1 + 2.5, a1 + 4.0);
-    // Boundaries for a strip colour: the inside fraction integrated from
-    // 2.5 px outside the blob to the middle between them, from each side.
-    auto bounds = [&](const V3& stripColour, double centre, double& sLo, double& sHi) {
-      const Unmixer ulo(stripColour, outLo), uhi(stripColour, outHi);
-      if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) return false;
-      const std::size_t ia = prof.index(a0 - 2.5), ic = prof.index(centre), ib = prof.index(a1 + 2.5);
-      double outside = 0, inside = 0;
-      for (std::size_t i = ia; i <= ic; ++i) {
-        const double w = (i == ia || i == ic) ? 0.5 : 1.0;
-        outside += w * (1.0 - std::clamp(ulo.inside(prof.c[i]), -0.5, 1.5));
-      }
-      for (std::size_t i = ic; i <= ib; ++i) {
-        const double w = (i == ic || i == ib) ? 0.5 : 1.0;
-        inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
-      }
-      sLo = prof.s(ia) + outside * kStep;
-      sHi = prof.s(ic) + inside * kStep;
-      return sHi > sLo;
+  // Steps 3-4 for a set of edge points; tau0 and bestTau: the axis tilt
+  // from the silhouettes' convergence and from the strip.
+  auto solve = [&](const EdgeSet& es, double& tau0, double& bestTau) {
+    MarkerMeasurement res;
+    auto failRes = [&](const char* why) {
+      res.ok = false;
+      res.failure = why;
+      return res;
     };
-    // First with the blob's mean colour, then with the strip's colour on this
-    // line from the middle of the band found: the blob's mean mixes in its
-    // edge pixels, so it is greyer than the strip, and pure strip pixels
-    // would unmix to more than 1 (a wider strip, a wrong tilt).
-    double sLo = 0, sHi = 0;
-    if (!bounds(markerColour, 0.5 * (a0 + a1), sLo, sHi)) continue;
-    const double core = std::max(0.5, 0.25 * (sHi - sLo)), centre = 0.5 * (sLo + sHi);
-    if (!bounds(prof.mean(centre - core, centre + core), centre, sLo, sHi)) continue;
-    boundaryRays.emplace_back(camera.ray(origin + u * sLo), camera.ray(origin + u * sHi));
-  }
-  if (boundaryRays.size() < 2) return fail("strip boundaries not found");
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t h = v.size() / 2;
-    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    // 3. Undistorted silhouette lines -> tangent planes -> cylinder axis.
+    auto normalise = [&](const std::vector<V2>& px) {
+      std::vector<V2> xs;
+      xs.reserve(px.size());
+      for (const V2& q : px) xs.push_back(camera.pixelToNormalized(q));
+      return xs;
+    };
+    const double pxTol = 0.1 / camera.fx;
+    const auto llo = fitLine(normalise(es.lo), pxTol), lhi = fitLine(normalise(es.hi), pxTol);
+    if (!llo || !lhi) return failRes("silhouette lines do not fit");
+    const V2 bandMid = camera.pixelToNormalized(c0 + n * mid);
+    const V3 m{bandMid.x(), bandMid.y(), 1.0};
+    auto planeNormal = [&](const Line2& l) {
+      const V2 nn{-l.dir.y(), l.dir.x()};
+      V3 nrm{nn.x(), nn.y(), -nn.dot(l.point)};
+      nrm.normalize();
+      if (nrm.dot(m) > 0) nrm = -nrm;
+      return nrm;
+    };
+    const V3 n1 = planeNormal(*llo), n2 = planeNormal(*lhi);
+    const double r = 0.5 * spec.diameterMm;
+
+    // Depth, locally: the ray through the silhouettes' midpoint beside the
+    // strip meets the axis where it is r from both tangent planes:
+    // lambda = 2r / (sin a1 + sin a2). Needs no axis direction.
+    const V2 xc = camera.pixelToNormalized(c0);
+    auto foot = [&](const Line2& l) { return V2(l.point + l.dir * (xc - l.point).dot(l.dir)); };
+    const V2 xm = 0.5 * (foot(*llo) + foot(*lhi));
+    const V3 rho = V3(xm.x(), xm.y(), 1.0).normalized();
+    const double sinSum = std::abs(n1.dot(rho)) + std::abs(n2.dot(rho));
+    if (!(sinSum > 1e-9)) return failRes("silhouettes do not bracket the strip");
+    const V3 x0 = rho * (2 * r / sinSum);
+    if (x0.z() <= 0) return failRes("axis behind the camera");
+
+    // Axis direction: in the plane through the camera and the image axis line,
+    // a(tau) = cos(tau)·e1 + sin(tau)·rho. The silhouettes' convergence gives
+    // tau only poorly (n1 x n2 is ill-conditioned over a short shaft); the strip,
+    // whose width along the axis is known, gives it well: solve width(tau) = w.
+    V2 dn = llo->dir + (lhi->dir.dot(llo->dir) < 0 ? V2(-lhi->dir) : lhi->dir);
+    dn.normalize();
+    const V3 k = rho.cross(V3(xm.x() + 0.01 * dn.x(), xm.y() + 0.01 * dn.y(), 1.0).normalized()).normalized();
+    V3 e1 = k.cross(rho).normalized();
+    {
+      const V2 p0 = camera.project(x0), p1 = camera.project(x0 + e1 * 1.0);
+      if ((p1 - p0).dot(u) < 0) e1 = -e1;
+    }
+    V3 planesAxis = n1.cross(n2);
+    if (planesAxis.norm() < 1e-9) return failRes("silhouette lines coincide");
+    planesAxis.normalize();
+    if (planesAxis.dot(e1) < 0) planesAxis = -planesAxis;
+    tau0 = std::atan2(planesAxis.dot(rho), planesAxis.dot(e1));
+
+    // Strip boundaries (pixels) along 9 lines parallel to the shaft.
+    std::vector<std::pair<V3, V3>> boundaryRays;
+    for (double o : {-0.6, -0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6}) {
+      const V2 origin = c0 + n * (mid + o * hb);
+      const double s0 = a0 - 4.5, s1 = a1 + 4.5;
+      if (!inFov(origin + u * s0, 1) || !inFov(origin + u * s1, 1)) continue;
+      const Profile prof = sampleLine(bgr, origin, u, s0, s1);
+      const V3 outLo = prof.mean(a0 - 4.0, a0 - 2.5), outHi = prof.mean(a1 + 2.5, a1 + 4.0);
+      // Boundaries for a strip colour: the inside fraction integrated from
+      // 2.5 px outside the blob to the middle between them, from each side.
+      auto bounds = [&](const V3& stripColour, double centre, double& sLo, double& sHi) {
+        const Unmixer ulo(stripColour, outLo), uhi(stripColour, outHi);
+        if (ulo.contrast() < kMinContrast || uhi.contrast() < kMinContrast) return false;
+        const std::size_t ia = prof.index(a0 - 2.5), ic = prof.index(centre), ib = prof.index(a1 + 2.5);
+        double outside = 0, inside = 0;
+        for (std::size_t i = ia; i <= ic; ++i) {
+          const double w = (i == ia || i == ic) ? 0.5 : 1.0;
+          outside += w * (1.0 - std::clamp(ulo.inside(prof.c[i]), -0.5, 1.5));
+        }
+        for (std::size_t i = ic; i <= ib; ++i) {
+          const double w = (i == ic || i == ib) ? 0.5 : 1.0;
+          inside += w * std::clamp(uhi.inside(prof.c[i]), -0.5, 1.5);
+        }
+        sLo = prof.s(ia) + outside * kStep;
+        sHi = prof.s(ic) + inside * kStep;
+        return sHi > sLo;
+      };
+      // First with the blob's mean colour, then with the strip's colour on this
+      // line from the middle of the band found: the blob's mean mixes in its
+      // edge pixels, so it is greyer than the strip, and pure strip pixels
+      // would unmix to more than 1 (a wider strip, a wrong tilt).
+      double sLo = 0, sHi = 0;
+      if (!bounds(markerColour, 0.5 * (a0 + a1), sLo, sHi)) continue;
+      const double core = std::max(0.5, 0.25 * (sHi - sLo)), centre = 0.5 * (sLo + sHi);
+      if (!bounds(prof.mean(centre - core, centre + core), centre, sLo, sHi)) continue;
+      boundaryRays.emplace_back(camera.ray(origin + u * sLo), camera.ray(origin + u * sHi));
+    }
+    if (boundaryRays.size() < 2) return failRes("strip boundaries not found");
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t h = v.size() / 2;
+      return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    };
+    // Median width and centre (along the axis from x0) for a tilt, and how far
+    // the boundary points are from lying on two circles of the cylinder.
+    auto strip = [&](double tau, double& width, double& centre, double* spread = nullptr) {
+      const V3 a = (std::cos(tau) * e1 + std::sin(tau) * rho).normalized();
+      std::vector<double> ws, cs, ls, hs;
+      for (const auto& [rl, rh] : boundaryRays) {
+        const auto ql = hitCylinder(rl, x0, a, r), qh = hitCylinder(rh, x0, a, r);
+        if (!ql || !qh) continue;
+        const double tl = (*ql - x0).dot(a), th = (*qh - x0).dot(a);
+        ws.push_back(std::abs(th - tl));
+        cs.push_back(0.5 * (tl + th));
+        ls.push_back(tl);
+        hs.push_back(th);
+      }
+      if (ws.size() < 2) return false;
+      width = median(ws);
+      centre = median(cs);
+      if (spread) {
+        const double ml = median(ls), mh = median(hs);
+        double sp = 0;
+        for (std::size_t i = 0; i < ls.size(); ++i) sp += std::abs(ls[i] - ml) + std::abs(hs[i] - mh);
+        *spread = sp / static_cast<double>(ls.size());
+      }
+      return true;
+    };
+    // Scan tau in (-85, 85) deg for the roots of width(tau) = w; refine each by
+    // bisection and keep the one whose boundary points lie best on two circles
+    // (the sign of the tilt shows in which way the strip's edges curve).
+    constexpr int kSteps = 34;  // 5 deg: width(tau) is smooth; bisection refines
+    bestTau = tau0;
+    double bestMiss = 1e300;
+    double prevTau = 0, prevF = 0;
+    bool havePrev = false;
+    std::vector<std::pair<double, double>> brackets;
+    for (int i = 0; i <= kSteps; ++i) {
+      const double tau = (-85.0 + 170.0 * i / kSteps) * CV_PI / 180.0;
+      double w = 0, c = 0;
+      if (!strip(tau, w, c)) {
+        havePrev = false;
+        continue;
+      }
+      const double f = w - spec.markerWidthMm;
+      if (std::abs(f) < bestMiss) {
+        bestMiss = std::abs(f);
+        bestTau = tau;
+      }
+      if (havePrev && (f == 0 || (f > 0) != (prevF > 0))) brackets.emplace_back(prevTau, tau);
+      prevTau = tau;
+      prevF = f;
+      havePrev = true;
+    }
+    double bestSpread = 1e300;
+    for (const auto& br : brackets) {
+      double lo = br.first, hi = br.second, wlo = 0, c = 0;
+      if (!strip(lo, wlo, c)) continue;
+      const bool loAbove = wlo > spec.markerWidthMm;
+      for (int it = 0; it < 30; ++it) {
+        const double midTau = 0.5 * (lo + hi);
+        double w = 0;
+        if (!strip(midTau, w, c)) break;
+        if ((w > spec.markerWidthMm) == loAbove) lo = midTau;
+        else hi = midTau;
+      }
+      const double root = 0.5 * (lo + hi);
+      double w = 0, sp = 0;
+      if (!strip(root, w, c, &sp)) continue;
+      if (sp < bestSpread) {
+        bestSpread = sp;
+        bestTau = root;
+      }
+    }
+    V3 axis = (std::cos(bestTau) * e1 + std::sin(bestTau) * rho).normalized();
+    double stripWidth = 0, tc = 0;
+    if (!strip(bestTau, stripWidth, tc)) return failRes("strip does not meet the cylinder");
+    res.positionMm = x0 + axis * tc;
+    res.axis = axis;
+    res.stripWidthMm = stripWidth;
+    res.pixel = camera.project(res.positionMm);
+    const V2 xp{res.positionMm.x() / res.positionMm.z(), res.positionMm.y() / res.positionMm.z()};
+    res.breadthPx = (llo->distance(xp) + lhi->distance(xp)) * camera.fx;
+    res.edgePoints = static_cast<int>(es.lo.size() + es.hi.size());
+    res.edgeRmsPx = std::hypot(llo->rms, lhi->rms) / std::sqrt(2.0) * camera.fx;
+    const double widthErr = (res.stripWidthMm - spec.markerWidthMm) / spec.markerWidthMm;
+    res.confidence = std::exp(-widthErr * widthErr / (2 * 0.25 * 0.25)) * std::min(1.0, res.edgePoints / 24.0) *
+                     std::exp(-res.edgeRmsPx / 2.0);
+    res.ok = true;
+    return res;
   };
-  // Median width and centre (along the axis from x0) for a tilt, and how far
-  // the boundary points are from lying on two circles of the cylinder.
-  auto strip = [&](double tau, double& width, double& centre, double* spread = nullptr) {
-    const V3 a = (std::cos(tau) * e1 + std::sin(tau) * rho).normalized();
-    std::vector<double> ws, cs, ls, hs;
-    for (const auto& [rl, rh] : boundaryRays) {
-      const auto ql = hitCylinder(rl, x0, a, r), qh = hitCylinder(rh, x0, a, r);
-      if (!ql || !qh) continue;
-      const double tl = (*ql - x0).dot(a), th = (*qh - x0).dot(a);
-      ws.push_back(std::abs(th - tl));
-      cs.push_back(0.5 * (tl + th));
-      ls.push_back(tl);
-      hs.push_back(th);
-    }
-    if (ws.size() < 2) return false;
-    width = median(ws);
-    centre = median(cs);
-    if (spread) {
-      const double ml = median(ls), mh = median(hs);
-      double sp = 0;
-      for (std::size_t i = 0; i < ls.size(); ++i) sp += std::abs(ls[i] - ml) + std::abs(hs[i] - mh);
-      *spread = sp / static_cast<double>(ls.size());
-    }
-    return true;
-  };
-  // Scan tau in (-85, 85) deg for the roots of width(tau) = w; refine each by
-  // bisection and keep the one whose boundary points lie best on two circles
-  // (the sign of the tilt shows in which way the strip's edges curve).
-  constexpr int kSteps = 34;  // 5 deg: width(tau) is smooth; bisection refines
-  double bestTau = tau0, bestMiss = 1e300;
-  double prevTau = 0, prevF = 0;
-  bool havePrev = false;
-  std::vector<std::pair<double, double>> brackets;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double tau = (-85.0 + 170.0 * i / kSteps) * CV_PI / 180.0;
-    double w = 0, c = 0;
-    if (!strip(tau, w, c)) {
-      havePrev = false;
-      continue;
-    }
-    const double f = w - spec.markerWidthMm;
-    if (std::abs(f) < bestMiss) {
-      bestMiss = std::abs(f);
-      bestTau = tau;
-    }
-    if (havePrev && (f == 0 || (f > 0) != (prevF > 0))) brackets.emplace_back(prevTau, tau);
-    prevTau = tau;
-    prevF = f;
-    havePrev = true;
+  double tau0 = 0, tilt = 0;
+  out = solve(edges, tau0, tilt);
+  // The tilt from the silhouettes' convergence is poorly conditioned but on
+  // clean silhouettes within a few degrees of the strip's; far apart, one
+  // line has followed an organ's edge or a vein beside the shaft: measure
+  // again from the edges on the strip alone (short lines, but at the strip).
+  if (out.ok && std::abs(tau0 - tilt) > 20.0 * CV_PI / 180.0 && edges.stripLo >= 4 && edges.stripHi >= 4) {
+    EdgeSet onStrip;
+    onStrip.lo.assign(edges.lo.begin(), edges.lo.begin() + static_cast<std::ptrdiff_t>(edges.stripLo));
+    onStrip.hi.assign(edges.hi.begin(), edges.hi.begin() + static_cast<std::ptrdiff_t>(edges.stripHi));
+    onStrip.stripLo = edges.stripLo;
+    onStrip.stripHi = edges.stripHi;
+    double t0 = 0, t1 = 0;
+    if (MarkerMeasurement alt = solve(onStrip, t0, t1); alt.ok) out = alt;
   }
-  double bestSpread = 1e300;
-  for (const auto& br : brackets) {
-    double lo = br.first, hi = br.second, wlo = 0, c = 0;
-    if (!strip(lo, wlo, c)) continue;
-    const bool loAbove = wlo > spec.markerWidthMm;
-    for (int it = 0; it < 30; ++it) {
-      const double midTau = 0.5 * (lo + hi);
-      double w = 0;
-      if (!strip(midTau, w, c)) break;
-      if ((w > spec.markerWidthMm) == loAbove) lo = midTau;
-      else hi = midTau;
-    }
-    const double root = 0.5 * (lo + hi);
-    double w = 0, sp = 0;
-    if (!strip(root, w, c, &sp)) continue;
-    if (sp < bestSpread) {
-      bestSpread = sp;
-      bestTau = root;
-    }
-  }
-  V3 axis = (std::cos(bestTau) * e1 + std::sin(bestTau) * rho).normalized();
-  double stripWidth = 0, tc = 0;
-  if (!strip(bestTau, stripWidth, tc)) return fail("strip does not meet the cylinder");
-  out.positionMm = x0 + axis * tc;
-  out.axis = axis;
-  out.stripWidthMm = stripWidth;
-  out.pixel = camera.project(out.positionMm);
-  const V2 xp{out.positionMm.x() / out.positionMm.z(), out.positionMm.y() / out.positionMm.z()};
-  out.breadthPx = (llo->distance(xp) + lhi->distance(xp)) * camera.fx;
-  out.edgePoints = static_cast<int>(edges.lo.size() + edges.hi.size());
-  out.edgeRmsPx = std::hypot(llo->rms, lhi->rms) / std::sqrt(2.0) * camera.fx;
-  const double widthErr = (out.stripWidthMm - spec.markerWidthMm) / spec.markerWidthMm;
-  out.confidence = std::exp(-widthErr * widthErr / (2 * 0.25 * 0.25)) * std::min(1.0, out.edgePoints / 24.0) *
-                   std::exp(-out.edgeRmsPx / 2.0);
-  out.ok = true;
   return out;
 }
 

@@ -108,10 +108,14 @@ std::optional<double> refineEdge(const Profile& p, double e0, int sign) {
 // end, the first place where the colour leaves the end's background colour
 // for good (3 px in a row), by more than half the contrast to the middle.
 std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double halfWidth) {
-  const V3 in = p.mean(-halfWidth * 0.4, halfWidth * 0.4);
+  // The contrast of each side is taken against the object near that edge (at
+  // 0.6-0.8 of the half width), not its middle: a cylinder is darker towards
+  // its silhouette and may carry a specular streak along its middle, which
+  // would put half the contrast several pixels inside the silhouette.
   const double end = p.s(p.c.size() - 1);
   const V3 outLo = p.mean(p.s0, p.s0 + 1.5), outHi = p.mean(end - 1.5, end);
-  const double cLo = (in - outLo).norm(), cHi = (in - outHi).norm();
+  const V3 inLo = p.mean(-halfWidth * 0.8, -halfWidth * 0.6), inHi = p.mean(halfWidth * 0.6, halfWidth * 0.8);
+  const double cLo = (inLo - outLo).norm(), cHi = (inHi - outHi).norm();
   if (cLo < kMinContrast || cHi < kMinContrast) return std::nullopt;
   const std::size_t mid = p.index(0.0);
   constexpr std::size_t kRun = static_cast<std::size_t>(3.0 / kStep);
