@@ -19,42 +19,6 @@ struct EdgeSet {
   std::size_t stripLo = 0, stripHi = 0;  // the first ones, from the lines across the strip
 };
 
-bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
-
-// How far (in stations of half a breadth, at most kStations) the grey region
-// beyond the blob keeps the shaft's full breadth along d, from `start` (px
-// along d from c0) with the band's centre at `mid` across. The shaft runs on
-// to the FOV edge at full breadth (wider where it comes nearer the camera);
-// jaw blades beyond the strip are narrower (closed) or leave a gap (open),
-// and a shaft that ends past the strip gives way to tissue.
-template <class InFov>
-int fullBreadthRun(const cv::Mat& bgr, const V2& c0, const V2& d, double start, double mid, double hb,
-                   const InFov& inFov) {
-  constexpr int kStations = 16, kSide = 16;
-  const V2 n{-d.y(), d.x()};
-  const double step = std::max(1.0, 0.5 * hb), dq = hb / 10.0;
-  double centre = mid;
-  int run = 0;
-  for (int i = 0; i < kStations; ++i) {
-    const V2 q = c0 + d * (start + step * i) + n * centre;
-    if (!inFov(q, 1)) return kStations;  // reached the FOV edge at full breadth
-    if (!isGrey(sample(bgr, q.x(), q.y()))) break;
-    auto side = [&](double sign) {
-      int k = 0;
-      for (; k < kSide; ++k) {
-        const V2 p = q + n * (sign * (k + 1) * dq);
-        if (!inFov(p, 1)) return kSide;
-        if (!isGrey(sample(bgr, p.x(), p.y()))) break;
-      }
-      return k;
-    };
-    const int lo = side(-1.0), hi = side(+1.0);
-    if ((lo + hi + 1) * dq < 0.85 * 2.0 * hb) break;
-    centre += 0.5 * (hi - lo) * dq;
-    ++run;
-  }
-  return run;
-}
 
 }  // namespace
 
@@ -101,7 +65,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       const V2 q = c0 + d * (start + 1.2 * size * i / kN);
       if (!inFov(q, 1)) break;
       const V3 col = sample(bgr, q.x(), q.y());
-      if (saturation(col) < 0.25 && col.maxCoeff() > 20) ++grey;
+      if (isGrey(col)) ++grey;
     }
     const double score = static_cast<double>(grey) / kN;
     if (score > bestScore) {
@@ -117,8 +81,8 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     const V2 nn{-u.y(), u.x()};
     const auto [b0, b1] = extent(nn);
     const double midN = 0.5 * (b0 + b1), halfB = 0.5 * (b1 - b0) + 0.5;
-    const int ahead = fullBreadthRun(bgr, c0, u, extent(u).second + 2.0, midN, halfB, inFov);
-    const int behind = fullBreadthRun(bgr, c0, V2(-u), extent(-u).second + 2.0, -midN, halfB, inFov);
+    const int ahead = fullBreadthRun(bgr, fov, c0, u, extent(u).second + 2.0, midN, halfB);
+    const int behind = fullBreadthRun(bgr, fov, c0, V2(-u), extent(-u).second + 2.0, -midN, halfB);
     if (behind > ahead) u = -u;
   }
 

@@ -211,5 +211,38 @@ std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r
   return V3(ray * t);
 }
 
+bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
+
+// See the header: the shaft keeps its full breadth to the FOV edge, jaws do not.
+int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start, double mid,
+                   double hb) {
+  auto inFov = [&](const V2& q, double margin) {
+    return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
+  };
+  constexpr int kStations = 16, kSide = 16;
+  const V2 n{-d.y(), d.x()};
+  const double step = std::max(1.0, 0.5 * hb), dq = hb / 10.0;
+  double centre = mid;
+  int run = 0;
+  for (int i = 0; i < kStations; ++i) {
+    const V2 q = c0 + d * (start + step * i) + n * centre;
+    if (!inFov(q, 1)) return kStations;  // reached the FOV edge at full breadth
+    if (!isGrey(sample(bgr, q.x(), q.y()))) break;
+    auto side = [&](double sign) {
+      int k = 0;
+      for (; k < kSide; ++k) {
+        const V2 p = q + n * (sign * (k + 1) * dq);
+        if (!inFov(p, 1)) return kSide;
+        if (!isGrey(sample(bgr, p.x(), p.y()))) break;
+      }
+      return k;
+    };
+    const int lo = side(-1.0), hi = side(+1.0);
+    if ((lo + hi + 1) * dq < 0.85 * 2.0 * hb) break;
+    centre += 0.5 * (hi - lo) * dq;
+    ++run;
+  }
+  return run;
+}
 
 }  // namespace ts::vision::edges

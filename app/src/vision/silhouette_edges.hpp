@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "app/vision/camera_intrinsics.hpp"
+
 namespace ts::vision::edges {
 
 using V2 = Eigen::Vector2d;
@@ -57,6 +59,18 @@ struct Line2 {
   }
 };
 std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual);
+
+// Grey: the shaft's metal (low saturation, not black); specular highlights count.
+bool isGrey(const V3& col);
+
+// How far (in stations of half a breadth, at most 16) the grey region beyond
+// the blob keeps the shaft's full breadth along d, from `start` (px along d
+// from c0) with the band's centre at `mid` across and half breadth hb. The
+// shaft runs on to the FOV edge at full breadth (wider where it comes nearer
+// the camera); jaw blades beyond the strip are narrower (closed) or leave a
+// gap (open), and a shaft that ends past the strip gives way to tissue.
+int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start, double mid,
+                   double hb);
 
 // Nearest intersection of a ray from the origin with the cylinder (axis point x0, unit a, radius r).
 std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r);

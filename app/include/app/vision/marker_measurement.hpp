@@ -1,7 +1,9 @@
 #pragma once
 // Sub-pixel measurement of a strip marker on a cylindrical shaft, and its 3D
 // position (beyond thesis §2.4, eq. 2):
-//  1. the shaft's image direction from the marker blob and the grey shaft;
+//  1. the shaft's image direction from the marker blob and the grey shaft
+//     (of the two ways along it, the one that keeps the full breadth: the
+//     jaws beyond the strip are grey too, but narrower);
 //  2. silhouette edges to sub-pixel along many scan lines perpendicular to it,
 //     across the strip and along the shaft (colour unmixing against the local
 //     background, integrated across the edge: unbiased for any symmetric blur);
