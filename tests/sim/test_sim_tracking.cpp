@@ -225,13 +225,13 @@ TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
   const auto rows = runPoses(ctx(), cam, poses, true);
   ASSERT_EQ(rows.size(), 2u);
   print("ToolTracker on simulated frames with jaws, random poses over 80 % of the FOV (rows: from 30, 65 mm)", rows);
-  // 30-65 mm: the targets. 65-100 mm: NOT met today (RMS z 4.1 mm from
-  // one pose 12.8 mm off, the shaft lying along an organ's edge; one pose not
-  // acquired); asserted: the typical error and x.
+  // 30-65 mm: the targets. 65-100 mm: not quite (RMS z 0.51 mm, one pose
+  // 1.1 mm off, one pose not acquired); asserted: what is reached, x, y targets.
   expectTargets({rows[0]});
   EXPECT_LE(rows[1].lost, 1);
-  EXPECT_LE(rows[1].medianAbsZ(), 0.25);
+  EXPECT_LE(rows[1].rms(rows[1].sz), 0.55);
   EXPECT_LE(rows[1].rms(rows[1].sx), kTargetXY);
+  EXPECT_LE(rows[1].rms(rows[1].sy), kTargetXY);
 }
 
 }  // namespace

@@ -190,7 +190,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
 
   // Steps 3-4 for a set of edge points; tau0 and bestTau: the axis tilt
   // from the silhouettes' convergence and from the strip.
-  auto solve = [&](const EdgeSet& es, double& tau0, double& bestTau) {
+  auto solve = [&](const EdgeSet& es, double& tau0, double& bestTau, double& stripOffPx) {
     MarkerMeasurement res;
     auto failRes = [&](const char* why) {
       res.ok = false;
@@ -205,8 +205,21 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       return xs;
     };
     const double pxTol = 0.1 / camera.fx;
-    const auto llo = fitLine(normalise(es.lo), pxTol), lhi = fitLine(normalise(es.hi), pxTol);
+    const std::vector<V2> xlo = normalise(es.lo), xhi = normalise(es.hi);
+    const auto llo = fitLine(xlo, pxTol), lhi = fitLine(xhi, pxTol);
     if (!llo || !lhi) return failRes("silhouette lines do not fit");
+    // How far the strip's own edge points lie off the lines (median, px).
+    auto offStrip = [&](const Line2& l, const std::vector<V2>& xs, std::size_t count) {
+      std::vector<double> r;
+      for (std::size_t i = 0; i < count && i < xs.size(); ++i) {
+        const V2 dq = xs[i] - l.point;
+        r.push_back(dq.x() * l.dir.y() - dq.y() * l.dir.x());
+      }
+      if (r.empty()) return 0.0;
+      std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+      return std::abs(r[r.size() / 2]) * camera.fx;
+    };
+    stripOffPx = std::max(offStrip(*llo, xlo, es.stripLo), offStrip(*lhi, xhi, es.stripHi));
     const V2 bandMid = camera.pixelToNormalized(c0 + n * mid);
     const V3 m{bandMid.x(), bandMid.y(), 1.0};
     auto planeNormal = [&](const Line2& l) {
@@ -380,20 +393,23 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     res.ok = true;
     return res;
   };
-  double tau0 = 0, tilt = 0;
-  out = solve(edges, tau0, tilt);
+  double tau0 = 0, tilt = 0, stripOff = 0;
+  out = solve(edges, tau0, tilt, stripOff);
   // The tilt from the silhouettes' convergence is poorly conditioned but on
   // clean silhouettes within a few degrees of the strip's; far apart, one
   // line has followed an organ's edge or a vein beside the shaft: measure
   // again from the edges on the strip alone (short lines, but at the strip).
-  if (out.ok && std::abs(tau0 - tilt) > 20.0 * CV_PI / 180.0 && edges.stripLo >= 4 && edges.stripHi >= 4) {
+  // Likewise when the strip's own edges lie more than 1 px off a line (the
+  // shaft's edges, the majority, followed something parallel beside it).
+  const bool contradicts = std::abs(tau0 - tilt) > 20.0 * CV_PI / 180.0 || stripOff > 1.0;
+  if (out.ok && contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
     EdgeSet onStrip;
     onStrip.lo.assign(edges.lo.begin(), edges.lo.begin() + static_cast<std::ptrdiff_t>(edges.stripLo));
     onStrip.hi.assign(edges.hi.begin(), edges.hi.begin() + static_cast<std::ptrdiff_t>(edges.stripHi));
     onStrip.stripLo = edges.stripLo;
     onStrip.stripHi = edges.stripHi;
-    double t0 = 0, t1 = 0;
-    if (MarkerMeasurement alt = solve(onStrip, t0, t1); alt.ok) out = alt;
+    double t0 = 0, t1 = 0, off = 0;
+    if (MarkerMeasurement alt = solve(onStrip, t0, t1, off); alt.ok) out = alt;
   }
   return out;
 }
