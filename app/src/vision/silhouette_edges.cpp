@@ -108,10 +108,14 @@ std::optional<double> refineEdge(const Profile& p, double e0, int sign) {
 // end, the first place where the colour leaves the end's background colour
 // for good (3 px in a row), by more than half the contrast to the middle.
 std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double halfWidth) {
-  const V3 in = p.mean(-halfWidth * 0.4, halfWidth * 0.4);
+  // The contrast of each side is taken against the object near that edge (at
+  // 0.6-0.8 of the half width), not its middle: a cylinder is darker towards
+  // its silhouette and may carry a specular streak along its middle, which
+  // would put half the contrast several pixels inside the silhouette.
   const double end = p.s(p.c.size() - 1);
   const V3 outLo = p.mean(p.s0, p.s0 + 1.5), outHi = p.mean(end - 1.5, end);
-  const double cLo = (in - outLo).norm(), cHi = (in - outHi).norm();
+  const V3 inLo = p.mean(-halfWidth * 0.8, -halfWidth * 0.6), inHi = p.mean(halfWidth * 0.6, halfWidth * 0.8);
+  const double cLo = (inLo - outLo).norm(), cHi = (inHi - outHi).norm();
   if (cLo < kMinContrast || cHi < kMinContrast) return std::nullopt;
   const std::size_t mid = p.index(0.0);
   constexpr std::size_t kRun = static_cast<std::size_t>(3.0 / kStep);
@@ -207,5 +211,38 @@ std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r
   return V3(ray * t);
 }
 
+bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
+
+// See the header: the shaft keeps its full breadth to the FOV edge, jaws do not.
+int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start, double mid,
+                   double hb) {
+  auto inFov = [&](const V2& q, double margin) {
+    return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
+  };
+  constexpr int kStations = 16, kSide = 16;
+  const V2 n{-d.y(), d.x()};
+  const double step = std::max(1.0, 0.5 * hb), dq = hb / 10.0;
+  double centre = mid;
+  int run = 0;
+  for (int i = 0; i < kStations; ++i) {
+    const V2 q = c0 + d * (start + step * i) + n * centre;
+    if (!inFov(q, 1)) return kStations;  // reached the FOV edge at full breadth
+    if (!isGrey(sample(bgr, q.x(), q.y()))) break;
+    auto side = [&](double sign) {
+      int k = 0;
+      for (; k < kSide; ++k) {
+        const V2 p = q + n * (sign * (k + 1) * dq);
+        if (!inFov(p, 1)) return kSide;
+        if (!isGrey(sample(bgr, p.x(), p.y()))) break;
+      }
+      return k;
+    };
+    const int lo = side(-1.0), hi = side(+1.0);
+    if ((lo + hi + 1) * dq < 0.85 * 2.0 * hb) break;
+    centre += 0.5 * (hi - lo) * dq;
+    ++run;
+  }
+  return run;
+}
 
 }  // namespace ts::vision::edges
