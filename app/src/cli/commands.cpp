@@ -17,6 +17,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerCalibrate(app, outcome);
   registerTrack(app, outcome);
   registerSim(app, outcome);
+  registerReport(app, outcome);
 }
 
 }  // namespace ts::cli

@@ -91,7 +91,8 @@ Result<Eigen::Vector3d> vec3(const toml::table& t, const std::string& key, const
 Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
   static const std::set<std::string> known{"noise_sigma", "vignetting", "fov_radius", "motion_blur", "shutter",
                                            "supersample", "distortion", "tissue", "jaws", "auto_exposure", "light_reference_mm",
-                                           "tissue_exposure_mm", "ambient", "specular", "shininess", "seed"};
+                                           "tissue_exposure_mm", "ambient", "specular", "shininess", "seed",
+                                           "breathing_mm", "breathing_hz", "vein_rgb", "vein_strength"};
   if (auto st = unknownKeys(t, known, w); !st) return st.error();
   SceneOptions o;
 #define TS_NUM(field, key, lo, hi)                                      \
@@ -115,12 +116,21 @@ Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
   TS_NUM(ambient, "ambient", 0.0, 1.0)
   TS_NUM(specular, "specular", 0.0, 4.0)
   TS_NUM(shininess, "shininess", 1.0, 1000.0)
+  TS_NUM(breathingMm, "breathing_mm", 0.0, 50.0)
+  TS_NUM(breathingHz, "breathing_hz", 0.0, 10.0)
+  TS_NUM(veinStrength, "vein_strength", 0.0, 1.0)
   TS_BOOL(distortion, "distortion")
   TS_BOOL(tissue, "tissue")
   TS_BOOL(jaws, "jaws")
   TS_BOOL(autoExposure, "auto_exposure")
 #undef TS_NUM
 #undef TS_BOOL
+  if (t.get("vein_rgb")) {
+    auto v = vec3(t, "vein_rgb", w);
+    if (!v) return v.error();
+    if (v->minCoeff() < 0.0 || v->maxCoeff() > 1.0) return w.err("vein_rgb", "values must lie in [0, 1]");
+    o.veinRgb = *v;
+  }
   for (const char* key : {"motion_blur", "supersample", "seed"}) {
     const toml::node* n = t.get(key);
     if (!n) continue;

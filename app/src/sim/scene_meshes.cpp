@@ -46,13 +46,13 @@ struct Field {
 
 }  // namespace
 
-gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, int slices, int stacks) {
+gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, const glm::vec3& vein, float veinStrength, int slices,
+                            int stacks) {
   const Field shape(seed * 7919u + 1u, 12, 1.5f, 4.0f);
   const Field mottle(seed * 104729u + 2u, 16, 6.0f, 18.0f);
   const Field veins(seed * 15485863u + 3u, 6, 3.0f, 7.0f);
   gfx::MeshData m;
   m.vertices.reserve(static_cast<std::size_t>((slices + 1) * (stacks + 1)));
-  const glm::vec3 vein(0.45f, 0.38f, 0.56f);  // bluish, saturation ~0.3
   for (int i = 0; i <= stacks; ++i) {
     const float th = std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(stacks);
     for (int j = 0; j <= slices; ++j) {
@@ -64,7 +64,7 @@ gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, int slices, 
       const float mo = 0.88f + 0.08f * mottle(dir);
       glm::vec3 c = organ.rgb * mo;
       const float vb = std::abs(veins(dir));  // thin bands where the field crosses zero
-      const float veinWeight = std::clamp(1.0f - vb / 0.15f, 0.0f, 1.0f) * 0.6f;
+      const float veinWeight = std::clamp(1.0f - vb / 0.15f, 0.0f, 1.0f) * veinStrength;
       c = glm::mix(c, vein, veinWeight);
       v.color = glm::vec4(glm::clamp(c, glm::vec3(0), glm::vec3(1)), 1.0f);
       m.vertices.push_back(v);

@@ -23,6 +23,7 @@ struct Simulator::Gpu {
   std::vector<gfx::MeshHandle> shafts;   // per tool (diameters differ)
   std::vector<gfx::MeshHandle> housings;
   std::vector<gfx::MeshHandle> jaws;
+  std::vector<gfx::MeshHandle> props;    // one per script prop
   ToolGeometry geometry;
   int canvasW = 0, canvasH = 0, supersample = 1;
   gfx::FrameContent content;
@@ -191,7 +192,10 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
   if (o.tissue) {
     const auto organs = abdomenLayout();
     for (std::size_t i = 0; i < organs.size(); ++i) {
-      auto m = r.addMesh(makeOrganMesh(organs[i], o.seed * 31u + static_cast<std::uint32_t>(i)));
+      const glm::vec3 vein(static_cast<float>(o.veinRgb.x()), static_cast<float>(o.veinRgb.y()),
+                           static_cast<float>(o.veinRgb.z()));
+      auto m = r.addMesh(makeOrganMesh(organs[i], o.seed * 31u + static_cast<std::uint32_t>(i), vein,
+                                       static_cast<float>(o.veinStrength)));
       if (!m) return makeError("sim: " + m.message());
       gpu->organs.push_back(*m);
     }
@@ -213,6 +217,15 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
     gpu->shafts.push_back(*shaft);
     gpu->housings.push_back(*housing);
     gpu->jaws.push_back(*jaw);
+  }
+  for (const Prop& p : script.props) {
+    const glm::vec4 rgb(static_cast<float>(p.rgb.x()), static_cast<float>(p.rgb.y()), static_cast<float>(p.rgb.z()),
+                        1.0f);
+    const glm::vec3 size(static_cast<float>(p.size.x()), static_cast<float>(p.size.y()), static_cast<float>(p.size.z()));
+    auto mesh = p.shape == Prop::Shape::Cylinder ? r.addMesh(gfx::makeCylinder(0.5f * size.x, size.z, rgb, 128))
+                                                 : r.addMesh(gfx::makeBox(size, rgb));
+    if (!mesh) return makeError("sim: cannot upload a prop mesh: " + mesh.message());
+    gpu->props.push_back(*mesh);
   }
   sim->gpu_ = std::move(gpu);
   sim->script_ = std::move(script);
@@ -242,7 +255,17 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
   const double tissueGain =
       o.tissueExposureMm > reference ? std::min(8.0, std::pow(o.tissueExposureMm / reference, 2.0)) : 1.0;
   const glm::vec4 tissueTint(glm::vec3(static_cast<float>(tissueGain)), 1.0f);
-  for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, glm::mat4(1.0f), tissueTint});
+  glm::mat4 organs(1.0f);
+  if (o.breathingMm > 0) {
+    const double a = o.breathingMm * std::sin(2.0 * 3.14159265358979323846 * o.breathingHz * tS);
+    organs = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, static_cast<float>(a / std::sqrt(1.25)),
+                                                       static_cast<float>(0.5 * a / std::sqrt(1.25))));
+  }
+  for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, organs, tissueTint});
+  for (std::size_t i = 0; i < script_.props.size(); ++i) {
+    const Prop& p = script_.props[i];
+    f.meshes.push_back({g.props[i], toGlm(toolFrame(p.centre, p.centre + p.axis), p.centre), glm::vec4(1.0f)});
+  }
   for (std::size_t i = 0; i < script_.tools.size(); ++i) {
     const Keyframe k = poseAt(script_.tools[i], tS);
     const tv::ToolSpec& spec = specs_[i];
@@ -314,13 +337,39 @@ cv::Mat Simulator::expose(const cv::Mat& radiance, int frameIndex) const {
   return out;
 }
 
+void Simulator::addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<ToolTruth>& truth) const {
+  for (const Flash& fl : script_.flashes) {
+    if (fl.frame != frameIndex) continue;
+    const auto it = std::find_if(truth.begin(), truth.end(), [&](const ToolTruth& t) { return t.tool == fl.tool; });
+    if (it == truth.end() || it->positionMm.z() <= 1.0 || it->breadthPx <= 0) continue;
+    // Across the shaft's image direction (towards the entry, rotated +90° in the image).
+    Eigen::Vector2d along = camera_.project(it->positionMm + it->axis) - it->pixel;
+    if (along.norm() < 1e-9) along = {1, 0};
+    along.normalize();
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const Eigen::Vector2d c = it->pixel + fl.offsetBreadths * it->breadthPx * across;
+    const double sigma = std::max(0.5, fl.radiusBreadths * it->breadthPx);
+    const int r = static_cast<int>(std::ceil(4 * sigma));
+    for (int y = std::max(0, static_cast<int>(c.y()) - r); y <= std::min(radiance.rows - 1, static_cast<int>(c.y()) + r); ++y) {
+      auto* row = radiance.ptr<cv::Vec3f>(y);
+      for (int x = std::max(0, static_cast<int>(c.x()) - r); x <= std::min(radiance.cols - 1, static_cast<int>(c.x()) + r);
+           ++x) {
+        const double d2 = (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y());
+        const float add = static_cast<float>(fl.peak * std::exp(-0.5 * d2 / (sigma * sigma)));
+        row[x] += cv::Vec3f(add, add, add);
+      }
+    }
+  }
+}
+
 Result<SimFrame> Simulator::frame(int index) {
   const double t = script_.frameTime(index);
   auto radiance = renderRadiance(t);
   if (!radiance) return radiance.error();
   SimFrame f;
-  f.image = expose(*radiance, index);
   f.truth = truthAt(t);
+  addFlashes(*radiance, index, f.truth);
+  f.image = expose(*radiance, index);
   f.index = index;
   f.timeMs = 1000.0 * t;
   return f;

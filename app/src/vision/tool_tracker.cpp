@@ -57,6 +57,28 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
 
 }  // namespace
 
+int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect box = cv::Rect(blob.bbox.x - reach, blob.bbox.y - reach, blob.bbox.width + 2 * reach,
+                                blob.bbox.height + 2 * reach) & frame;
+  if (box.empty()) return 0;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(box.area()), 0);
+  int count = 0;
+  for (const cv::Point& p : blob.pixels) {
+    for (int y = std::max(box.y, p.y - reach); y <= std::min(box.br().y - 1, p.y + reach); ++y) {
+      const auto* row = bgr.ptr<cv::Vec3b>(y);
+      for (int x = std::max(box.x, p.x - reach); x <= std::min(box.br().x - 1, p.x + reach); ++x) {
+        std::uint8_t& s = seen[static_cast<std::size_t>((y - box.y) * box.width + (x - box.x))];
+        if (s) continue;
+        s = 1;
+        const cv::Vec3b c = row[x];
+        if (c[0] >= level && c[1] >= level && c[2] >= level) ++count;
+      }
+    }
+  }
+  return count;
+}
+
 ToolTracker::ToolTracker(CameraIntrinsics camera, std::vector<ToolSpec> tools, TrackerConfig config)
     : camera_(std::move(camera)),
       tools_(std::move(tools)),
@@ -111,6 +133,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         return a->area > b->area;
       });
       for (std::size_t k = 0; k < cands.size() && k < 3; ++k) {
+        const int reach = 2 + static_cast<int>(config_.glareReach * cands[k]->breadth);
+        if (countGlareNear(bgr, *cands[k], config_.glareLevel, reach) >= config_.glareMinPx) continue;
         MarkerMeasurement m = measureMarker(bgr, *cands[k], spec, camera_);
         if (m.ok && m.confidence >= config_.minConfidence && m.positionMm.z() > 0) {
           meas = m;

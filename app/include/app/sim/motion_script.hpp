@@ -49,6 +49,34 @@ struct SceneOptions {
   double specular = 0.3;          // [0.3]
   double shininess = 40;          // [40]
   std::uint32_t seed = 1;         // noise and tissue texture [1]
+  // Breathing: the organs move by breathingMm·sin(2π·breathingHz·t) along (0, 1, 0.5)/|.| [0, 0.25]
+  double breathingMm = 0;
+  double breathingHz = 0.25;
+  // Veins: albedo (RGB 0..1) mixed into the organs' at up to veinStrength on the vein lines [0.45 0.38 0.56, 0.6]
+  Eigen::Vector3d veinRgb{0.45, 0.38, 0.56};
+  double veinStrength = 0.6;
+};
+
+// A static object of the scene: the rods and base plate of thesis fig. 2.11.
+// Lit like the tools (no tissue gain). Built in code (no TOML key yet).
+struct Prop {
+  enum class Shape { Cylinder, Box };
+  Shape shape = Shape::Cylinder;
+  Eigen::Vector3d centre{0, 0, 100};  // mm, camera frame
+  Eigen::Vector3d axis{0, 0, 1};      // the cylinder's axis / the box's local z
+  Eigen::Vector3d size{10, 10, 10};   // cylinder: (diameter, unused, length); box: x, y, z extents
+  Eigen::Vector3d rgb{0.8, 0.8, 0.8}; // albedo 0..1
+};
+
+// A single-frame specular flash on a tool's marker (issue 3 §4 robustness): a
+// saturated white glare added to the radiance of one frame, centred on the
+// marker's truth pixel moved `offset` breadths across the shaft's image.
+struct Flash {
+  std::string tool;
+  int frame = 0;
+  double radiusBreadths = 0.3;  // Gaussian sigma of the glare, in marker breadths
+  double offsetBreadths = 0.0;  // across the shaft, + = to the right of the shaft's direction
+  double peak = 600;            // added radiance at the centre, levels of 255 (clipped by the sensor)
 };
 
 struct MotionScript {
@@ -57,7 +85,9 @@ struct MotionScript {
   double fps = 30;
   int width = 640, height = 480;
   SceneOptions scene;
-  std::vector<ToolTrack> tools;
+  std::vector<ToolTrack> tools;  // may be empty in code (a scene without tools)
+  std::vector<Prop> props;
+  std::vector<Flash> flashes;
 
   [[nodiscard]] int frameCount() const;  // round(duration * fps), at least 1
   [[nodiscard]] double frameTime(int frame) const { return frame / fps; }

@@ -25,7 +25,9 @@ struct Organ {
 
 // The abdomen: organs whose nearest surfaces are 120-200 mm from the lens, behind the tools.
 std::vector<Organ> abdomenLayout();
-gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, int slices = 128, int stacks = 64);
+// `vein`: the veins' albedo, mixed into the organ's at up to `veinStrength` (0..1) on the vein lines.
+gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, const glm::vec3& vein = {0.45f, 0.38f, 0.56f},
+                            float veinStrength = 0.6f, int slices = 128, int stacks = 64);
 
 // The marker colour: the hue at the centre of the tool's range, saturation 0.9, value 1 (RGB 0..1).
 glm::vec3 markerColour(const vision::ToolSpec& tool);

@@ -69,6 +69,8 @@ class Simulator {
   Result<cv::Mat> renderRadiance(double tS);
   [[nodiscard]] cv::Mat expose(const cv::Mat& radiance, int frameIndex) const;
   [[nodiscard]] std::vector<ToolTruth> truthAt(double tS) const;
+  // The script's flashes of frame `frameIndex`, added to a radiance of that frame (frame() does this).
+  void addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<ToolTruth>& truth) const;
 
  private:
   Simulator() = default;

@@ -28,7 +28,18 @@ struct TrackerConfig {
   double roiScale = 2.0;         // window half-size in marker breadths (+ motion margin)
   int roiMinHalfPx = 32;
   double defaultFrameMs = 1000.0 / 30.0;  // dt for the first step / equal timestamps
+  // Specular glare on the marker: a blob with at least glareMinPx near-white pixels (every
+  // channel >= glareLevel; neither the strip nor the steel is that bright) within
+  // glareReach x its breadth (+ 2 px) of its pixels is not measured in that frame. The
+  // glare eats the strip's edges: the measurement would be 1-2 mm off, inside what the
+  // motion model allows in one frame, so the innovation gate alone cannot catch it.
+  int glareLevel = 230;
+  int glareMinPx = 3;
+  double glareReach = 0.25;
 };
+
+// Near-white pixels (all channels >= level) within `reach` px (Chebyshev) of the blob's pixels.
+int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach);
 
 class ToolTracker {
  public:

@@ -1,0 +1,61 @@
+// toolsight report tracking [--out DIR] [--quick] [--jaws] [--seed N]
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/report/tracking_report.hpp"
+
+namespace ts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportArgs {
+  std::string name, out;
+  bool quick = false, jaws = false;
+  std::uint32_t seed = 21;
+};
+
+int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
+  if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
+  if (a.name.empty()) return fail("report: name the report to run (known: tracking)");
+  if (a.name != "tracking") return fail("report: unknown report '" + a.name + "' (known: tracking)");
+  if (!a.out.empty()) {
+    std::error_code ec;
+    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return fail(a.out + ": exists and is not a directory");
+  }
+  auto ctx = gfx::Context::create({});
+  if (!ctx) return fail(ctx.message());
+  report::ProtocolOptions o;
+  o.quick = a.quick;
+  o.jaws = a.jaws;
+  o.seed = a.seed;
+  auto r = report::runTrackingReport(**ctx, o);
+  if (!r) return fail(r.message());
+  std::cout << report::formatTrackingReport(*r);
+  if (!a.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) return fail(a.out + ": " + ec.message());
+    if (auto st = report::writeTrackingCsv(*r, a.out); !st) return fail(st.message());
+    std::cout << "\nreport: " << (fs::path(a.out) / "tracking_summary.csv").string() << ", tracking_poses.csv, pixel_scale.csv\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerReport(CLI::App& app, Outcome& outcome) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* sub = app.add_subcommand("report", "Reproduce the thesis's experiments in the simulator and print the tables");
+  sub->add_option("NAME", args->name, "which report: tracking (thesis table 2.1, figs 2.12/2.13)");
+  sub->add_option("--out", args->out, "also write CSV files into this directory");
+  sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
+  sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");
+  sub->add_option("--seed", args->seed, "noise and random-pose seed (default 21)");
+  sub->allow_extras();
+  sub->callback([&outcome, args, sub] { outcome.status = runReport(*args, sub->remaining()); });
+}
+
+}  // namespace ts::cli
