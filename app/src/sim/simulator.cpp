@@ -342,6 +342,7 @@ void Simulator::addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<
     if (fl.frame != frameIndex) continue;
     const auto it = std::find_if(truth.begin(), truth.end(), [&](const ToolTruth& t) { return t.tool == fl.tool; });
     if (it == truth.end() || it->positionMm.z() <= 1.0 || it->breadthPx <= 0) continue;
+    const vision::ToolSpec& spec = specs_[static_cast<std::size_t>(it - truth.begin())];
     // Across the shaft's image direction (towards the entry, rotated +90° in the image).
     Eigen::Vector2d along = camera_.project(it->positionMm + it->axis) - it->pixel;
     if (along.norm() < 1e-9) along = {1, 0};
@@ -354,6 +355,10 @@ void Simulator::addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<
       auto* row = radiance.ptr<cv::Vec3f>(y);
       for (int x = std::max(0, static_cast<int>(c.x()) - r); x <= std::min(radiance.cols - 1, static_cast<int>(c.x()) + r);
            ++x) {
+        // Glare on the painted strip only (a reflection on the marker's surface, not beside it).
+        const cv::Vec3f v = row[x];
+        const auto level = [](float f) { return static_cast<int>(std::clamp(f, 0.0f, 255.0f)); };
+        if (!spec.acceptsColour(level(v[0]), level(v[1]), level(v[2]))) continue;
         const double d2 = (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y());
         const float add = static_cast<float>(fl.peak * std::exp(-0.5 * d2 / (sigma * sigma)));
         row[x] += cv::Vec3f(add, add, add);

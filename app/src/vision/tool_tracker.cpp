@@ -1,6 +1,7 @@
 #include "app/vision/tool_tracker.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <optional>
 
@@ -58,22 +59,30 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
 }  // namespace
 
 int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
-  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  if (blob.pixels.empty()) return 0;
   const cv::Rect box = cv::Rect(blob.bbox.x - reach, blob.bbox.y - reach, blob.bbox.width + 2 * reach,
-                                blob.bbox.height + 2 * reach) & frame;
-  if (box.empty()) return 0;
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(box.area()), 0);
-  int count = 0;
+                                blob.bbox.height + 2 * reach) &
+                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+  // The blob's extent along each row and column: a near-white pixel between two blob
+  // pixels of its row or column lies in a hole or bite of the strip (glare on it), not
+  // beside it (a highlight of the background behind).
+  std::vector<int> rowLo(static_cast<std::size_t>(box.height), INT_MAX), rowHi(static_cast<std::size_t>(box.height), INT_MIN);
+  std::vector<int> colLo(static_cast<std::size_t>(box.width), INT_MAX), colHi(static_cast<std::size_t>(box.width), INT_MIN);
   for (const cv::Point& p : blob.pixels) {
-    for (int y = std::max(box.y, p.y - reach); y <= std::min(box.br().y - 1, p.y + reach); ++y) {
-      const auto* row = bgr.ptr<cv::Vec3b>(y);
-      for (int x = std::max(box.x, p.x - reach); x <= std::min(box.br().x - 1, p.x + reach); ++x) {
-        std::uint8_t& s = seen[static_cast<std::size_t>((y - box.y) * box.width + (x - box.x))];
-        if (s) continue;
-        s = 1;
-        const cv::Vec3b c = row[x];
-        if (c[0] >= level && c[1] >= level && c[2] >= level) ++count;
-      }
+    if (!box.contains(p)) continue;
+    const auto r = static_cast<std::size_t>(p.y - box.y), c = static_cast<std::size_t>(p.x - box.x);
+    rowLo[r] = std::min(rowLo[r], p.x), rowHi[r] = std::max(rowHi[r], p.x);
+    colLo[c] = std::min(colLo[c], p.y), colHi[c] = std::max(colHi[c], p.y);
+  }
+  int count = 0;
+  for (int y = box.y; y < box.br().y; ++y) {
+    const auto* row = bgr.ptr<cv::Vec3b>(y);
+    const auto r = static_cast<std::size_t>(y - box.y);
+    for (int x = box.x; x < box.br().x; ++x) {
+      const cv::Vec3b px = row[x];
+      if (px[0] < level || px[1] < level || px[2] < level) continue;
+      const auto c = static_cast<std::size_t>(x - box.x);
+      if ((rowLo[r] < x && x < rowHi[r]) || (colLo[c] < y && y < colHi[c])) ++count;
     }
   }
   return count;

@@ -69,8 +69,9 @@ struct Prop {
 };
 
 // A single-frame specular flash on a tool's marker (issue 3 §4 robustness): a
-// saturated white glare added to the radiance of one frame, centred on the
-// marker's truth pixel moved `offset` breadths across the shaft's image.
+// white glare added to the radiance of one frame on the strip's pixels (those
+// that pass the tool's colour test), a Gaussian centred on the marker's truth
+// pixel moved `offset` breadths across the shaft's image.
 struct Flash {
   std::string tool;
   int frame = 0;
