@@ -24,21 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Report : public ts::testing::VulkanTest {
- protected:
-  // The quick report, computed once for the binary.
-  const TrackingReport& quick() {
-    static std::optional<TrackingReport> r;
-    if (!r) {
-      ProtocolOptions o;
-      o.quick = true;
-      auto got = runTrackingReport(ctx(), o);
-      if (!got) ADD_FAILURE() << got.message();
-      r = got ? std::move(got).value() : TrackingReport{};
-    }
-    return *r;
-  }
-};
+class Report : public ts::testing::VulkanTest {};
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -135,8 +121,7 @@ TEST(ReportPoses, ThesisTableIsTheThesisText) {
   EXPECT_DOUBLE_EQ(t[7].errorY, 1.0);
 }
 
-TEST_F(Report, QuickReportHasEverySetAndDepth) {
-  const TrackingReport& r = quick();
+void checkQuickReportHasEverySetAndDepth(const TrackingReport& r) {
   ASSERT_EQ(r.sets.size(), 4u);
   const PoseSet order[4] = {PoseSet::Grid, PoseSet::Rods, PoseSet::Distorted, PoseSet::Random};
   const std::size_t poses[4] = {27, 5, 18, 8};
@@ -164,8 +149,8 @@ TEST_F(Report, QuickReportHasEverySetAndDepth) {
   }
 }
 
-TEST_F(Report, RowsAreTheStatisticsOfThePoses) {
-  for (const SetReport& set : quick().sets) {
+void checkRowsAreTheStatisticsOfThePoses(const TrackingReport& r) {
+  for (const SetReport& set : r.sets) {
     std::map<int, std::vector<Eigen::Vector3d>> errors;
     std::map<int, int> lost;
     for (const PoseResult& p : set.poses) {
@@ -195,8 +180,7 @@ TEST_F(Report, RowsAreTheStatisticsOfThePoses) {
   }
 }
 
-TEST_F(Report, PixelScaleIsBreadthOverDiameter) {
-  const TrackingReport& r = quick();
+void checkPixelScaleIsBreadthOverDiameter(const TrackingReport& r) {
   ASSERT_EQ(r.pixelScale.size(), 3u);
   for (const PixelScaleRow& row : r.pixelScale) {
     EXPECT_DOUBLE_EQ(row.theoryPxPerMm, 500.0 / row.depth);
@@ -219,8 +203,7 @@ TEST_F(Report, PixelScaleIsBreadthOverDiameter) {
 }
 
 // One pose of the report, rendered and tracked again by the test: the same estimate.
-TEST_F(Report, AnEstimateIsTheTrackersOnThatPose) {
-  const TrackingReport& r = quick();
+void checkAnEstimateIsTheTrackersOnThatPose(gfx::Context& ctx, const TrackingReport& r) {
   const std::size_t index = 13;  // grid, 60 mm, the centre point
   const PoseResult& p = r.sets[0].poses.at(index);
   ASSERT_EQ(p.pose.depthBin, 60);
@@ -235,7 +218,7 @@ TEST_F(Report, AnEstimateIsTheTrackersOnThatPose) {
   track.name = "grasper";
   track.keyframes.push_back(sim::Keyframe{0, p.pose.tip, p.pose.entry, 0, {false, false}});
   s.tools.push_back(track);
-  auto simulator = sim::Simulator::create(ctx(), s, {protocolTool()}, protocolCamera(false));
+  auto simulator = sim::Simulator::create(ctx, s, {protocolTool()}, protocolCamera(false));
   ASSERT_TRUE(simulator.ok()) << simulator.message();
   auto radiance = (*simulator)->renderRadiance(0.0);
   ASSERT_TRUE(radiance.ok());
@@ -251,8 +234,7 @@ TEST_F(Report, AnEstimateIsTheTrackersOnThatPose) {
   EXPECT_NEAR(st.breadthPx, p.breadthPx, 1e-9);
 }
 
-TEST_F(Report, TextHasEveryTableBesideTheThesisAndTargets) {
-  const TrackingReport& r = quick();
+void checkTextHasEveryTableBesideTheThesisAndTargets(const TrackingReport& r) {
   const std::string text = formatTrackingReport(r);
   for (const char* head : {"[grid]", "[rods]", "[distorted]", "[random]", "Pixel -> mm factor", "RMS z <= 0.50 mm",
                            "RMS x, y <= 0.25 mm"}) {
@@ -276,8 +258,7 @@ TEST_F(Report, TextHasEveryTableBesideTheThesisAndTargets) {
   EXPECT_EQ(gridRows, 3);
 }
 
-TEST_F(Report, CsvFilesReadBackToTheReport) {
-  const TrackingReport& r = quick();
+void checkCsvFilesReadBackToTheReport(const TrackingReport& r) {
   const fs::path dir = fs::path(TOOLSIGHT_BINARY_DIR) / "test_report_csv";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -322,6 +303,39 @@ TEST_F(Report, CsvFilesReadBackToTheReport) {
   const auto scale = readLines(dir / "pixel_scale.csv");
   ASSERT_EQ(scale.size(), r.pixelScale.size() + 1);
   EXPECT_NEAR(std::stod(split(scale[1])[4]), 500.0 / 30.0, 1e-6);
+}
+
+// The quick report is computed once (about 25 s) and every check runs on it.
+TEST_F(Report, QuickReport) {
+  ProtocolOptions o;
+  o.quick = true;
+  auto got = runTrackingReport(ctx(), o);
+  ASSERT_TRUE(got.ok()) << got.message();
+  const TrackingReport& r = *got;
+  {
+    SCOPED_TRACE("every set and depth");
+    checkQuickReportHasEverySetAndDepth(r);
+  }
+  {
+    SCOPED_TRACE("rows are the statistics of the poses");
+    checkRowsAreTheStatisticsOfThePoses(r);
+  }
+  {
+    SCOPED_TRACE("pixel scale is breadth over diameter");
+    checkPixelScaleIsBreadthOverDiameter(r);
+  }
+  {
+    SCOPED_TRACE("an estimate is the tracker's on that pose");
+    checkAnEstimateIsTheTrackersOnThatPose(ctx(), r);
+  }
+  {
+    SCOPED_TRACE("text beside the thesis and targets");
+    checkTextHasEveryTableBesideTheThesisAndTargets(r);
+  }
+  {
+    SCOPED_TRACE("CSV files read back");
+    checkCsvFilesReadBackToTheReport(r);
+  }
 }
 
 }  // namespace
