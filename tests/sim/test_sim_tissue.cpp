@@ -44,24 +44,31 @@ TEST_F(SimTissue, NoFalseDetectionOnThreeHundredFrames) {
   int falseVisible = 0, falseMeasured = 0;
   cv::Mat hsv, mask, first;
   double moved = 0;
+  cv::Mat radiance;
   for (int i = 0; i < 300; ++i) {
-    auto f = (*sim)->frame(i);
-    ASSERT_TRUE(f.ok());
-    for (const tv::ToolState& st : tracker.process(f->image, f->index, f->timeMs)) {
+    // The scene is rendered every second frame (the 2-core time budget); each frame
+    // gets its own sensor noise. Breathing moves the organs < 0.4 mm per frame.
+    if (i % 2 == 0) {
+      auto r = (*sim)->renderRadiance(s.frameTime(i));
+      ASSERT_TRUE(r.ok());
+      radiance = std::move(r).value();
+    }
+    const cv::Mat image = (*sim)->expose(radiance, i);
+    for (const tv::ToolState& st : tracker.process(image, i, 1000.0 * s.frameTime(i))) {
       falseVisible += st.visible ? 1 : 0;
       falseMeasured += st.measured ? 1 : 0;
     }
-    if (i == 0 && std::getenv("TS_DUMP")) cv::imwrite("/tmp/robust_tissue.png", f->image);
+    if (i == 0 && std::getenv("TS_DUMP")) cv::imwrite("/tmp/robust_tissue.png", image);
     if (i % 30 == 0) {
-      cv::cvtColor(f->image, hsv, cv::COLOR_BGR2HSV);  // H 0-180 (half degrees), S, V 0-255
+      cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);  // H 0-180 (half degrees), S, V 0-255
       cv::inRange(hsv, cv::Scalar(100, 64, 40), cv::Scalar(125, 128, 255), mask);  // 200-250 deg, S 0.25-0.5
       bluish += cv::countNonZero(mask);
       cv::inRange(hsv, cv::Scalar(0, 0, 235), cv::Scalar(180, 40, 255), mask);  // near white
       white += cv::countNonZero(mask);
       if (first.empty()) {
-        first = f->image.clone();
+        first = image.clone();
       } else {
-        moved = std::max(moved, cv::norm(f->image, first, cv::NORM_L1) / (640.0 * 480.0 * 3.0));
+        moved = std::max(moved, cv::norm(image, first, cv::NORM_L1) / (640.0 * 480.0 * 3.0));
       }
     }
   }
