@@ -16,3 +16,6 @@ toolsight_test(NAME test_calib_cli SOURCES test_calibrate_cli.cpp
   LIBS toolsight_calib_testdata LABELS unit)
 target_compile_definitions(test_calib_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_calib_cli toolsight)
+# Calibration on boards rendered by the engine simulator (app/sim props).
+toolsight_test(NAME test_calib_sim SOURCES test_calib_sim.cpp LIBS toolsight_calib_testdata LABELS render)
+target_include_directories(test_calib_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

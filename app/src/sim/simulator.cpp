@@ -264,7 +264,13 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
   for (const gfx::MeshHandle m : g.organs) f.meshes.push_back({m, organs, tissueTint});
   for (std::size_t i = 0; i < script_.props.size(); ++i) {
     const Prop& p = script_.props[i];
-    f.meshes.push_back({g.props[i], toGlm(toolFrame(p.centre, p.centre + p.axis), p.centre), glm::vec4(1.0f)});
+    Eigen::Matrix3d frame = toolFrame(p.centre, p.centre + p.axis);
+    const Eigen::Vector3d z = frame.col(2), x = p.xAxis - p.xAxis.dot(z) * z;
+    if (x.norm() > 1e-9) {
+      frame.col(0) = x.normalized();
+      frame.col(1) = z.cross(frame.col(0));
+    }
+    f.meshes.push_back({g.props[i], toGlm(frame, p.centre), glm::vec4(1.0f)});
   }
   for (std::size_t i = 0; i < script_.tools.size(); ++i) {
     const Keyframe k = poseAt(script_.tools[i], tS);

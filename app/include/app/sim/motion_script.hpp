@@ -64,6 +64,7 @@ struct Prop {
   Shape shape = Shape::Cylinder;
   Eigen::Vector3d centre{0, 0, 100};  // mm, camera frame
   Eigen::Vector3d axis{0, 0, 1};      // the cylinder's axis / the box's local z
+  Eigen::Vector3d xAxis{0, 0, 0};     // the box's local x (made orthogonal to axis); zero: any
   Eigen::Vector3d size{10, 10, 10};   // cylinder: (diameter, unused, length); box: x, y, z extents
   Eigen::Vector3d rgb{0.8, 0.8, 0.8}; // albedo 0..1
 };
