@@ -74,6 +74,24 @@ TEST(MotionScript, SceneKnobs) {
             "move.toml: scene: motion_blur: value 0 out of range [1, 32]");
 }
 
+TEST(MotionScript, BreathingAndVeinKnobs) {
+  auto r = parseMotionScript(std::string(kExample) +
+                                 "[scene]\nbreathing_mm = 3.5\nbreathing_hz = 0.4\nvein_rgb = [0.3, 0.4, 0.7]\n"
+                                 "vein_strength = 0.8\n",
+                             "move.toml");
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_DOUBLE_EQ(r->scene.breathingMm, 3.5);
+  EXPECT_DOUBLE_EQ(r->scene.breathingHz, 0.4);
+  EXPECT_EQ(r->scene.veinRgb, Eigen::Vector3d(0.3, 0.4, 0.7));
+  EXPECT_DOUBLE_EQ(r->scene.veinStrength, 0.8);
+  EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nvein_rgb = [0.3, 0.4, 1.5]\n"),
+            "move.toml: scene: vein_rgb: values must lie in [0, 1]");
+  EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nvein_rgb = [0.3, 0.4]\n"),
+            "move.toml: scene: vein_rgb: expected 3 numbers, got 2");
+  EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nbreathing_mm = -1\n"),
+            "move.toml: scene: breathing_mm: value -1 out of range [0, 50]");
+}
+
 TEST(MotionScript, ErrorsNameFileToolKeyframeAndKey) {
   EXPECT_EQ(errorOf(variant("jaw_deg = 30.0", "jaw = 30.0")),
             "move.toml: tool 0 'grasper': keyframe 1: jaw: unknown key");
