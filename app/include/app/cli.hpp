@@ -21,6 +21,7 @@ void registerScanView(CLI::App* scan, Outcome& outcome);  // `scan view`, under 
 void registerCalibrate(CLI::App& app, Outcome& outcome);
 void registerTrack(CLI::App& app, Outcome& outcome);
 void registerSim(CLI::App& app, Outcome& outcome);
+void registerReport(CLI::App& app, Outcome& outcome);
 // Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 

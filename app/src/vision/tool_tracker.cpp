@@ -1,6 +1,7 @@
 #include "app/vision/tool_tracker.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <optional>
 
@@ -57,6 +58,36 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
 
 }  // namespace
 
+int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
+  if (blob.pixels.empty()) return 0;
+  const cv::Rect box = cv::Rect(blob.bbox.x - reach, blob.bbox.y - reach, blob.bbox.width + 2 * reach,
+                                blob.bbox.height + 2 * reach) &
+                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+  // The blob's extent along each row and column: a near-white pixel between two blob
+  // pixels of its row or column lies in a hole or bite of the strip (glare on it), not
+  // beside it (a highlight of the background behind).
+  std::vector<int> rowLo(static_cast<std::size_t>(box.height), INT_MAX), rowHi(static_cast<std::size_t>(box.height), INT_MIN);
+  std::vector<int> colLo(static_cast<std::size_t>(box.width), INT_MAX), colHi(static_cast<std::size_t>(box.width), INT_MIN);
+  for (const cv::Point& p : blob.pixels) {
+    if (!box.contains(p)) continue;
+    const auto r = static_cast<std::size_t>(p.y - box.y), c = static_cast<std::size_t>(p.x - box.x);
+    rowLo[r] = std::min(rowLo[r], p.x), rowHi[r] = std::max(rowHi[r], p.x);
+    colLo[c] = std::min(colLo[c], p.y), colHi[c] = std::max(colHi[c], p.y);
+  }
+  int count = 0;
+  for (int y = box.y; y < box.br().y; ++y) {
+    const auto* row = bgr.ptr<cv::Vec3b>(y);
+    const auto r = static_cast<std::size_t>(y - box.y);
+    for (int x = box.x; x < box.br().x; ++x) {
+      const cv::Vec3b px = row[x];
+      if (px[0] < level || px[1] < level || px[2] < level) continue;
+      const auto c = static_cast<std::size_t>(x - box.x);
+      if ((rowLo[r] < x && x < rowHi[r]) || (colLo[c] < y && y < colHi[c])) ++count;
+    }
+  }
+  return count;
+}
+
 ToolTracker::ToolTracker(CameraIntrinsics camera, std::vector<ToolSpec> tools, TrackerConfig config)
     : camera_(std::move(camera)),
       tools_(std::move(tools)),
@@ -111,6 +142,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         return a->area > b->area;
       });
       for (std::size_t k = 0; k < cands.size() && k < 3; ++k) {
+        const int reach = 2 + static_cast<int>(config_.glareReach * cands[k]->breadth);
+        if (countGlareNear(bgr, *cands[k], config_.glareLevel, reach) >= config_.glareMinPx) continue;
         MarkerMeasurement m = measureMarker(bgr, *cands[k], spec, camera_);
         if (m.ok && m.confidence >= config_.minConfidence && m.positionMm.z() > 0) {
           meas = m;
