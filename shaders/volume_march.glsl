@@ -17,6 +17,8 @@ layout(push_constant) uniform Push {
 layout(constant_id = 0) const int kMode = 0;
 // The transfer-function preset of direct volume rendering, likewise.
 layout(constant_id = 1) const int kPreset = 0;
+// Voxels per edge of a block of the min/max grid (the engine's kBlock).
+layout(constant_id = 2) const int kBlockVoxels = 16;
 
 float toValue(float s) { return s * pc.values.x + pc.values.y; }
 
@@ -68,6 +70,9 @@ vec4 marchRay(vec2 px) {
   // Step: the box diagonal in `steps` samples (in box units along the ray).
   float dt = 1.7320508 / (float(steps) * length(d));
   vec3 blocks = vec3(textureSize(uBlocks, 0));
+  // Box coordinates (uvw) to block coordinates: block b covers voxels b·kBlockVoxels onwards,
+  // so the last block may reach past the volume when a size is not a multiple of it.
+  vec3 blockScale = vec3(textureSize(uVolume, 0)) / float(kBlockVoxels);
   const int preset = kPreset;
   float threshold = mode == 1 ? visibleFrom(preset) : iso;
   // MIP: values below the window's lower end all show black (transparent), so
@@ -80,6 +85,9 @@ vec4 marchRay(vec2 px) {
   float prevV = 0.0;
   bool hit = false;
   vec3 hitP = vec3(0.0);
+  // Sample k lies at tn + (k + 1/2)·dt, computed from k (not accumulated), so skipping
+  // changes how many samples are taken, never where: it is exact.
+  float k = 0.0;
   float t = tn + 0.5 * dt;
   int guard = 0;
   // One flat loop: on lavapipe (SIMD over pixels) nested per-block loops cost
@@ -90,19 +98,19 @@ vec4 marchRay(vec2 px) {
     vec3 p = o + d * t;  // box coordinates
     vec3 uvw = p + 0.5;
     // Empty-space skipping: jump over blocks that cannot contribute.
-    vec3 bc = clamp(floor(uvw * blocks), vec3(0.0), blocks - 1.0);
+    vec3 bc = clamp(floor(uvw * blockScale), vec3(0.0), blocks - 1.0);
     vec2 mm = texelFetch(uBlocks, ivec3(bc), 0).rg;
     float bmin = toValue(mm.r), bmax = toValue(mm.g);
     bool skip = (mode == 0 && bmax <= max(best, mipFloor)) || (mode == 1 && bmax < threshold) ||
                 (mode == 2 && (bmax < iso || (bmin > iso && prevV > iso)));
     if (skip) {
-      vec3 lo = bc / blocks - 0.5, hi = (bc + 1.0) / blocks - 0.5;
+      vec3 lo = bc / blockScale - 0.5, hi = (bc + 1.0) / blockScale - 0.5;
       vec3 e0 = (lo - o) * invd, e1 = (hi - o) * invd;
       vec3 emax = max(e0, e1);
       float texit = min(min(emax.x, emax.y), emax.z);
-      // To the first sample past the block, on the same lattice tn + (k + 1/2)·dt: skipping
-      // changes how many samples are taken, never where, so it is exact.
-      t += max(ceil((texit - t) / dt), 1.0) * dt;
+      // To the first sample past the block.
+      k = max(k + 1.0, ceil((texit - tn) / dt - 0.5));
+      t = tn + (k + 0.5) * dt;
       if (mode == 2) prevV = bmax < iso ? bmin : prevV;
       continue;
     }
@@ -121,7 +129,8 @@ vec4 marchRay(vec2 px) {
       break;
     }
     prevV = v;
-    t += dt;
+    k += 1.0;
+    t = tn + (k + 0.5) * dt;
   }
 
   if (mode == 0) {

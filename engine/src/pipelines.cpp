@@ -180,9 +180,10 @@ const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePa
   auto& slot = volumePipelines[volumePipelineIndex(pass, mode, preset)];
   if (*slot) return slot;
   const auto& dev = ctx.device();
-  const std::array<int, 2> constants{mode, preset};
+  const std::array<int, 3> constants{mode, preset, kVolumeBlock};
   const std::array entries{vk::SpecializationMapEntry{.constantID = 0, .offset = 0, .size = sizeof(int)},
-                           vk::SpecializationMapEntry{.constantID = 1, .offset = sizeof(int), .size = sizeof(int)}};
+                           vk::SpecializationMapEntry{.constantID = 1, .offset = sizeof(int), .size = sizeof(int)},
+                           vk::SpecializationMapEntry{.constantID = 2, .offset = 2 * sizeof(int), .size = sizeof(int)}};
   const vk::SpecializationInfo spec{.mapEntryCount = 2, .pMapEntries = entries.data(),
                                     .dataSize = sizeof(constants), .pData = constants.data()};
   const auto vs = module(dev, spv_volume_vert);

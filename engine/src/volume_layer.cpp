@@ -8,7 +8,7 @@
 
 namespace ts::gfx {
 namespace {
-constexpr int kBlock = 8;  // voxels per block edge of the empty-space grid
+constexpr int kBlock = kVolumeBlock;  // voxels per block edge of the empty-space grid
 }
 
 Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {

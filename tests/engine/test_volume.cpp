@@ -104,6 +104,40 @@ TEST_F(VolumeTest, SphereDiscIsCentredOnItsProjection) {
   }
 }
 
+// Sizes that are no multiple of the skipping grid's block: the last blocks reach past
+// the volume, and a sphere near the far corner must still be found (not skipped).
+TEST_F(VolumeTest, SizesOffTheBlockGridSkipExactly) {
+  VolumeData v;
+  v.nx = 70;
+  v.ny = 45;
+  v.nz = 37;
+  v.voxels.assign(static_cast<std::size_t>(v.nx) * v.ny * v.nz, 0);
+  const double cx = 61, cy = 38, cz = 30;  // in the last, partial blocks
+  for (int z = 0; z < v.nz; ++z)
+    for (int y = 0; y < v.ny; ++y)
+      for (int x = 0; x < v.nx; ++x) {
+        const double d = std::sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz));
+        v.voxels[static_cast<std::size_t>((z * v.ny + y) * v.nx + x)] =
+            static_cast<std::uint16_t>(1000.0 * std::clamp(5.5 - d, 0.0, 1.0));
+      }
+  auto h = renderer_->addVolume(v);
+  ASSERT_TRUE(h.ok()) << h.message();
+  volume_ = *h;
+  const glm::mat4 box = boxPose({0, 0, 140}, {0.3f, 1, 0}, 0.5f, {70, 45, 37});
+  const glm::dvec3 centre{(cx + 0.5) / v.nx - 0.5, (cy + 0.5) / v.ny - 0.5, (cz + 0.5) / v.nz - 0.5};
+  const glm::dvec2 expect = ts::gfx::projectToPixel(k_, glm::dvec3(glm::dmat4(box) * glm::dvec4(centre, 1.0)));
+  for (const auto mode : {ts::gfx::VolumeMode::Mip, ts::gfx::VolumeMode::Iso, ts::gfx::VolumeMode::Direct}) {
+    const cv::Mat img = draw(box, mode, false);
+    ASSERT_FALSE(img.empty());
+    cv::Mat g;
+    cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
+    const cv::Moments m = cv::moments(g > 40, true);
+    ASSERT_GT(m.m00, 20.0) << "mode " << static_cast<int>(mode) << ": no disc";
+    EXPECT_NEAR(m.m10 / m.m00, expect.x, 1.0) << "mode " << static_cast<int>(mode);
+    EXPECT_NEAR(m.m01 / m.m00, expect.y, 1.0) << "mode " << static_cast<int>(mode);
+  }
+}
+
 TEST_F(VolumeTest, CameraInsideTheBoxStillSeesTheSphere) {
   // A large box around the camera: the sphere lies ahead at z ≈ 60 mm.
   const glm::mat4 box = boxPose({0, 0, 60}, {0, 1, 0}, 0.0f, {400, 400, 400});
