@@ -53,7 +53,10 @@ GoldenVerdict compareToReference(const OIIO::ImageBuf& actual, const OIIO::Image
   // warnThreshold = failThreshold: warnings add nothing to the verdict.
   const auto c = OIIO::ImageBufAlgo::compare(actual, reference, static_cast<float>(tolerance.fail_threshold),
                                              static_cast<float>(tolerance.fail_threshold));
-  if (c.error) return {false, "ImageBufAlgo::compare failed: " + actual.geterror() + reference.geterror()};
+  // OIIO 2.4 also raises `error` whenever any value fails the threshold (nfail > 0): that is
+  // judged below against max_failing_fraction; only an error without failing values is one.
+  if (c.error && c.nfail == 0)
+    return {false, "ImageBufAlgo::compare failed: " + actual.geterror() + reference.geterror()};
   const double pixels = static_cast<double>(a.width) * a.height;
   const double failingFraction = static_cast<double>(c.nfail) / pixels;
   const bool passed = c.maxerror <= tolerance.max_abs_diff && failingFraction <= tolerance.max_failing_fraction;

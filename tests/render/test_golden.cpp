@@ -163,7 +163,24 @@ TEST_F(GoldenCompareCanFail, SmallShiftOfEveryPixelFailsOnTheFailingFraction) {
   ASSERT_GE(tolerance_.max_abs_diff, 3.0 / 255.0);
   cv::Mat shifted;
   cv::add(frame_, cv::Scalar::all(3), shifted);
-  EXPECT_FALSE(ts::testing::matchesGolden(shifted, kGolden, kProbe, dir_));
+  const auto r = ts::testing::matchesGolden(shifted, kGolden, kProbe, dir_);
+  EXPECT_FALSE(r);
+  EXPECT_NE(std::string(r.message()).find("fraction"), std::string::npos) << r.message();
+}
+
+// The other side of the tolerance: a few pixels over fail_threshold (but under
+// max_abs_diff), far fewer than max_failing_fraction allows, pass.
+TEST(GoldenCompareTolerance, FewPixelsOverTheThresholdPass) {
+  const ts::testing::GoldenTolerance t{0.02, 0.0005, 0.006};
+  cv::Mat reference(240, 320, CV_8UC3, cv::Scalar(90, 120, 200));
+  cv::Mat actual = reference.clone();
+  for (int i = 0; i < 10; ++i) actual.at<cv::Vec3b>(20 + 7 * i, 30 + 11 * i) += cv::Vec3b(3, 3, 3);  // 3 levels > 0.006
+  const auto v = ts::testing::compareToReference(ts::testing::toImageBuf(actual), ts::testing::toImageBuf(reference), t);
+  EXPECT_TRUE(v.passed) << v.summary;
+  // ... while 6 levels (over max_abs_diff, 5.1 levels) on the same pixels fail.
+  for (int i = 0; i < 10; ++i) actual.at<cv::Vec3b>(20 + 7 * i, 30 + 11 * i) += cv::Vec3b(3, 3, 3);  // now 6 levels
+  const auto w = ts::testing::compareToReference(ts::testing::toImageBuf(actual), ts::testing::toImageBuf(reference), t);
+  EXPECT_FALSE(w.passed) << w.summary;
 }
 
 TEST_F(GoldenCompareCanFail, OtherSizeFails) {
