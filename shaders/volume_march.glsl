@@ -9,7 +9,7 @@ layout(push_constant) uniform Push {
   vec4 intrinsics;   // fx, fy, cx, cy of the full-resolution target
   vec4 params;       // mode, steps, opacity, iso
   vec4 values;       // scale, offset, window centre, window width
-  vec4 extra;        // preset, full viewport w, h; w: pixels per fragment (half pass) or agreement (upsampling)
+  vec4 extra;        // unused, full viewport w, h; w: pixels per fragment (half pass) or agreement (upsampling)
 } pc;
 
 // The mode (0 MIP, 1 direct volume rendering, 2 iso-surface) is a

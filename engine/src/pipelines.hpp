@@ -67,7 +67,7 @@ struct VolumePush {
   float intrinsics[4];  // fx, fy, cx, cy
   float params[4];      // mode, steps, opacity, iso
   float values[4];      // value scale, offset, window centre, width
-  float extra[4];       // preset, viewport w, viewport h (full resolution), pixels per fragment (1 or 2)
+  float extra[4];       // unused, viewport w, h (full resolution), half pass: pixels per fragment; upsampling: agreement
 };
 static_assert(sizeof(VolumePush) == 128, "lavapipe guarantees 128 bytes of push constants");
 

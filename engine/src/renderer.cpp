@@ -175,7 +175,7 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
   for (const auto& v : frame.volumes) {
     if (v.volume >= volumes_.size()) return makeError("volume handle " + std::to_string(v.volume) + " is not known");
   }
-  if (auto st = ensureVolumeHalf(slot, frame); !st) return st;
+  if (auto st = ensureVolumeResources(slot, frame); !st) return st;
   auto& sc = *scratch_;
   // Translucent triangles from every translucent draw, in camera space, sorted far to near.
   sc.triangles.clear();

@@ -98,7 +98,7 @@ VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, 
   const float params[4] = {static_cast<float>(d.mode), static_cast<float>(std::clamp(d.steps, 1, 2048)),
                            std::clamp(d.opacity, 0.0f, 1.0f), d.isoValue};
   const float values[4] = {valueScale, valueOffset, d.windowCenter, d.windowWidth};
-  const float extra[4] = {static_cast<float>(d.preset), static_cast<float>(ext.width), static_cast<float>(ext.height),
+  const float extra[4] = {0.0f, static_cast<float>(ext.width), static_cast<float>(ext.height),
                           extraW};  // half pass: pixels per fragment; upsampling: agreement threshold
   std::memcpy(push.intrinsics, intr, sizeof(intr));
   std::memcpy(push.params, params, sizeof(params));
@@ -107,7 +107,7 @@ VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, 
   return push;
 }
 
-// The draw's pipeline among those built in ensureVolumeHalf.
+// The draw's pipeline among those built in ensureVolumeResources (mode and preset are constants).
 std::size_t pipelineIndex(Pipelines::VolumePass pass, const VolumeDraw& d) {
   return Pipelines::volumePipelineIndex(pass, std::clamp(static_cast<int>(d.mode), 0, 2),
                                         std::clamp(static_cast<int>(d.preset), 0, 2));
@@ -117,7 +117,7 @@ vk::Extent2D halfExtent(vk::Extent2D ext) { return {(ext.width + 1) / 2, (ext.he
 
 }  // namespace
 
-Status Renderer::ensureVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
+Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& frame) {
   const std::size_t needed = static_cast<std::size_t>(
       std::count_if(frame.volumes.begin(), frame.volumes.end(), [](const VolumeDraw& d) { return d.halfResolution; }));
   try {

@@ -23,12 +23,18 @@ std::string ScanHeader::bestDate() const {
 namespace detail {
 namespace {
 
+// The nested data set of item 1 of sequence `tag` in `ds`, or nullptr.
+const gdcm::DataSet* firstItem(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
+  if (!ds.FindDataElement(tag)) return nullptr;
+  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
+  if (!sq || sq->GetNumberOfItems() == 0) return nullptr;
+  return &sq->GetItem(1).GetNestedDataSet();
+}
+
 std::optional<VoiLut> parseVoiLut(const gdcm::DataSet& ds, bool pixelSigned) {
-  const gdcm::Tag seqTag(0x0028, 0x3010);
-  if (!ds.FindDataElement(seqTag)) return std::nullopt;
-  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(seqTag).GetValueAsSQ();
-  if (!sq || sq->GetNumberOfItems() == 0) return std::nullopt;
-  const gdcm::DataSet& item = sq->GetItem(1).GetNestedDataSet();
+  const gdcm::DataSet* lutItem = firstItem(ds, gdcm::Tag(0x0028, 0x3010));
+  if (lutItem == nullptr) return std::nullopt;
+  const gdcm::DataSet& item = *lutItem;
   const auto desc = rawBytes(item, gdcm::Tag(0x0028, 0x3002));
   const auto data = rawBytes(item, gdcm::Tag(0x0028, 0x3006));
   if (!desc || desc->size() < 6 || !data) return std::nullopt;
@@ -66,13 +72,6 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-// The nested data set of item 1 of sequence `tag` in `ds`, or nullptr.
-const gdcm::DataSet* firstItem(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
-  if (!ds.FindDataElement(tag)) return nullptr;
-  gdcm::SmartPointer<gdcm::SequenceOfItems> sq = ds.GetDataElement(tag).GetValueAsSQ();
-  if (!sq || sq->GetNumberOfItems() == 0) return nullptr;
-  return &sq->GetItem(1).GetNestedDataSet();
-}
 
 // Per-frame Functional Groups (5200,9230) of an enhanced multi-frame image:
 // Plane Position (0020,9113) and Pixel Value Transformation (0028,9145) of

@@ -97,7 +97,7 @@ class Renderer {
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct);
   Status ensureAtlas();
-  Status ensureVolumeHalf(FrameSlot& slot, const FrameContent& frame);
+  Status ensureVolumeResources(FrameSlot& slot, const FrameContent& frame);
   void recordVolumeHalf(FrameSlot& slot, const FrameContent& frame);
   void recordVolumes(const FrameSlot& slot, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
