@@ -23,22 +23,39 @@ char32_t decodeNextUtf8(std::string_view s, std::size_t& i) {
   const auto c = static_cast<unsigned char>(s[i]);
   int len = 0;
   char32_t cp = 0;
-  if (c < 0x80) { cp = c; len = 1; }
-  else if ((c & 0xE0) == 0xC0) { cp = c & 0x1F; len = 2; }
-  else if ((c & 0xF0) == 0xE0) { cp = c & 0x0F; len = 3; }
-  else if ((c & 0xF8) == 0xF0) { cp = c & 0x07; len = 4; }
-  else { ++i; return 0xFFFD; }
+  if (c < 0x80) {
+    cp = c;
+    len = 1;
+  } else if ((c & 0xE0) == 0xC0) {
+    cp = c & 0x1F;
+    len = 2;
+  } else if ((c & 0xF0) == 0xE0) {
+    cp = c & 0x0F;
+    len = 3;
+  } else if ((c & 0xF8) == 0xF0) {
+    cp = c & 0x07;
+    len = 4;
+  } else {
+    ++i;
+    return 0xFFFD;
+  }
   if (i + static_cast<std::size_t>(len) > s.size()) {  // truncated at the end: consume the rest
     i = s.size();
     return 0xFFFD;
   }
   for (int k = 1; k < len; ++k) {
     const auto cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-    if ((cc & 0xC0) != 0x80) { ++i; return 0xFFFD; }
+    if ((cc & 0xC0) != 0x80) {
+      ++i;
+      return 0xFFFD;
+    }
     cp = (cp << 6) | (cc & 0x3F);
   }
   const bool overlong = (len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000);
-  if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) { ++i; return 0xFFFD; }
+  if (overlong || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+    ++i;
+    return 0xFFFD;
+  }
   i += static_cast<std::size_t>(len);
   return cp;
 }
@@ -61,7 +78,7 @@ Result<std::unique_ptr<FontAtlas>> FontAtlas::load(const std::filesystem::path& 
     return makeError(ttf.string() + ": cannot load font (Debian package fonts-dejavu-core)");
   }
   a->size_ = atlasSize;
-  a->pixels_.assign(static_cast<std::size_t>(atlasSize) * static_cast<std::size_t>(atlasSize), 0);
+  a->pixels_.assign(kChannels * static_cast<std::size_t>(atlasSize) * static_cast<std::size_t>(atlasSize), 0);
   return a;
 }
 
@@ -73,7 +90,8 @@ const FontAtlas::Glyph& FontAtlas::glyph(char32_t cp, int px) {
   FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(px));
   FT_UInt index = FT_Get_Char_Index(face, cp);
   if (index == 0) index = FT_Get_Char_Index(face, 0xFFFD);
-  if (FT_Load_Glyph(face, index, FT_LOAD_DEFAULT) == 0 && FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
+  if (FT_Load_Glyph(face, index, FT_LOAD_DEFAULT) == 0 &&
+      FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL) == 0) {
     const FT_Bitmap& bm = face->glyph->bitmap;
     g.w = static_cast<int>(bm.width);
     g.h = static_cast<int>(bm.rows);
@@ -94,14 +112,43 @@ const FontAtlas::Glyph& FontAtlas::glyph(char32_t cp, int px) {
       g.y = shelfY_ + pad;
       for (int r = 0; r < g.h; ++r) {
         const unsigned char* src = bm.buffer + static_cast<std::ptrdiff_t>(r) * bm.pitch;
-        std::copy(src, src + g.w, pixels_.begin() + static_cast<std::ptrdiff_t>((g.y + r) * size_ + g.x));
+        for (int c = 0; c < g.w; ++c)
+          pixels_[kChannels * static_cast<std::size_t>((g.y + r) * size_ + g.x + c)] = src[c];
       }
+      dilateOutline(g);
       shelfX_ += g.w + 2 * pad;
       shelfH_ = std::max(shelfH_, g.h + 2 * pad);
       dirty_ = true;
     }
   }
   return glyphs_.emplace(key, g).first->second;
+}
+
+// The outline channels over the glyph's quad (its rect and kPad around it): the coverage
+// dilated within 2 px with weight clamp(2.5 - r, 0, 1), which is 1 out to r = sqrt(2) (G) and
+// 0.5 at r = 2 (B holds that ring's maximum; the shader halves it, so no level is rounded).
+// The 2·(kPad + 1) px between glyphs keep the 4 px reach inside this glyph's padding.
+void FontAtlas::dilateOutline(const Glyph& g) {
+  const auto at = [&](int x, int y) { return kChannels * static_cast<std::size_t>(y * size_ + x); };
+  const auto cov = [&](int x, int y) {  // outside the atlas: empty (a glyph at its left or top edge)
+    if (x < 0 || y < 0 || x >= size_ || y >= size_) return std::uint8_t{0};
+    return pixels_[at(x, y)];
+  };
+  for (int y = g.y - kPad; y < g.y + g.h + kPad; ++y) {
+    for (int x = g.x - kPad; x < g.x + g.w + kPad; ++x) {
+      std::uint8_t full = 0, half = 0;
+      for (int dy = -2; dy <= 2; ++dy) {
+        for (int dx = -2; dx <= 2; ++dx) {
+          const int r2 = dx * dx + dy * dy;
+          if (r2 > 4) continue;
+          std::uint8_t& m = r2 == 4 ? half : full;
+          m = std::max(m, cov(x + dx, y + dy));
+        }
+      }
+      pixels_[at(x, y) + 1] = full;
+      pixels_[at(x, y) + 2] = half;
+    }
+  }
 }
 
 void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, std::vector<GlyphQuad>& out) {

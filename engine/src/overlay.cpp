@@ -7,6 +7,9 @@
 namespace ts::gfx {
 namespace {
 constexpr double kInteriorHalfWidth = 1.0e4;  // "inside a fill": full coverage
+// Strokes: coverage clamp(hw - |d| + 0.5) is zero from half a pixel beyond the stroke's edge,
+// so the quads end there (a wider quad only adds fragments of coverage 0).
+constexpr double kAaReach = 0.5;
 
 double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -14,14 +17,15 @@ double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
 
 bool inTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   const double d1 = cross(a, b, p), d2 = cross(b, c, p), d3 = cross(c, a, p);
-  const bool neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+  const bool neg = d1 < 0 || d2 < 0 || d3<0, pos = d1> 0 || d2 > 0 || d3 > 0;
   return !(neg && pos);
 }
 
 int arcSteps(double startDeg, double endDeg, double radius) {
   const double span = std::abs(endDeg - startDeg);
   // About one segment per 3 degrees, finer for large radii (chord error < 0.1 px).
-  const double byError = span * std::numbers::pi / 180.0 / (2.0 * std::acos(std::max(0.0, 1.0 - 0.1 / std::max(radius, 0.2))) + 1e-9);
+  const double byError = span * std::numbers::pi / 180.0 /
+                         (2.0 * std::acos(std::max(0.0, 1.0 - 0.1 / std::max(radius, 0.2))) + 1e-9);
   return std::clamp(static_cast<int>(std::ceil(std::max(span / 3.0, byError))), 2, 2048);
 }
 }  // namespace
@@ -47,8 +51,9 @@ void Overlay::segment(const P& a, const P& b, float halfWidth, const glm::vec4& 
   const double len = glm::length(d);
   d = len > 1e-9 ? d / len : glm::dvec2(1.0, 0.0);
   const glm::dvec2 n(-d.y, d.x);
-  // Square caps (half length + half width), one pixel of AA ramp on all four sides.
-  const double hw = halfWidth, outer = hw + 1.0, halfLen = 0.5 * len + hw, ext = hw + 1.0;
+  // Square caps (half length + half width) and a one-pixel AA ramp centred on each edge
+  // (coverage hw - |d| + 0.5): the quad ends where coverage reaches 0, half a pixel out.
+  const double hw = halfWidth, outer = hw + kAaReach, halfLen = 0.5 * len + hw, ext = hw + kAaReach;
   const glm::dvec2 a0 = a.px - d * ext, b0 = b.px + d * ext;
   auto v = [&](const glm::dvec2& p, double depth, double side, double along) {
     vertices_.push_back({glm::vec3(glm::vec2(p + n * (side * outer)), static_cast<float>(depth)), color,
@@ -80,7 +85,7 @@ void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx
     return;
   }
   closed = closed && n > 2;
-  const double outer = hw + 1.0, ext = hw + 1.0, big = kInteriorHalfWidth;
+  const double outer = hw + kAaReach, ext = hw + kAaReach, big = kInteriorHalfWidth;
   // Miter joins: neighbouring segments share their corner vertices, so a
   // translucent stroke is blended once at every join. Joins sharper than the
   // miter limit fall back to overlapping square caps.
@@ -122,7 +127,8 @@ void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx
     w = (!ja && !jb) ? 0.5 * len + hw : big;
     auto v = [&](const glm::dvec2& p, double depth, double side) {
       vertices_.push_back({glm::vec3(glm::vec2(p), static_cast<float>(depth)), color,
-                           glm::vec4(static_cast<float>(side * outer), hw, static_cast<float>(along(p)), static_cast<float>(w))});
+                           glm::vec4(static_cast<float>(side * outer), hw, static_cast<float>(along(p)),
+                                     static_cast<float>(w))});
     };
     v(aL, a.depth, -1);
     v(bL, b.depth, -1);
@@ -148,7 +154,8 @@ void Overlay::fillPath(const std::vector<P>& pts, const glm::vec4& color) {
   auto emit = [&](const P& p, glm::vec4 edge) {
     vertices_.push_back({glm::vec3(glm::vec2(p.px), static_cast<float>(p.depth)), color, edge});
   };
-  const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f, static_cast<float>(kInteriorHalfWidth));
+  const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f,
+                         static_cast<float>(kInteriorHalfWidth));
   // Ear clipping (handles concave simple polygons); falls back to a fan if degenerate.
   ear_.clear();
   for (std::uint32_t i = 0; i < n; ++i) ear_.push_back(i);
@@ -156,7 +163,8 @@ void Overlay::fillPath(const std::vector<P>& pts, const glm::vec4& color) {
   while (ear_.size() > 3) {
     bool found = false;
     for (std::size_t i = 0; i < ear_.size(); ++i) {
-      const auto ia = ear_[(i + ear_.size() - 1) % ear_.size()], ib = ear_[i], ic = ear_[(i + 1) % ear_.size()];
+      const auto ia = ear_[(i + ear_.size() - 1) % ear_.size()], ib = ear_[i],
+                 ic = ear_[(i + 1) % ear_.size()];
       const auto &a = pts[ia].px, &b = pts[ib].px, &c = pts[ic].px;
       if (cross(a, b, c) * orient <= 0) continue;
       bool empty = true;
@@ -232,7 +240,8 @@ void Overlay::markerAt(const P& at, MarkerShape shape, float sizePx, float width
   }
 }
 
-void Overlay::polyline(std::span<const glm::dvec2> points, bool closed, float widthPx, const glm::vec4& color) {
+void Overlay::polyline(std::span<const glm::dvec2> points, bool closed, float widthPx,
+                       const glm::vec4& color) {
   beginItem(false);
   scratch_.clear();
   for (const auto& p : points) scratch_.push_back({p, 0.0});
@@ -246,7 +255,8 @@ void Overlay::polygon(std::span<const glm::dvec2> points, const glm::vec4& color
   fillPath(scratch_, color);
 }
 
-void Overlay::marker(const glm::dvec2& at, MarkerShape shape, float sizePx, float widthPx, const glm::vec4& color) {
+void Overlay::marker(const glm::dvec2& at, MarkerShape shape, float sizePx, float widthPx,
+                     const glm::vec4& color) {
   beginItem(false);
   markerAt({at, 0.0}, shape, sizePx, widthPx, color);
 }
@@ -277,21 +287,29 @@ void Overlay::sector(const glm::dvec2& centre, double innerRadius, double outerR
   };
   if (full && innerRadius > 0.0) {
     // A whole ring has no radial edges: a strip between the circles, AA fringes on both circles.
-    const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f, static_cast<float>(kInteriorHalfWidth));
+    const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f,
+                           static_cast<float>(kInteriorHalfWidth));
     const glm::vec4 e0(0.0f, 0.5f, 0.0f, static_cast<float>(kInteriorHalfWidth));
     const glm::vec4 e1(1.0f, 0.5f, 0.0f, static_cast<float>(kInteriorHalfWidth));
     auto emit = [&](const P& p, const glm::vec4& e) {
       vertices_.push_back({glm::vec3(glm::vec2(p.px), 0.0f), color, e});
     };
-    auto quad = [&](const P& a0, const P& b0, const P& b1, const P& a1, const glm::vec4& ea, const glm::vec4& eb) {
-      emit(a0, ea); emit(b0, ea); emit(b1, eb);
-      emit(a0, ea); emit(b1, eb); emit(a1, eb);
+    auto quad = [&](const P& a0, const P& b0, const P& b1, const P& a1, const glm::vec4& ea,
+                    const glm::vec4& eb) {
+      emit(a0, ea);
+      emit(b0, ea);
+      emit(b1, eb);
+      emit(a0, ea);
+      emit(b1, eb);
+      emit(a1, eb);
     };
     for (int i = 0; i < steps; ++i) {
-      const P o0 = at(outerRadius, i), o1 = at(outerRadius, i + 1), i0 = at(innerRadius, i), i1 = at(innerRadius, i + 1);
+      const P o0 = at(outerRadius, i), o1 = at(outerRadius, i + 1), i0 = at(innerRadius, i),
+              i1 = at(innerRadius, i + 1);
       quad(i0, i1, o1, o0, inside, inside);
       quad(o0, o1, at(outerRadius + 1.0, i + 1), at(outerRadius + 1.0, i), e0, e1);
-      quad(i0, i1, at(std::max(innerRadius - 1.0, 0.0), i + 1), at(std::max(innerRadius - 1.0, 0.0), i), e0, e1);
+      quad(i0, i1, at(std::max(innerRadius - 1.0, 0.0), i + 1), at(std::max(innerRadius - 1.0, 0.0), i), e0,
+           e1);
     }
     batches_.back().vertexCount += static_cast<std::uint32_t>(steps) * 18;
     return;
@@ -314,8 +332,8 @@ void Overlay::text(const std::string& utf8, const glm::vec2& baseline, float siz
   texts_.push_back({utf8, baseline, sizePx, color});
 }
 
-void Overlay::polyline3D(std::span<const glm::dvec3> points, bool closed, float widthPx, const glm::vec4& color,
-                         bool depthTest) {
+void Overlay::polyline3D(std::span<const glm::dvec3> points, bool closed, float widthPx,
+                         const glm::vec4& color, bool depthTest) {
   beginItem(depthTest);
   const double zn = camera_.nearMm * (1.0 + 1e-6);
   const std::size_t n = points.size();
@@ -351,8 +369,8 @@ void Overlay::polygon3D(std::span<const glm::dvec3> points, const glm::vec4& col
   fillPath(scratch_, color);
 }
 
-void Overlay::marker3D(const glm::dvec3& at, MarkerShape shape, float sizePx, float widthPx, const glm::vec4& color,
-                       bool depthTest) {
+void Overlay::marker3D(const glm::dvec3& at, MarkerShape shape, float sizePx, float widthPx,
+                       const glm::vec4& color, bool depthTest) {
   beginItem(depthTest);
   if (at.z < camera_.nearMm) return;
   markerAt(project(at), shape, sizePx, widthPx, color);

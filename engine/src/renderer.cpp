@@ -135,7 +135,7 @@ Status Renderer::ensureAtlas() {
   auto& sh = *shared_;
   if (!sh.atlasValid) {
     auto img = GpuImage::create2D(ctx_, {static_cast<std::uint32_t>(font_->size()), static_cast<std::uint32_t>(font_->size())},
-                                  vk::Format::eR8Unorm,
+                                  vk::Format::eR8G8B8A8Unorm,
                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
                                   vk::ImageAspectFlagBits::eColor);
     if (!img) return img.error();

@@ -4,9 +4,8 @@
 // at 1080p runs in the same binary as the baseline (BM_ClearOnly).
 #include <benchmark/benchmark.h>
 
-#include <random>
-
 #include <opencv2/core.hpp>
+#include <random>
 
 #include "bench_context.hpp"
 #include "engine/offscreen_target.hpp"
@@ -28,7 +27,10 @@ Rig makeRig(int w, int h) {
   r.k.fx = r.k.fy = 500.0 * w / 640.0;
   r.k.cx = (w - 1) / 2.0;
   r.k.cy = (h - 1) / 2.0;
-  r.target = std::move(ts::gfx::OffscreenTarget::create(ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
+  r.target =
+      std::move(ts::gfx::OffscreenTarget::create(
+                    ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)}))
+          .value();
   r.renderer = std::move(ts::gfx::Renderer::create(ts::bench::context(), *r.target, r.k)).value();
   for (int i = 0; i < 3; ++i) {
     cv::Mat v(h, w, CV_8UC3);
@@ -47,11 +49,12 @@ void fillOverlay(ts::gfx::FrameContent& f, const Rig& r, int frame) {
     f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
   }
   for (int i = 0; i < 50; ++i) {
-    f.overlay.marker({ux(rng), uy(rng)}, static_cast<ts::gfx::MarkerShape>(i % 3), 12, 2, glm::vec4(1, 1, 0, 1));
+    f.overlay.marker({ux(rng), uy(rng)}, static_cast<ts::gfx::MarkerShape>(i % 3), 12, 2,
+                     glm::vec4(1, 1, 0, 1));
   }
   for (int i = 0; i < 20; ++i) {
-    f.overlay.text("Tool " + std::to_string(i % 10) + " 42 mm", {static_cast<float>(ux(rng)), static_cast<float>(uy(rng))}, 16,
-                   glm::vec4(1));
+    f.overlay.text("Tool " + std::to_string(i % 10) + " 42 mm",
+                   {static_cast<float>(ux(rng)), static_cast<float>(uy(rng))}, 16, glm::vec4(1));
   }
 }
 
@@ -67,6 +70,7 @@ void BM_FrameOverVideo(benchmark::State& state) {
   }
   r.renderer->waitIdle();
   r.renderer->markWarm();
+  const double cpu0 = ts::bench::processCpuSeconds();
   for (auto _ : state) {
     f.clear();
     f.video = &r.videos[static_cast<std::size_t>(frame % 3)];
@@ -75,8 +79,14 @@ void BM_FrameOverVideo(benchmark::State& state) {
     r.renderer->waitIdle();  // the frame's fence: drawing is finished
   }
   state.counters["late_allocations"] = static_cast<double>(r.renderer->lateAllocations());
+  state.counters["process_cpu_ms"] =
+      1e3 * (ts::bench::processCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_FrameOverVideo)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameOverVideo)
+    ->Args({640, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The same frame split into its parts (arg 2: 1 video only, 2 lines+markers only, 3 text only),
 // to see where the frame time goes.
@@ -99,7 +109,8 @@ void BM_FramePart(benchmark::State& state) {
         const std::array<glm::dvec2, 2> seg{glm::dvec2(ux(rng), uy(rng)), glm::dvec2(ux(rng), uy(rng))};
         f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
       }
-      for (int k = 0; k < 50; ++k) f.overlay.marker({ux(rng), uy(rng)}, ts::gfx::MarkerShape::Plus, 12, 2, glm::vec4(1));
+      for (int k = 0; k < 50; ++k)
+        f.overlay.marker({ux(rng), uy(rng)}, ts::gfx::MarkerShape::Plus, 12, 2, glm::vec4(1));
     }
     if (part == 3) {
       for (const auto& t : full.overlay.texts()) f.overlay.text(t.text, t.baseline, t.sizePx, t.color);
@@ -110,14 +121,22 @@ void BM_FramePart(benchmark::State& state) {
     (void)r.renderer->render(f);
   }
   r.renderer->waitIdle();
+  const double cpu0 = ts::bench::processCpuSeconds();
   for (auto _ : state) {
     build(frame++);
     if (!r.renderer->render(f).ok()) state.SkipWithError("render failed");
     r.renderer->waitIdle();
   }
+  state.counters["process_cpu_ms"] =
+      1e3 * (ts::bench::processCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_FramePart)->ArgNames({"w", "h", "part"})->Args({640, 480, 1})->Args({640, 480, 2})->Args({640, 480, 3})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FramePart)
+    ->ArgNames({"w", "h", "part"})
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->Args({640, 480, 3})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_ClearOnly(benchmark::State& state) {
   Rig r = makeRig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));

@@ -5,8 +5,6 @@
 // the volume upload.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/render/volume_source.hpp"
@@ -16,12 +14,6 @@
 #include "scans/phantom.hpp"
 
 namespace {
-
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 const ts::gfx::VolumeData& phantomCt() {
   static const ts::gfx::VolumeData v = ts::render::toVolumeData(ts::scans::phantom::ctVolume());
@@ -38,7 +30,10 @@ void BM_VolumeFrame(benchmark::State& state) {
   k.fx = k.fy = 500.0 * w / 640.0;
   k.cx = (w - 1) / 2.0;
   k.cy = (h - 1) / 2.0;
-  auto target = std::move(ts::gfx::OffscreenTarget::create(ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)})).value();
+  auto target =
+      std::move(ts::gfx::OffscreenTarget::create(
+                    ts::bench::context(), {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)}))
+          .value();
   auto renderer = std::move(ts::gfx::Renderer::create(ts::bench::context(), *target, k)).value();
   auto handle = renderer->addVolume(phantomCt());
   if (!handle) {
@@ -57,19 +52,20 @@ void BM_VolumeFrame(benchmark::State& state) {
   d.halfResolution = half;
   // The 384 x 384 x 144 mm phantom at 520 mm: the box covers most of a 65° view.
   d.boxToCamera = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 520)) *
-                  glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0)) * glm::scale(glm::mat4(1.0f), glm::vec3(384, 384, 144));
+                  glm::rotate(glm::mat4(1.0f), -1.2f, glm::vec3(1, 0, 0)) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(384, 384, 144));
   f.volumes.push_back(d);
   (void)renderer->render(f);
   renderer->waitIdle();
-  const double cpu0 = processCpuSeconds();
+  const double cpu0 = ts::bench::processCpuSeconds();
   for (auto _ : state) {
     if (!renderer->render(f).ok()) state.SkipWithError("render failed");
     renderer->waitIdle();
   }
   // CPU time of every thread of the process (lavapipe's rasterizer threads included) per
   // frame: steadier than wall time when other work shares the machine.
-  state.counters["process_cpu_ms"] = benchmark::Counter(
-      1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(state.iterations()));
+  state.counters["process_cpu_ms"] = benchmark::Counter(1e3 * (ts::bench::processCpuSeconds() - cpu0) /
+                                                        static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_VolumeFrame)
     ->ArgNames({"w", "h", "mode", "half"})

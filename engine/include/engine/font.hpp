@@ -1,15 +1,15 @@
 #pragma once
-// Glyph atlas: FreeType rasterises each (glyph, pixel size) once into an R8
-// atlas (shelf-packed, 3 px of empty padding for the outline); text is laid
-// out on whole pixels so atlas texels map 1:1 to screen pixels.
+// Glyph atlas: FreeType rasterises each (glyph, pixel size) once into an RGBA8
+// atlas (R: coverage; G, B: the coverage dilated for the outline, computed once
+// here instead of 21 fetches per fragment; shelf-packed, 3 px of empty padding);
+// text is laid out on whole pixels so atlas texels map 1:1 to screen pixels.
 #include <cstdint>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/result.hpp"
 
@@ -35,7 +35,8 @@ class FontAtlas {
   float measure(std::string_view utf8, float sizePx);
 
   int size() const { return size_; }
-  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  static constexpr std::size_t kChannels = 4;
+  const std::vector<std::uint8_t>& pixels() const { return pixels_; }  // RGBA8, size() x size()
   bool dirty() const { return dirty_; }
   void clearDirty() { dirty_ = false; }
 
@@ -47,6 +48,7 @@ class FontAtlas {
   };
   FontAtlas() = default;
   const Glyph& glyph(char32_t cp, int px);
+  void dilateOutline(const Glyph& g);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
