@@ -28,3 +28,5 @@ endforeach()
 
 # An empty library is not allowed; keep one always-present source.
 target_sources(toolsight_app PRIVATE src/app.cpp)
+# Helpers shared by several modules (TOML syntax errors for vision and sim).
+target_sources(toolsight_app PRIVATE src/toml_document.cpp)

@@ -17,5 +17,12 @@ toolsight_test(NAME test_calib_cli SOURCES test_calibrate_cli.cpp
 target_compile_definitions(test_calib_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_calib_cli toolsight)
 # Calibration on boards rendered by the engine simulator (app/sim props).
-toolsight_test(NAME test_calib_sim SOURCES test_calib_sim.cpp LIBS toolsight_calib_testdata LABELS render)
+add_library(toolsight_calib_simboards STATIC sim_boards.cpp)
+target_link_libraries(toolsight_calib_simboards PUBLIC toolsight_calib_testdata PRIVATE toolsight_warnings)
+toolsight_test(NAME test_calib_sim SOURCES test_calib_sim.cpp LIBS toolsight_calib_simboards LABELS render)
 target_include_directories(test_calib_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The thesis's calibration on simulator images, and `toolsight calibrate --method thesis` on them.
+toolsight_test(NAME test_calib_thesis_sim SOURCES test_thesis_sim.cpp LIBS toolsight_calib_simboards LABELS render)
+target_include_directories(test_calib_thesis_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_calib_thesis_sim PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
+add_dependencies(test_calib_thesis_sim toolsight)

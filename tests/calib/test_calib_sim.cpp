@@ -1,108 +1,117 @@
-// Calibration on chessboard images rendered by the engine simulator (issue 3 §1):
-// the board built of boxes (a white plate, black squares) in the poses of
-// tests/calib's coverage set, seen by the truth camera (fx = fy = 500,
-// cx = 322.3, cy = 237.8, k1 = -0.28, k2 = 0.08) with noise, vignetting and
-// inverse-square light; OpenCV's calibration must find fx, fy within 0.5 %,
-// cx, cy within 1 px, with an RMS reprojection error below 0.3 px.
+// Calibration on board images rendered by the engine simulator (issue 3 §1):
+// a chessboard (black boxes on a white plate), a symmetric and an asymmetric dot
+// grid (flat black discs on the plate) in the poses of tests/calib's coverage set,
+// seen by the truth camera (fx = fy = 500, cx = 322.3, cy = 237.8, k1 = -0.28,
+// k2 = 0.08) with noise, vignetting and inverse-square light; OpenCV's
+// calibration must find fx, fy within 0.5 %, cx, cy within 1 px, with an RMS
+// reprojection error below 0.3 px.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "app/calib/calibration.hpp"
-#include "app/sim/simulator.hpp"
+#include "sim_boards.hpp"
 #include "synthetic_views.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace ts::calib {
 namespace {
 
-class SimCalibration : public ts::testing::VulkanTest {};
-
-Eigen::Vector3d toEigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
-
-// The board of `spec` in `pose` as simulator props.
-std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose) {
-  const double s = spec.square_mm;
-  const auto at = [&](double x, double y, double z) { return toEigen(pose.rotation * cv::Vec3d(x, y, z) + pose.translation); };
-  const Eigen::Vector3d normal = toEigen(pose.rotation * cv::Vec3d(0, 0, 1));
-  const Eigen::Vector3d xAxis = toEigen(pose.rotation * cv::Vec3d(1, 0, 0));
-  std::vector<sim::Prop> props;
-  sim::Prop plate;
-  plate.shape = sim::Prop::Shape::Box;
-  // Squares span (-s .. cols*s) x (-s .. rows*s); one square of white margin around them.
-  plate.centre = at(0.5 * (spec.cols - 1) * s, 0.5 * (spec.rows - 1) * s, 1.0);
-  plate.axis = normal;
-  plate.xAxis = xAxis;
-  plate.size = {(spec.cols + 3) * s, (spec.rows + 3) * s, 2.0};
-  plate.rgb = {0.92, 0.92, 0.92};
-  props.push_back(plate);
-  for (int b = 0; b <= spec.rows; ++b) {
-    for (int a = 0; a <= spec.cols; ++a) {
-      if ((a + b) % 2 != 0) continue;
-      sim::Prop sq;
-      sq.shape = sim::Prop::Shape::Box;
-      sq.centre = at((a - 0.5) * s, (b - 0.5) * s, -0.1);  // just in front of the plate's face at z = 0
-      sq.axis = normal;
-      sq.xAxis = xAxis;
-      sq.size = {s, s, 0.2};
-      sq.rgb = {0.05, 0.05, 0.05};
-      props.push_back(sq);
+class SimCalibration : public ts::testing::VulkanTest {
+ protected:
+  // OpenCV's calibration of `board` in the coverage poses at `depth_scale` of their depth.
+  void calibrateBoard(const BoardSpec& board, double depth_scale, const char* name) {
+    const CameraModel truth = testing::truthCamera();
+    const vision::CameraIntrinsics cam = testing::simCamera(truth);
+    CalibrationViews views(board);
+    const auto poses = testing::coveragePoses(board, truth, depth_scale);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      auto image = testing::renderProps(ctx(), cam, testing::boardProps(board, poses[i]),
+                                        poses[i].translation[2], 100 + static_cast<std::uint32_t>(i));
+      ASSERT_TRUE(image.ok()) << image.message();
+      if (std::getenv("TS_DUMP"))
+        cv::imwrite("/tmp/sim" + std::string(name) + "_" + std::to_string(i) + ".png", *image);
+      ASSERT_TRUE(views.add("view" + std::to_string(i), *image).ok());
     }
+    std::printf("%s: board found in %zu of %zu simulated views\n", name, views.views().size(), poses.size());
+    ASSERT_GE(views.views().size(), 8u);
+    // The simulator's image geometry, independent of the calibration's conditioning:
+    // the detected points against the truth camera's projection of the board.
+    double su = 0, sv = 0, ss = 0;
+    std::size_t n = 0;
+    std::vector<std::vector<cv::Point3f>> obj;
+    std::vector<std::vector<cv::Point2f>> img;
+    for (const auto& v : views.views()) {
+      const BoardPose& pose = poses[static_cast<std::size_t>(v.frame_index)];
+      std::vector<cv::Point2f> expected;
+      cv::Vec3d rvec;
+      cv::Rodrigues(cv::Matx33d(pose.rotation), rvec);
+      cv::projectPoints(testing::liftedBoardPoints(board), rvec, pose.translation,
+                        cv::Matx33d(truth.fx, 0, truth.cx, 0, truth.fy, truth.cy, 0, 0, 1), truth.distortion,
+                        expected);
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        const double du = v.image_points[k].x - expected[k].x, dv = v.image_points[k].y - expected[k].y;
+        su += du, sv += dv, ss += du * du + dv * dv, ++n;
+      }
+      obj.push_back(boardPoints(board));
+      img.push_back(v.image_points);
+    }
+    std::printf("%s: detected - truth projection: mean (%+.4f, %+.4f) px, rms %.4f px over %zu points\n",
+                name, su / n, sv / n, std::sqrt(ss / n), n);
+    // No half-pixel (or any) shift: a convention error would move every point alike.
+    // Bound: the mean of >= 400 points with ~0.1 px error each, plus the detectors'
+    // own sub-pixel biases (~0.03 px, docs/CALIBRATION.md), well below 0.5 px.
+    EXPECT_LT(std::abs(su / n), 0.05);
+    EXPECT_LT(std::abs(sv / n), 0.05);
+    {
+      // How well these views pin the intrinsics down: OpenCV's standard deviations
+      // (from the residuals), printed to tell conditioning from bias.
+      cv::Mat k, d, sigma, unused;
+      std::vector<cv::Mat> r, t;
+      cv::calibrateCamera(obj, img, cv::Size(cam.width, cam.height), k, d, r, t, sigma, unused, unused);
+      std::printf("%s: OpenCV's sigma: fx %.3f fy %.3f cx %.3f cy %.3f px\n", name, sigma.at<double>(0),
+                  sigma.at<double>(1), sigma.at<double>(2), sigma.at<double>(3));
+    }
+    OpenCvCalibrationOptions o;
+    o.detect_fov = false;
+    auto model = calibrateOpenCv(views, o);
+    ASSERT_TRUE(model.ok()) << model.message();
+    std::printf(
+        "%s: fx %.3f (%+.3f %%) fy %.3f (%+.3f %%) cx %.3f (%+.3f) cy %.3f (%+.3f) k1 %.4f k2 %.4f rms %.4f "
+        "px\n",
+        name, model->fx, 100 * (model->fx - truth.fx) / truth.fx, model->fy,
+        100 * (model->fy - truth.fy) / truth.fy, model->cx, model->cx - truth.cx, model->cy,
+        model->cy - truth.cy, model->distortion.at(0), model->distortion.at(1), model->rms.value_or(-1));
+    EXPECT_NEAR(model->fx, truth.fx, 0.005 * truth.fx);
+    EXPECT_NEAR(model->fy, truth.fy, 0.005 * truth.fy);
+    EXPECT_NEAR(model->cx, truth.cx, 1.0);
+    EXPECT_NEAR(model->cy, truth.cy, 1.0);
+    ASSERT_TRUE(model->rms.has_value());
+    EXPECT_LT(*model->rms, 0.3);
   }
-  return props;
-}
+};
 
 TEST_F(SimCalibration, ChessboardRenderedByTheSimulator) {
-  const CameraModel truth = testing::truthCamera();
-  const BoardSpec board = testing::chessboard9x6();
-  vision::CameraIntrinsics cam;
-  cam.width = truth.image_width;
-  cam.height = truth.image_height;
-  cam.fx = truth.fx;
-  cam.fy = truth.fy;
-  cam.cx = truth.cx;
-  cam.cy = truth.cy;
-  cam.distortion = truth.distortion;
-  CalibrationViews views(board);
   // The coverage poses at 0.8 of their depth (170-240 mm): the board spans ~40 % of the
-  // frame's width, as a calibration should. At 1.0 (~1/3 of the frame) cx came out 1.3 px
-  // off (fx 0.17 %, rms 0.08 px): the principal point is less well conditioned there.
-  const auto poses = testing::coveragePoses(board, truth, 0.8);
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    sim::MotionScript s;
-    s.source = "board";
-    s.width = cam.width;
-    s.height = cam.height;
-    s.scene.tissue = false;
-    s.scene.fovRadiusFrac = 2.0;  // a rectangular camera: the whole frame
-    s.scene.autoExposure = false;
-    s.scene.lightReferenceMm = poses[i].translation[2];
-    s.scene.seed = 100 + static_cast<std::uint32_t>(i);
-    s.props = boardProps(board, poses[i]);
-    auto simulator = sim::Simulator::create(ctx(), s, {}, cam);
-    ASSERT_TRUE(simulator.ok()) << simulator.message();
-    auto frame = (*simulator)->frame(0);
-    ASSERT_TRUE(frame.ok());
-    if (std::getenv("TS_DUMP")) cv::imwrite("/tmp/simboard_" + std::to_string(i) + ".png", frame->image);
-    ASSERT_TRUE(views.add("view" + std::to_string(i), frame->image).ok());
-  }
-  std::printf("board found in %zu of %zu simulated views\n", views.views().size(), poses.size());
-  ASSERT_GE(views.views().size(), 8u);
-  OpenCvCalibrationOptions o;
-  o.detect_fov = false;
-  auto model = calibrateOpenCv(views, o);
-  ASSERT_TRUE(model.ok()) << model.message();
-  std::printf("fx %.3f fy %.3f cx %.3f cy %.3f k1 %.4f k2 %.4f rms %.4f px\n", model->fx, model->fy, model->cx,
-              model->cy, model->distortion.at(0), model->distortion.at(1), model->rms.value_or(-1));
-  EXPECT_NEAR(model->fx, truth.fx, 0.005 * truth.fx);
-  EXPECT_NEAR(model->fy, truth.fy, 0.005 * truth.fy);
-  EXPECT_NEAR(model->cx, truth.cx, 1.0);
-  EXPECT_NEAR(model->cy, truth.cy, 1.0);
-  ASSERT_TRUE(model->rms.has_value());
-  EXPECT_LT(*model->rms, 0.3);
+  // frame's width, as a calibration should. At 1.0 (~1/3 of the frame) the principal
+  // point is less well conditioned: OpenCV's own sigma of cx is 1.17 px there (0.80 px
+  // at 0.8) with these corners' 0.08 px error (plain 3x3 supersampling quantises
+  // edges), and cx came out +0.56 px (1.3 px with the earlier 0.2 mm thick squares)
+  // while the corners themselves sit within 0.002 px on average of the truth.
+  calibrateBoard(testing::chessboard9x6(), 0.8, "chessboard");
+}
+
+TEST_F(SimCalibration, DotGridRenderedByTheSimulator) {
+  calibrateBoard(testing::dotGrid7x5(), 0.8, "circles");
+}
+
+TEST_F(SimCalibration, AsymmetricDotGridRenderedByTheSimulator) {
+  calibrateBoard(testing::asymmetricGrid4x11(), 0.8, "asymmetric");
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 // `toolsight calibrate` end to end: the binary on rendered PNGs.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -11,6 +9,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/calib/camera_model.hpp"
+#include "cli_run.hpp"
 #include "synthetic_views.hpp"
 
 namespace ts::calib {
@@ -18,31 +17,6 @@ namespace {
 
 using testing::truthCamera;
 using testing::truthRenderer;
-
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun runToolsight(const std::filesystem::path& dir, const std::string& args) {
-  const auto out = dir / "stdout.txt";
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + TOOLSIGHT_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 int lineCount(const std::string& s) {
   int n = 0;

@@ -8,6 +8,8 @@
 #include "app/sim/motion_script.hpp"
 #include "app/sim/scene_meshes.hpp"
 #include "app/sim/simulator.hpp"
+#include "app/toml_document.hpp"
+#include "app/vision/tool_spec.hpp"
 
 namespace ts::sim {
 namespace {
@@ -25,13 +27,13 @@ keyframes = [
 ]
 )";
 
-// The example with one substitution, to produce each error.
-std::string variant(const std::string& from, const std::string& to) {
-  std::string s = kExample;
-  const auto at = s.find(from);
+// `text` with one substitution, to produce each error.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
+  return text.replace(at, from.size(), to);
 }
+std::string variant(const std::string& from, const std::string& to) { return replaced(kExample, from, to); }
 
 std::string errorOf(const std::string& text) {
   auto r = parseMotionScript(text, "move.toml");
@@ -132,6 +134,123 @@ TEST(MotionScript, LinearInterpolationHeldOutside) {
   EXPECT_TRUE(after.switches[0]);
   EXPECT_EQ(poseAt(t, -1.0).tip, Eigen::Vector3d(0, 0, 70));
   EXPECT_TRUE(poseAt(t, 1.5).switches[0]);
+}
+
+const char* kProps = R"(
+[[prop]]
+shape = "box"
+centre = [0.0, 0.0, 120.0]
+axis = [0.0, 0.0, 2.0]
+x_axis = [1.0, 0.0, 0.0]
+size = [90.0, 60.0, 2.0]
+rgb = [0.92, 0.92, 0.92]
+[[prop]]
+shape = "disc"
+centre = [5.0, -3.0, 119.0]
+size = [9.0, 0.0, 0.0]
+rgb = [0.05, 0.05, 0.05]
+[[prop]]
+shape = "cylinder"
+centre = [0.0, 20.0, 100.0]
+axis = [0.0, 1.0, 0.0]
+size = [4.0, 0.0, 30.0]
+)";
+
+TEST(MotionScript, PropTables) {
+  auto r = parseMotionScript(std::string(kExample) + kProps, "move.toml");
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_EQ(r->props.size(), 3u);
+  const Prop& box = r->props[0];
+  EXPECT_EQ(box.shape, Prop::Shape::Box);
+  EXPECT_EQ(box.centre, Eigen::Vector3d(0, 0, 120));
+  EXPECT_EQ(box.axis, Eigen::Vector3d(0, 0, 1));  // normalised
+  EXPECT_EQ(box.xAxis, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(box.size, Eigen::Vector3d(90, 60, 2));
+  EXPECT_EQ(box.rgb, Eigen::Vector3d(0.92, 0.92, 0.92));
+  EXPECT_EQ(r->props[1].shape, Prop::Shape::Disc);
+  EXPECT_EQ(r->props[1].axis, Eigen::Vector3d(0, 0, 1));  // default
+  EXPECT_EQ(r->props[2].shape, Prop::Shape::Cylinder);
+  EXPECT_EQ(r->props[2].rgb, Prop{}.rgb);  // default albedo
+  // A static scene: props without any tool.
+  auto still = parseMotionScript(std::string("duration_s = 1\nfps = 1\nwidth = 64\nheight = 48\n") + kProps,
+                                 "board.toml");
+  ASSERT_TRUE(still.ok()) << still.message();
+  EXPECT_TRUE(still->tools.empty());
+  EXPECT_EQ(still->props.size(), 3u);
+}
+
+TEST(MotionScript, PropErrorsNameFileIndexAndKey) {
+  const auto prop = [](const std::string& from, const std::string& to) {
+    return errorOf(std::string(kExample) + replaced(kProps, from, to));
+  };
+
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* error;
+  };
+  const Case cases[] = {
+      {"shape = \"disc\"", "shape = \"sphere\"",
+       "move.toml: prop 1: shape: expected \"cylinder\", \"box\" or \"disc\""},
+      {"shape = \"box\"", "shape = \"box\"\ncolour = 1", "move.toml: prop 0: colour: unknown key"},
+      {"centre = [5.0, -3.0, 119.0]", "", "move.toml: prop 1: centre: missing"},
+      {"axis = [0.0, 0.0, 2.0]", "axis = [0.0, 0.0, 0.0]",
+       "move.toml: prop 0: axis: must not be the zero vector"},
+      {"x_axis = [1.0, 0.0, 0.0]", "x_axis = [0.0, 0.0, -3.0]",
+       "move.toml: prop 0: x_axis: must not be parallel to axis"},
+      {"size = [9.0, 0.0, 0.0]", "size = [0.0, 0.0, 0.0]",
+       "move.toml: prop 1: size: disc: the diameter (first element) must be > 0 (mm)"},
+      {"size = [4.0, 0.0, 30.0]", "size = [4.0, 0.0]", "move.toml: prop 2: size: expected 3 numbers, got 2"},
+      {"size = [4.0, 0.0, 30.0]", "size = [4.0, 0.0, 0.0]",
+       "move.toml: prop 2: size: cylinder: diameter and length (first, third) must be > 0 (mm)"},
+      {"rgb = [0.05, 0.05, 0.05]", "rgb = [0.05, 1.5, 0.05]",
+       "move.toml: prop 1: rgb: values must lie in [0, 1]"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(prop(c.from, c.to), c.error) << c.to;
+  EXPECT_EQ(errorOf("prop = 3\n" + std::string(kExample)), "move.toml: prop: expected [[prop]] tables");
+}
+
+TEST(MotionScript, FlashTables) {
+  const std::string flash =
+      "[[flash]]\ntool = \"grasper\"\nframe = 12\nradius_breadths = 0.4\noffset_breadths = -0.2\npeak = "
+      "500\n";
+  auto r = parseMotionScript(std::string(kExample) + flash + "[[flash]]\ntool = \"grasper\"\nframe = 3\n",
+                             "move.toml");
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_EQ(r->flashes.size(), 2u);
+  EXPECT_EQ(r->flashes[0].tool, "grasper");
+  EXPECT_EQ(r->flashes[0].frame, 12);
+  EXPECT_DOUBLE_EQ(r->flashes[0].radiusBreadths, 0.4);
+  EXPECT_DOUBLE_EQ(r->flashes[0].offsetBreadths, -0.2);
+  EXPECT_DOUBLE_EQ(r->flashes[0].peak, 500.0);
+  EXPECT_DOUBLE_EQ(r->flashes[1].radiusBreadths, Flash{}.radiusBreadths);  // defaults
+  EXPECT_DOUBLE_EQ(r->flashes[1].peak, Flash{}.peak);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    return errorOf(std::string(kExample) + replaced(flash, from, to));
+  };
+
+  EXPECT_EQ(with("tool = \"grasper\"", "tool = \"scissors\""),
+            "move.toml: flash 0: tool: 'scissors' is not a [[tool]] of the script");
+  EXPECT_EQ(with("frame = 12", "frame = 180"), "move.toml: flash 0: frame: value 180 out of range [0, 179]");
+  EXPECT_EQ(with("frame = 12", "frame = 1.5"), "move.toml: flash 0: frame: expected an integer");
+  EXPECT_EQ(with("frame = 12\n", ""), "move.toml: flash 0: frame: missing");
+  EXPECT_EQ(with("peak = 500", "peak = -1"), "move.toml: flash 0: peak: value -1 out of range [0, 100000]");
+  EXPECT_EQ(with("peak = 500", "glare = 1"), "move.toml: flash 0: glare: unknown key");
+}
+
+// The one TOML syntax-error formatter (app/toml_document.hpp) behind both inputs.
+TEST(TomlDocument, SyntaxErrorsNameFileAndLineForScriptsAndToolFiles) {
+  const std::string broken = "fps = 30\nwidth = = 640\n";
+  auto doc = parseTomlDocument(broken, "x.toml");
+  ASSERT_FALSE(doc.ok());
+  EXPECT_EQ(doc.message().rfind("x.toml:2: ", 0), 0u) << doc.message();
+  auto script = parseMotionScript(broken, "x.toml");
+  ASSERT_FALSE(script.ok());
+  EXPECT_EQ(script.message(), doc.message());
+  auto tools = vision::parseToolSpecs(broken, "x.toml");
+  ASSERT_FALSE(tools.ok());
+  EXPECT_EQ(tools.message(), doc.message());
+  EXPECT_TRUE(parseTomlDocument("a = 1\n", "x.toml").ok());
 }
 
 TEST(Truth, BreadthOfAShaftAcrossTheViewIsTheTangentAngle) {

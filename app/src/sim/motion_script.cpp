@@ -6,7 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include <Eigen/Geometry>
+
+#include "app/toml_document.hpp"
 
 namespace ts::sim {
 
@@ -179,19 +181,151 @@ Result<Keyframe> parseKeyframe(const toml::table& t, const Where& w) {
   return k;
 }
 
+// The tables of an optional array of tables `[[key]]` (none when absent).
+Result<std::vector<const toml::table*>> tableArray(const toml::table& root, const std::string& key,
+                                                   const Where& w) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = root.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) return w.err(key, "expected [[" + key + "]] tables");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table* t = a->get(i)->as_table();
+    if (!t) return makeError(w.prefix + key + " " + std::to_string(i) + ": expected a table");
+    out.push_back(t);
+  }
+  return out;
+}
+
+Result<Eigen::Vector3d> direction(const toml::table& t, const std::string& key, const Where& w,
+                                  const Eigen::Vector3d& fallback, bool zeroAllowed) {
+  if (!t.get(key)) return fallback;
+  auto v = vec3(t, key, w);
+  if (!v) return v.error();
+  if (!zeroAllowed && v->norm() < 1e-9) return w.err(key, "must not be the zero vector");
+  return *v;
+}
+
+Result<Prop> parseProp(const toml::table& t, const Where& w) {
+  static const std::set<std::string> known{"shape", "centre", "axis", "x_axis", "size", "rgb"};
+  if (auto st = unknownKeys(t, known, w); !st) return st.error();
+  Prop p;
+  const toml::node* shape = t.get("shape");
+  if (!shape) return w.err("shape", "missing");
+  const std::string name = shape->value<std::string>().value_or("");
+  if (name == "cylinder")
+    p.shape = Prop::Shape::Cylinder;
+  else if (name == "box")
+    p.shape = Prop::Shape::Box;
+  else if (name == "disc")
+    p.shape = Prop::Shape::Disc;
+  else
+    return w.err("shape", "expected \"cylinder\", \"box\" or \"disc\"");
+  auto centre = vec3(t, "centre", w);
+  if (!centre) return centre.error();
+  p.centre = *centre;
+  auto axis = direction(t, "axis", w, p.axis, false);
+  if (!axis) return axis.error();
+  p.axis = axis->normalized();
+  auto xAxis = direction(t, "x_axis", w, p.xAxis, true);
+  if (!xAxis) return xAxis.error();
+  if (xAxis->norm() > 1e-9 && xAxis->normalized().cross(p.axis).norm() < 1e-6)
+    return w.err("x_axis", "must not be parallel to axis");
+  p.xAxis = *xAxis;
+  auto size = vec3(t, "size", w);
+  if (!size) return size.error();
+  // The extents the shape uses must be positive (a box may be flat: z = 0).
+  const bool ok = p.shape == Prop::Shape::Box    ? size->x() > 0 && size->y() > 0 && size->z() >= 0
+                  : p.shape == Prop::Shape::Disc ? size->x() > 0
+                                                 : size->x() > 0 && size->z() > 0;
+  if (!ok || size->minCoeff() < 0)
+    return w.err("size", p.shape == Prop::Shape::Box ? "box: x, y must be > 0 and z >= 0 (mm)"
+                         : p.shape == Prop::Shape::Disc
+                             ? "disc: the diameter (first element) must be > 0 (mm)"
+                             : "cylinder: diameter and length (first, third) must be > 0 (mm)");
+  p.size = *size;
+  if (t.get("rgb")) {
+    auto rgb = vec3(t, "rgb", w);
+    if (!rgb) return rgb.error();
+    if (rgb->minCoeff() < 0.0 || rgb->maxCoeff() > 1.0) return w.err("rgb", "values must lie in [0, 1]");
+    p.rgb = *rgb;
+  }
+  return p;
+}
+
+Result<Flash> parseFlash(const toml::table& t, const Where& w, const MotionScript& s) {
+  static const std::set<std::string> known{"tool", "frame", "radius_breadths", "offset_breadths", "peak"};
+  if (auto st = unknownKeys(t, known, w); !st) return st.error();
+  Flash f;
+  const toml::node* tool = t.get("tool");
+  if (!tool) return w.err("tool", "missing");
+  if (!tool->is_string()) return w.err("tool", "expected a string");
+  f.tool = *tool->value<std::string>();
+  if (std::none_of(s.tools.begin(), s.tools.end(), [&](const ToolTrack& k) { return k.name == f.tool; }))
+    return w.err("tool", quote(f.tool) + " is not a [[tool]] of the script");
+  const toml::node* frame = t.get("frame");
+  if (!frame) return w.err("frame", "missing");
+  if (!frame->is_integer()) return w.err("frame", "expected an integer");
+  const std::int64_t i = *frame->value<std::int64_t>();
+  if (i < 0 || i >= s.frameCount())
+    return w.err("frame", "value " + std::to_string(i) + " out of range [0, " +
+                              std::to_string(s.frameCount() - 1) + "]");
+  f.frame = static_cast<int>(i);
+  auto radius = number(t, "radius_breadths", w, 0.01, 10.0, f.radiusBreadths);
+  if (!radius) return radius.error();
+  f.radiusBreadths = *radius;
+  auto offset = number(t, "offset_breadths", w, -10.0, 10.0, f.offsetBreadths);
+  if (!offset) return offset.error();
+  f.offsetBreadths = *offset;
+  auto peak = number(t, "peak", w, 0.0, 1e5, f.peak);
+  if (!peak) return peak.error();
+  f.peak = *peak;
+  return f;
+}
+
+// Tool i of the script (its [[tool]] table `tt`, null when not a table); `names`: the names so far.
+Result<ToolTrack> parseToolTrack(const toml::table* tt, std::size_t i, const std::string& sourceName,
+                                 std::set<std::string>& names) {
+  const std::string toolWhere = sourceName + ": tool " + std::to_string(i);
+  if (!tt) return makeError(toolWhere + ": expected a table");
+  ToolTrack track;
+  const toml::node* nameNode = tt->get("name");
+  if (!nameNode) return makeError(toolWhere + ": name: missing");
+  if (!nameNode->is_string() || nameNode->value<std::string>()->empty())
+    return makeError(toolWhere + ": name: expected a non-empty string");
+  track.name = *nameNode->value<std::string>();
+  const Where tw{toolWhere + " " + quote(track.name) + ": "};
+  if (!names.insert(track.name).second) return tw.err("name", "duplicate tool");
+  if (auto st = unknownKeys(*tt, {"name", "keyframes"}, tw); !st) return st.error();
+  const toml::node* kn = tt->get("keyframes");
+  if (!kn) return tw.err("keyframes", "missing");
+  const toml::array* ka = kn->as_array();
+  if (!ka || ka->empty()) return tw.err("keyframes", "expected a non-empty array of tables");
+  for (std::size_t j = 0; j < ka->size(); ++j) {
+    const Where kw{tw.prefix + "keyframe " + std::to_string(j) + ": "};
+    const toml::table* kt = ka->get(j)->as_table();
+    if (!kt) return makeError(kw.prefix + "expected a table { t = ..., tip = [...], ... }");
+    auto k = parseKeyframe(*kt, kw);
+    if (!k) return k.error();
+    if (!track.keyframes.empty() && !(k->t > track.keyframes.back().t)) {
+      std::ostringstream os;
+      os << "must increase (" << k->t << " after " << track.keyframes.back().t << ")";
+      return kw.err("t", os.str());
+    }
+    track.keyframes.push_back(*k);
+  }
+  return track;
+}
+
 }  // namespace
 
 Result<MotionScript> parseMotionScript(std::string_view text, const std::string& sourceName) {
-  toml::table root;
-  try {
-    root = toml::parse(text, sourceName);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << sourceName << ":" << e.source().begin.line << ": " << e.description();
-    return makeError(os.str());
-  }
+  auto parsed = parseTomlDocument(text, sourceName);
+  if (!parsed) return parsed.error();
+  const toml::table& root = *parsed;
   const Where top{sourceName + ": "};
-  static const std::set<std::string> known{"duration_s", "fps", "width", "height", "tool", "scene"};
+  static const std::set<std::string> known{"duration_s", "fps",   "width", "height",
+                                           "tool",       "scene", "prop",  "flash"};
   if (auto st = unknownKeys(root, known, top); !st) return st.error();
   MotionScript s;
   s.source = sourceName;
@@ -216,42 +350,32 @@ Result<MotionScript> parseMotionScript(std::string_view text, const std::string&
     if (!o) return o.error();
     s.scene = *o;
   }
+  auto props = tableArray(root, "prop", top);
+  if (!props) return props.error();
+  for (std::size_t i = 0; i < props->size(); ++i) {
+    auto p = parseProp(*(*props)[i], Where{sourceName + ": prop " + std::to_string(i) + ": "});
+    if (!p) return p.error();
+    s.props.push_back(*p);
+  }
+  // A static scene (props only, e.g. a calibration board) needs no tool.
   const toml::node* toolsNode = root.get("tool");
-  if (!toolsNode) return top.err("tool", "missing (no [[tool]] entries)");
-  const toml::array* tools = toolsNode->as_array();
-  if (!tools || tools->empty()) return top.err("tool", "expected [[tool]] entries");
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < tools->size(); ++i) {
-    const toml::table* tt = tools->get(i)->as_table();
-    const std::string toolWhere = sourceName + ": tool " + std::to_string(i);
-    if (!tt) return makeError(toolWhere + ": expected a table");
-    ToolTrack track;
-    const toml::node* nameNode = tt->get("name");
-    if (!nameNode) return makeError(toolWhere + ": name: missing");
-    if (!nameNode->is_string() || nameNode->value<std::string>()->empty())
-      return makeError(toolWhere + ": name: expected a non-empty string");
-    track.name = *nameNode->value<std::string>();
-    const Where tw{toolWhere + " " + quote(track.name) + ": "};
-    if (!names.insert(track.name).second) return tw.err("name", "duplicate tool");
-    if (auto st = unknownKeys(*tt, {"name", "keyframes"}, tw); !st) return st.error();
-    const toml::node* kn = tt->get("keyframes");
-    if (!kn) return tw.err("keyframes", "missing");
-    const toml::array* ka = kn->as_array();
-    if (!ka || ka->empty()) return tw.err("keyframes", "expected a non-empty array of tables");
-    for (std::size_t j = 0; j < ka->size(); ++j) {
-      const Where kw{tw.prefix + "keyframe " + std::to_string(j) + ": "};
-      const toml::table* kt = ka->get(j)->as_table();
-      if (!kt) return makeError(kw.prefix + "expected a table { t = ..., tip = [...], ... }");
-      auto k = parseKeyframe(*kt, kw);
-      if (!k) return k.error();
-      if (!track.keyframes.empty() && !(k->t > track.keyframes.back().t)) {
-        std::ostringstream os;
-        os << "must increase (" << k->t << " after " << track.keyframes.back().t << ")";
-        return kw.err("t", os.str());
-      }
-      track.keyframes.push_back(*k);
+  if (!toolsNode && s.props.empty()) return top.err("tool", "missing (no [[tool]] entries)");
+  if (toolsNode) {
+    const toml::array* tools = toolsNode->as_array();
+    if (!tools || tools->empty()) return top.err("tool", "expected [[tool]] entries");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < tools->size(); ++i) {
+      auto track = parseToolTrack(tools->get(i)->as_table(), i, sourceName, names);
+      if (!track) return track.error();
+      s.tools.push_back(std::move(track).value());
     }
-    s.tools.push_back(std::move(track));
+  }
+  auto flashes = tableArray(root, "flash", top);
+  if (!flashes) return flashes.error();
+  for (std::size_t i = 0; i < flashes->size(); ++i) {
+    auto f = parseFlash(*(*flashes)[i], Where{sourceName + ": flash " + std::to_string(i) + ": "}, s);
+    if (!f) return f.error();
+    s.flashes.push_back(*f);
   }
   return s;
 }

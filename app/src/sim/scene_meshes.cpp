@@ -97,6 +97,21 @@ gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, const glm::v
   return m;
 }
 
+gfx::MeshData makeDisc(float radius, const glm::vec4& colour, int slices) {
+  gfx::MeshData m;
+  const glm::vec3 n(0, 0, 1);
+  m.vertices.push_back({glm::vec3(0), n, colour});
+  for (int j = 0; j < slices; ++j) {
+    const float ph = 2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(slices);
+    m.vertices.push_back({glm::vec3(radius * std::cos(ph), radius * std::sin(ph), 0.0f), n, colour});
+  }
+  for (int j = 0; j < slices; ++j) {
+    const auto a = static_cast<std::uint32_t>(1 + j), b = static_cast<std::uint32_t>(1 + (j + 1) % slices);
+    m.indices.insert(m.indices.end(), {0u, a, b});
+  }
+  return m;
+}
+
 glm::vec3 markerColour(const vision::ToolSpec& tool) {
   double lo = tool.hueLoDeg, hi = tool.hueHiDeg;
   if (lo > hi) hi += 360.0;  // wraps through 0

@@ -223,7 +223,8 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
                         1.0f);
     const glm::vec3 size(static_cast<float>(p.size.x()), static_cast<float>(p.size.y()), static_cast<float>(p.size.z()));
     auto mesh = p.shape == Prop::Shape::Cylinder ? r.addMesh(gfx::makeCylinder(0.5f * size.x, size.z, rgb, 128))
-                                                 : r.addMesh(gfx::makeBox(size, rgb));
+                : p.shape == Prop::Shape::Disc     ? r.addMesh(makeDisc(0.5f * size.x, rgb))
+                                                   : r.addMesh(gfx::makeBox(size, rgb));
     if (!mesh) return makeError("sim: cannot upload a prop mesh: " + mesh.message());
     gpu->props.push_back(*mesh);
   }

@@ -3,9 +3,8 @@
 
 #include <algorithm>
 #include <set>
-#include <sstream>
 
-#include <toml++/toml.h>
+#include "app/toml_document.hpp"
 
 namespace ts::vision {
 
@@ -59,14 +58,9 @@ Result<double> number(const toml::table& t, const Ctx& c, const std::string& key
 }  // namespace
 
 Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::string& sourceName) {
-  toml::table root;
-  try {
-    root = toml::parse(text, sourceName);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << sourceName << ":" << e.source().begin.line << ": " << e.description();
-    return makeError(os.str());
-  }
+  auto parsed = parseTomlDocument(text, sourceName);
+  if (!parsed) return parsed.error();
+  const toml::table& root = *parsed;
   for (auto&& [k, v] : root) {
     (void)v;
     if (k.str() != "tool") return makeError(sourceName + ": unknown top-level key '" + std::string(k.str()) + "'");

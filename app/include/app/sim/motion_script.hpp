@@ -57,16 +57,20 @@ struct SceneOptions {
   double veinStrength = 0.6;
 };
 
-// A static object of the scene: the rods and base plate of thesis fig. 2.11.
-// Lit like the tools (no tissue gain). Built in code (no TOML key yet).
+// A static object of the scene: the rods and base plate of thesis fig. 2.11,
+// calibration boards (a plate with black squares or dots). Lit like the tools
+// (no tissue gain). [[prop]] tables in the script (docs/SIM.md).
 struct Prop {
-  enum class Shape { Cylinder, Box };
+  // Disc: flat (no thickness, no side walls) in the plane through centre normal to
+  // axis, so a dot's image is exactly the projection of a circle.
+  enum class Shape { Cylinder, Box, Disc };
   Shape shape = Shape::Cylinder;
   Eigen::Vector3d centre{0, 0, 100};  // mm, camera frame
-  Eigen::Vector3d axis{0, 0, 1};      // the cylinder's axis / the box's local z
+  Eigen::Vector3d axis{0, 0, 1};      // the cylinder's axis / the box's local z / the disc's normal
   Eigen::Vector3d xAxis{0, 0, 0};     // the box's local x (made orthogonal to axis); zero: any
-  Eigen::Vector3d size{10, 10, 10};   // cylinder: (diameter, unused, length); box: x, y, z extents
-  Eigen::Vector3d rgb{0.8, 0.8, 0.8}; // albedo 0..1
+  // cylinder: (diameter, unused, length); box: x, y, z extents; disc: (diameter, unused, unused)
+  Eigen::Vector3d size{10, 10, 10};
+  Eigen::Vector3d rgb{0.8, 0.8, 0.8};  // albedo 0..1
 };
 
 // A single-frame specular flash on a tool's marker (issue 3 §4 robustness): a

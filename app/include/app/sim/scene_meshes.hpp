@@ -29,6 +29,10 @@ std::vector<Organ> abdomenLayout();
 gfx::MeshData makeOrganMesh(const Organ& organ, std::uint32_t seed, const glm::vec3& vein = {0.45f, 0.38f, 0.56f},
                             float veinStrength = 0.6f, int slices = 128, int stacks = 64);
 
+// A flat disc of `radius` in the local z = 0 plane, normal +z (a triangle fan of
+// `slices` edges; the shader lights both sides): the Disc prop.
+gfx::MeshData makeDisc(float radius, const glm::vec4& colour, int slices = 256);
+
 // The marker colour: the hue at the centre of the tool's range, saturation 0.9, value 1 (RGB 0..1).
 glm::vec3 markerColour(const vision::ToolSpec& tool);
 

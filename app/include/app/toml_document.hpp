@@ -1,0 +1,17 @@
+#pragma once
+// Parsing of the project's TOML inputs (tools.toml, motion scripts): one place
+// that turns toml++'s syntax errors into "FILE:LINE: description". Shared by
+// app/vision and app/sim (both in toolsight_app, which links toml++).
+#include <toml++/toml.h>
+
+#include <string>
+#include <string_view>
+
+#include "core/result.hpp"
+
+namespace ts {
+
+// The document's root table, or "sourceName:LINE: description" for a syntax error.
+Result<toml::table> parseTomlDocument(std::string_view text, const std::string& sourceName);
+
+}  // namespace ts

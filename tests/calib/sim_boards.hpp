@@ -1,0 +1,44 @@
+#pragma once
+// Calibration boards as engine-simulator props (app/sim Prop) and one frame of
+// them rendered by sim::Simulator, for the calibration tests on simulator images.
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "app/calib/board.hpp"
+#include "app/calib/board_renderer.hpp"
+#include "app/calib/camera_model.hpp"
+#include "app/sim/motion_script.hpp"
+#include "app/vision/camera_intrinsics.hpp"
+#include "core/result.hpp"
+#include "engine/context.hpp"
+
+namespace ts::calib::testing {
+
+// A white plate (a box whose front face is the board plane z = 0) with the
+// board's black squares or dots on it. Squares are boxes `square_thickness_mm`
+// thick (0: flat, no side walls, the default: 0.2 mm walls added 0.05 px rms of
+// view-dependent parallax to the corners); dots are flat discs. Every feature is
+// raised `lift_mm` off the plate (board z = -lift_mm, towards a camera the board
+// faces), so the depth test keeps it in front.
+inline constexpr double kFeatureLiftMm = 0.05;  // D32 depth resolves ~0.003 mm at 200 mm
+std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose,
+                                  double square_thickness_mm = 0.0, double lift_mm = kFeatureLiftMm);
+// The board points where boardProps draws them: boardPoints() at z = -lift_mm.
+std::vector<cv::Point3f> liftedBoardPoints(const BoardSpec& spec, double lift_mm = kFeatureLiftMm);
+
+// A white plate filling the view at `depth_mm` (the thesis's white background).
+sim::Prop whiteBackground(double depth_mm);
+
+// The truth camera as the simulator's intrinsics; `fov`: the scope's disc (none: the
+// simulator's default, here a rectangular camera via fov_radius = 2).
+vision::CameraIntrinsics simCamera(const CameraModel& truth,
+                                   std::optional<vision::FovCircle> fov = std::nullopt);
+
+// One frame (noise sigma 2, vignetting, inverse-square light of unit intensity at
+// `light_mm`) of `props` seen by `camera`.
+Result<cv::Mat> renderProps(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+                            std::vector<sim::Prop> props, double light_mm, std::uint32_t seed);
+
+}  // namespace ts::calib::testing
