@@ -2,16 +2,17 @@
 // table 2.1 protocol, reduced): the marker at 5 positions per depth 30..100 mm,
 // 640x480, fx = fy = 500, noise on; RMS x, y, z errors per depth against the
 // simulator's ground truth. Targets of the issue: RMS z <= 0.5 mm, RMS x, y <= 0.25 mm.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app/report/tracking_protocol.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "vulkan_fixture.hpp"
@@ -124,9 +125,9 @@ std::vector<DepthErrors> runPoses(gfx::Context& ctx, const vision::CameraIntrins
     }
     const Eigen::Vector3d d = st[0].positionMm - truth.positionMm;
     if (std::getenv("TS_DEBUG"))
-      std::fprintf(stderr, "z %d px %.2f %.2f truth %.2f %.2f breadth %.3f truth %.3f err %.3f %.3f %.3f\n", p.depth,
-                   st[0].pixel.x(), st[0].pixel.y(), truth.pixel.x(), truth.pixel.y(), st[0].breadthPx,
-                   truth.breadthPx, d.x(), d.y(), d.z());
+      std::fprintf(stderr, "z %d px %.2f %.2f truth %.2f %.2f breadth %.3f truth %.3f err %.3f %.3f %.3f\n",
+                   p.depth, st[0].pixel.x(), st[0].pixel.y(), truth.pixel.x(), truth.pixel.y(),
+                   st[0].breadthPx, truth.breadthPx, d.x(), d.y(), d.z());
     e.mx += d.x(), e.my += d.y(), e.mz += d.z();
     e.sx += d.x() * d.x(), e.sy += d.y() * d.y(), e.sz += d.z() * d.z();
     e.absZ.push_back(std::abs(d.z()));
@@ -140,7 +141,8 @@ std::vector<DepthErrors> runPoses(gfx::Context& ctx, const vision::CameraIntrins
 
 // Table 2.1 protocol, reduced: 5 positions per depth (the centre and
 // +/-min(10 mm, 0.2 z) in x and y), the shaft towards (-1, -0.6, -0.5).
-std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntrinsics& cam, int depthStep, bool jaws) {
+std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntrinsics& cam, int depthStep,
+                                     bool jaws) {
   std::vector<SimPose> poses;
   for (int depth = 30; depth <= 100; depth += depthStep) {
     const double step = std::min(10.0, 0.2 * depth);
@@ -158,8 +160,8 @@ std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntr
 void print(const char* title, const std::vector<DepthErrors>& rows) {
   std::printf("%s\ndepth  n lost  mean_x  mean_y  mean_z   rms_x  rms_y  rms_z  med|z|  (mm)\n", title);
   for (const auto& e : rows)
-    std::printf("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f %6.3f\n", e.depth, e.n, e.lost, e.mx, e.my, e.mz,
-                e.rms(e.sx), e.rms(e.sy), e.rms(e.sz), e.medianAbsZ());
+    std::printf("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f %6.3f\n", e.depth, e.n, e.lost, e.mx, e.my,
+                e.mz, e.rms(e.sx), e.rms(e.sy), e.rms(e.sz), e.medianAbsZ());
 }
 
 vision::CameraIntrinsics camera640() {
@@ -184,7 +186,8 @@ TEST_F(SimTracking, Table21DepthsPinholeWithoutJaws) {
 // With the jaw blades (the realistic tool): the shaft is told from the jaws by
 // keeping its full breadth (it used to measure the blades' width: z 8-35 mm off).
 TEST_F(SimTracking, Table21DepthsPinholeWithJaws) {
-  const auto rows = runProtocol(ctx(), camera640(), 20, true);  // every 20 mm: the binary stays under a minute
+  const auto rows =
+      runProtocol(ctx(), camera640(), 20, true);  // every 20 mm: the binary stays under a minute
   ASSERT_EQ(rows.size(), 4u);
   print("ToolTracker on simulated frames with jaws, 640x480, fx = fy = 500, noise sigma 2", rows);
   expectTargets(rows);
@@ -197,7 +200,8 @@ TEST_F(SimTracking, Table21DepthsDistortedWithoutJaws) {
   cam.distortion = {-0.28, 0, 0, 0, 0};
   const auto rows = runProtocol(ctx(), cam, 20, false);
   ASSERT_EQ(rows.size(), 4u);
-  print("ToolTracker on simulated frames without jaws, k1 = -0.28, 640x480, fx = fy = 500, noise sigma 2", rows);
+  print("ToolTracker on simulated frames without jaws, k1 = -0.28, 640x480, fx = fy = 500, noise sigma 2",
+        rows);
   expectTargets(rows);
 }
 
@@ -214,17 +218,20 @@ TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
     const double rad = 0.8 * 0.48 * 480 * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(0.0, 2 * CV_PI);
     const Eigen::Vector3d ray = cam.ray({cam.cx + rad * std::cos(phi), cam.cy + rad * std::sin(phi)});
     const double theta = rng.uniform(50.0, 90.0) * CV_PI / 180.0, az = rng.uniform(0.0, 2 * CV_PI);
-    const Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d(0, 1, 0)).normalized(), e2 = ray.cross(e1).normalized();
+    const Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d(0, 1, 0)).normalized(),
+                          e2 = ray.cross(e1).normalized();
     SimPose p;
     p.group = depth < 65 ? 30 : 65;
     p.tip = ray * (depth / ray.z());
     p.towardsEntry = -std::cos(theta) * ray + std::sin(theta) * (std::cos(az) * e1 + std::sin(az) * e2);
     poses.push_back(p);
   }
-  std::stable_sort(poses.begin(), poses.end(), [](const SimPose& a, const SimPose& b) { return a.group < b.group; });
+  std::stable_sort(poses.begin(), poses.end(),
+                   [](const SimPose& a, const SimPose& b) { return a.group < b.group; });
   const auto rows = runPoses(ctx(), cam, poses, true);
   ASSERT_EQ(rows.size(), 2u);
-  print("ToolTracker on simulated frames with jaws, random poses over 80 % of the FOV (rows: from 30, 65 mm)", rows);
+  print("ToolTracker on simulated frames with jaws, random poses over 80 % of the FOV (rows: from 30, 65 mm)",
+        rows);
   // 30-65 mm: the issue's targets. 65-100 mm: not quite (RMS z 0.51 mm, one pose
   // 1.1 mm off, one pose not acquired); asserted: what is reached, x, y targets.
   expectTargets({rows[0]});
@@ -232,6 +239,33 @@ TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
   EXPECT_LE(rows[1].rms(rows[1].sz), 0.55);
   EXPECT_LE(rows[1].rms(rows[1].sx), kTargetXY);
   EXPECT_LE(rows[1].rms(rows[1].sy), kTargetXY);
+}
+
+// Thesis fig. 2.11 (the report's [rods] set): the marker resting on five white
+// rod tops on a white base plate, no tissue. All grey there, so the shaft is
+// found by its silhouette keeping the blob's breadth, not by grey alone (which
+// picked a direction across the shaft: 2 of 5 never acquired, one 0.5 mm off).
+// Every pose acquired, x, y within the targets, z of the set within RMS 0.5 mm;
+// per pose |z| <= 0.65 mm: the 78 mm pose is 0.6 mm off (its shaft against the
+// grey plate: grey on grey, the colour unmixing of the shaft's edges is
+// degenerate and the lines come from the strip's edges alone).
+TEST_F(SimTracking, RodsOfFigure211AllAcquired) {
+  const auto poses = report::rodPoses();
+  auto res = report::trackPoses(ctx(), report::protocolCamera(false), poses, report::ProtocolOptions{});
+  ASSERT_TRUE(res.ok()) << res.message();
+  ASSERT_EQ(res->size(), 5u);
+  double sz = 0;
+  for (const report::PoseResult& r : *res) {
+    ASSERT_TRUE(r.tracked) << "rod " << r.pose.rod;
+    const Eigen::Vector3d e = r.error();
+    std::printf("rod %d depth %d: error %.3f %.3f %.3f mm\n", r.pose.rod, r.pose.depthBin, e.x(), e.y(),
+                e.z());
+    EXPECT_LE(std::abs(e.x()), kTargetXY) << "rod " << r.pose.rod;
+    EXPECT_LE(std::abs(e.y()), kTargetXY) << "rod " << r.pose.rod;
+    EXPECT_LE(std::abs(e.z()), 0.65) << "rod " << r.pose.rod;
+    sz += e.z() * e.z();
+  }
+  EXPECT_LE(std::sqrt(sz / 5.0), kTargetZ);
 }
 
 }  // namespace

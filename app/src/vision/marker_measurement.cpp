@@ -1,12 +1,12 @@
 #include "app/vision/marker_measurement.hpp"
 
-#include "silhouette_edges.hpp"
-
+#include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
-#include <Eigen/Dense>
+#include "silhouette_edges.hpp"
 
 namespace ts::vision {
 
@@ -15,10 +15,9 @@ namespace {
 using namespace edges;  // NOLINT: the private helpers of this file
 
 struct EdgeSet {
-  std::vector<V2> lo, hi;  // pixel edge points on the -n and +n sides
+  std::vector<V2> lo, hi;                // pixel edge points on the -n and +n sides
   std::size_t stripLo = 0, stripHi = 0;  // the first ones, from the lines across the strip
 };
-
 
 }  // namespace
 
@@ -55,6 +54,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   const double size = std::max(blob.length, 6.0);
   double bestScore = -1;
   V2 u{-blob.principalAxis.y, blob.principalAxis.x};
+  std::array<double, 72> scores{};
   for (int k = 0; k < 72; ++k) {
     const double phi = k * CV_PI / 36.0;
     const V2 d{std::cos(phi), std::sin(phi)};
@@ -68,6 +68,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       if (isGrey(col)) ++grey;
     }
     const double score = static_cast<double>(grey) / kN;
+    scores[static_cast<std::size_t>(k)] = score;
     if (score > bestScore) {
       bestScore = score;
       u = d;
@@ -75,7 +76,49 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   }
   const bool shaftFound = bestScore >= 0.6;
   if (!shaftFound) u = V2{-blob.principalAxis.y, blob.principalAxis.x};
+  // Ambiguous grey: the near-best directions are not one run of at most 90 deg
+  // (a white or grey background, another tool's shaft behind the marker). The
+  // grey test alone then picked the first of them (on a white rod top: across
+  // the shaft, breadth = the strip's width, z 2.5x; or no edges at all). Take
+  // the direction along which the silhouette keeps the blob's breadth.
+  bool chosenBySilhouette = false;
   if (shaftFound) {
+    int near = 0, runs = 0;
+    for (std::size_t k = 0; k < 72; ++k) {
+      const bool in = scores[k] >= bestScore - 0.1, prevIn = scores[(k + 71) % 72] >= bestScore - 0.1;
+      near += in ? 1 : 0;
+      runs += in && !prevIn ? 1 : 0;
+    }
+    if (runs > 1 || near > 18) {
+      const V2 greyBest = u;
+      int bestStations = 0;
+      double bestGrey = -1, bestAcross = -1;
+      const V2 across{blob.principalAxis.x, blob.principalAxis.y};
+      for (std::size_t k = 0; k < 72; k += 2) {
+        if (scores[k] < bestScore - 0.1) continue;
+        const double phi = static_cast<double>(k) * CV_PI / 36.0;
+        const V2 d{std::cos(phi), std::sin(phi)}, nn{-d.y(), d.x()};
+        const auto [b0, b1] = extent(nn);
+        const int st = shaftStations(bgr, fov, c0, d, extent(d).second + 3.0, 0.25 * size, 0.5 * (b0 + b1),
+                                     0.5 * (b1 - b0) + 0.5);
+        const double perp = 1.0 - std::abs(d.dot(across));
+        if (st > bestStations || (st == bestStations && st > 0 &&
+                                  (scores[k] > bestGrey || (scores[k] == bestGrey && perp > bestAcross)))) {
+          bestStations = st;
+          bestGrey = scores[k];
+          bestAcross = perp;
+          u = d;
+        }
+      }
+      // Where the grey test's first choice lies on the same line, within the
+      // 30 deg the two edge passes below turn the direction by (the jaws beyond
+      // the strip make a second grey run too), keep it and its full-breadth test
+      // for the way along the line.
+      chosenBySilhouette = bestStations > 0 && std::abs(u.dot(greyBest)) < std::cos(30.0 * CV_PI / 180.0);
+      if (!chosenBySilhouette) u = greyBest;
+    }
+  }
+  if (shaftFound && !chosenBySilhouette) {
     // The grey found may be the jaws beyond the strip: the shaft is the side
     // that keeps the full breadth.
     const V2 nn{-u.y(), u.x()};
@@ -365,8 +408,10 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
         const double midTau = 0.5 * (lo + hi);
         double w = 0;
         if (!strip(midTau, w, c)) break;
-        if ((w > spec.markerWidthMm) == loAbove) lo = midTau;
-        else hi = midTau;
+        if ((w > spec.markerWidthMm) == loAbove)
+          lo = midTau;
+        else
+          hi = midTau;
       }
       const double root = 0.5 * (lo + hi);
       double w = 0, sp = 0;
@@ -388,8 +433,8 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     res.edgePoints = static_cast<int>(es.lo.size() + es.hi.size());
     res.edgeRmsPx = std::hypot(llo->rms, lhi->rms) / std::sqrt(2.0) * camera.fx;
     const double widthErr = (res.stripWidthMm - spec.markerWidthMm) / spec.markerWidthMm;
-    res.confidence = std::exp(-widthErr * widthErr / (2 * 0.25 * 0.25)) * std::min(1.0, res.edgePoints / 24.0) *
-                     std::exp(-res.edgeRmsPx / 2.0);
+    res.confidence = std::exp(-widthErr * widthErr / (2 * 0.25 * 0.25)) *
+                     std::min(1.0, res.edgePoints / 24.0) * std::exp(-res.edgeRmsPx / 2.0);
     res.ok = true;
     return res;
   };

@@ -1,12 +1,10 @@
 #include "silhouette_edges.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
-
 namespace ts::vision::edges {
-
 
 bool inImage(const cv::Mat& img, double x, double y) {
   return x >= 0 && y >= 0 && x <= img.cols - 1 && y <= img.rows - 1;
@@ -16,7 +14,8 @@ bool inImage(const cv::Mat& img, double x, double y) {
 V3 sample(const cv::Mat& img, double x, double y) {
   x = std::clamp(x, 0.0, img.cols - 1.0);
   y = std::clamp(y, 0.0, img.rows - 1.0);
-  const int x0 = std::min(static_cast<int>(x), img.cols - 2), y0 = std::min(static_cast<int>(y), img.rows - 2);
+  const int x0 = std::min(static_cast<int>(x), img.cols - 2),
+            y0 = std::min(static_cast<int>(y), img.rows - 2);
   const double fx = x - x0, fy = y - y0;
   const std::uint8_t* r0 = img.ptr<std::uint8_t>(y0) + 3 * x0;
   const std::uint8_t* r1 = img.ptr<std::uint8_t>(y0 + 1) + 3 * x0;
@@ -72,7 +71,6 @@ double Unmixer::inside(const V3& p) const {
   const double beta = (cc * o.dot(p) - co * chat.dot(p)) / det;
   return 1.0 - beta;
 }
-
 
 // Edge between inside (towards -sign) and outside (towards +sign) near e0:
 // e = a + sign·∫ inside(s) ds from a = e0 - 2.5·sign, over 5 px.
@@ -139,7 +137,6 @@ std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double ha
   if (!lo || !hi) return std::nullopt;
   return std::make_pair(*lo, *hi);
 }
-
 
 // Consensus first (the line through two edge points that most points lie
 // within 5·minResidual of: veins and highlights at the silhouette make
@@ -214,8 +211,8 @@ std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r
 bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
 
 // See the header: the shaft keeps its full breadth to the FOV edge, jaws do not.
-int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start, double mid,
-                   double hb) {
+int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+                   double mid, double hb) {
   auto inFov = [&](const V2& q, double margin) {
     return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
   };
@@ -243,6 +240,34 @@ int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const
     ++run;
   }
   return run;
+}
+
+int shaftStations(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+                  double step, double mid, double hb) {
+  const V2 n{-d.y(), d.x()};
+  const double tol = std::max(2.5, 0.2 * hb), rr = hb + tol + 4.0;
+  // A contrast edge within tol of s (inside towards -sign): the largest colour
+  // difference between 1.5-3.5 px either side of a point in [s - tol, s + tol].
+  auto edgeNear = [&](const Profile& p, double s, int sign) {
+    double best = 0;
+    for (double o = -tol; o <= tol; o += 0.5) {
+      const double e = s + o;
+      best = std::max(
+          best, (p.mean(e - sign * 3.5, e - sign * 1.5) - p.mean(e + sign * 1.5, e + sign * 3.5)).norm());
+    }
+    return best >= 1.5 * kMinContrast;
+  };
+  int count = 0;
+  for (int i = 0; i < kShaftStations; ++i) {
+    const V2 origin = c0 + d * (start + step * i) + n * mid;
+    const V2 a = origin - n * rr, b = origin + n * rr;
+    if (std::hypot(a.x() - fov.cx, a.y() - fov.cy) >= fov.radius - 1 || !inImage(bgr, a.x(), a.y()) ||
+        std::hypot(b.x() - fov.cx, b.y() - fov.cy) >= fov.radius - 1 || !inImage(bgr, b.x(), b.y()))
+      return i > 0 && count == i ? kShaftStations : count;  // reached the FOV edge with a shaft all the way
+    const Profile prof = sampleLine(bgr, origin, n, -rr, rr);
+    if (edgeNear(prof, -hb, -1) && edgeNear(prof, hb, +1)) ++count;
+  }
+  return count;
 }
 
 }  // namespace ts::vision::edges

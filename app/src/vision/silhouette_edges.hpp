@@ -2,14 +2,13 @@
 // Private to app/vision: sub-pixel edge tools for marker_measurement.cpp
 // (profiles sampled along lines, colour unmixing, edge integration, robust
 // line fit, ray-cylinder intersection).
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core/mat.hpp>
 
 #include "app/vision/camera_intrinsics.hpp"
 
@@ -69,8 +68,18 @@ bool isGrey(const V3& col);
 // shaft runs on to the FOV edge at full breadth (wider where it comes nearer
 // the camera); jaw blades beyond the strip are narrower (closed) or leave a
 // gap (open), and a shaft that ends past the strip gives way to tissue.
-int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start, double mid,
-                   double hb);
+int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+                   double mid, double hb);
+
+// How many of kShaftStations lines across d, `step` px apart from `start` (px
+// along d from c0) on, cross a contrast edge on both sides where a shaft of
+// the blob's breadth would have its silhouette: within max(2.5 px, 0.2 hb) of
+// mid -/+ hb (all of them when every line up to the FOV edge does). Tells the shaft from a grey or white
+// background (which "grey" alone does not: a white rod top, a plate, another tool's narrower shaft behind the
+// marker).
+constexpr int kShaftStations = 6;
+int shaftStations(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+                  double step, double mid, double hb);
 
 // Nearest intersection of a ray from the origin with the cylinder (axis point x0, unit a, radius r).
 std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r);
