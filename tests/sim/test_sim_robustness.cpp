@@ -170,7 +170,11 @@ TEST_F(SimRobustness, SpecularFlashDoesNotMoveTheEstimate) {
     flash.tool = "grasper";
     flash.frame = frame;
     flash.radiusBreadths = 0.1;
-    flash.offsetBreadths = frame == kFlashes[0] ? 0.0 : 0.5;
+    // Off centre: 0.6 breadths. At 0.5 the measurement's weak-support fallback
+    // (a re-measure from other start directions) now recovers the raw
+    // measurement (0.10 mm off, 17 mm before), so that flash no longer tests
+    // the glare rule; at 0.6 it is still 29 mm off.
+    flash.offsetBreadths = frame == kFlashes[0] ? 0.0 : 0.6;
     flash.peak = 600;  // clips: a specular reflection saturates the sensor
     s.flashes.push_back(flash);
   }
