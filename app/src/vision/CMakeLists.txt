@@ -7,6 +7,7 @@ target_sources(toolsight_app PRIVATE
   blob_detector.cpp
   marker_measurement.cpp
   silhouette_edges.cpp
+  shaft_direction.cpp
   tool_tracker.cpp
   tracking_thread.cpp
   testing/analytic_endoscope.cpp)

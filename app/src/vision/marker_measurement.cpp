@@ -49,102 +49,12 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   if (blob.pixels.size() < 6) return fail("blob too small");
   const V2 c0{blob.centroid.x, blob.centroid.y};
   const FovCircle fov = camera.fovOrFrame();
-  auto inFov = [&](const V2& q, double margin) {
-    return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
-  };
-  auto extent = [&](const V2& d) {
-    double lo = 1e300, hi = -1e300;
-    for (const cv::Point& p : blob.pixels) {
-      const double t = (V2(p.x, p.y) - c0).dot(d);
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
-    }
-    return std::make_pair(lo, hi);
-  };
+  auto inFov = [&](const V2& q, double margin) { return inFovCircle(bgr, fov, q, margin); };
+  auto extent = [&](const V2& d) { return blobExtent(blob, c0, d); };
 
-  // 1. Shaft direction: the direction from the blob along which the image
-  //    stays grey (low saturation, not black) the longest.
-  const double size = std::max(blob.length, 6.0);
-  double bestScore = -1;
-  std::size_t kBest = 0;
-  V2 shaftDir{-blob.principalAxis.y, blob.principalAxis.x};
-  std::array<double, 72> scores{};
-  for (int k = 0; k < 72; ++k) {
-    const double phi = k * CV_PI / 36.0;
-    const V2 d{std::cos(phi), std::sin(phi)};
-    const double start = extent(d).second + 2.0;
-    int grey = 0;
-    constexpr int kN = 20;
-    for (int i = 0; i < kN; ++i) {
-      const V2 q = c0 + d * (start + 1.2 * size * i / kN);
-      if (!inFov(q, 1)) break;
-      const V3 col = sample(bgr, q.x(), q.y());
-      if (isGrey(col)) ++grey;
-    }
-    const double score = static_cast<double>(grey) / kN;
-    scores[static_cast<std::size_t>(k)] = score;
-    if (score > bestScore) {
-      bestScore = score;
-      kBest = static_cast<std::size_t>(k);
-      shaftDir = d;
-    }
-  }
-  const bool shaftFound = bestScore >= 0.6;
-  if (!shaftFound) shaftDir = V2{-blob.principalAxis.y, blob.principalAxis.x};
-  // Ambiguous grey: the near-best directions are not one run of at most 90 deg
-  // (a white or grey background, another tool's shaft behind the marker). The
-  // grey test alone then picked the first of them (on a white rod top: across
-  // the shaft, breadth = the strip's width, z 2.5x; or no edges at all). Take
-  // the direction along which the silhouette keeps the blob's breadth.
-  bool chosenBySilhouette = false;
-  if (shaftFound) {
-    int near = 0, runs = 0;
-    for (std::size_t k = 0; k < 72; ++k) {
-      const bool in = scores[k] >= bestScore - 0.1, prevIn = scores[(k + 71) % 72] >= bestScore - 0.1;
-      near += in ? 1 : 0;
-      runs += in && !prevIn ? 1 : 0;
-    }
-    if (runs > 1 || near > 18) {
-      const V2 greyBest = shaftDir;
-      int bestStations = 0;
-      double bestGrey = -1, bestAcross = -1;
-      const V2 across{blob.principalAxis.x, blob.principalAxis.y};
-      for (std::size_t k = 0; k < 72; k += 2) {
-        if (scores[k] < bestScore - 0.1) continue;
-        const double phi = static_cast<double>(k) * CV_PI / 36.0;
-        const V2 d{std::cos(phi), std::sin(phi)}, nn{-d.y(), d.x()};
-        const auto [b0, b1] = extent(nn);
-        const int st = shaftStations(bgr, fov, c0, d, extent(d).second + 3.0, 0.25 * size, 0.5 * (b0 + b1),
-                                     0.5 * (b1 - b0) + 0.5);
-        const double perp = 1.0 - std::abs(d.dot(across));
-        if (st > bestStations || (st == bestStations && st > 0 &&
-                                  (scores[k] > bestGrey || (scores[k] == bestGrey && perp > bestAcross)))) {
-          bestStations = st;
-          bestGrey = scores[k];
-          bestAcross = perp;
-          shaftDir = d;
-        }
-      }
-      // Where the grey test's first choice lies on the same line, within the
-      // 30 deg the two edge passes below turn the direction by (the jaws beyond
-      // the strip make a second grey run too), keep it and its full-breadth test
-      // for the way along the line.
-      chosenBySilhouette =
-          bestStations > 0 && std::abs(shaftDir.dot(greyBest)) < std::cos(30.0 * CV_PI / 180.0);
-      if (!chosenBySilhouette) shaftDir = greyBest;
-    }
-  }
-  if (shaftFound && !chosenBySilhouette) {
-    // The grey found may be the jaws beyond the strip: the shaft is the side
-    // that keeps the full breadth.
-    const V2 nn{-shaftDir.y(), shaftDir.x()};
-    const auto [b0, b1] = extent(nn);
-    const double midN = 0.5 * (b0 + b1), halfB = 0.5 * (b1 - b0) + 0.5;
-    const int ahead = fullBreadthRun(bgr, fov, c0, shaftDir, extent(shaftDir).second + 2.0, midN, halfB);
-    const int behind =
-        fullBreadthRun(bgr, fov, c0, V2(-shaftDir), extent(-shaftDir).second + 2.0, -midN, halfB);
-    if (behind > ahead) shaftDir = -shaftDir;
-  }
+  const ShaftDirection shaft = findShaftDirection(bgr, blob, fov);
+  const bool shaftFound = shaft.found;
+  const V2 shaftDir = shaft.dir;
 
   V3 markerColour = V3::Zero();
   for (const cv::Point& p : blob.pixels) {
@@ -504,14 +414,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   auto ratio = [](const ShaftSupport& s) { return s.lines > 0 ? s.edges / (2.0 * s.lines) : 0.0; };
   if (shaftFound && support.contradicted && support.lines >= 8 && ratio(support) < kWeakSupport) {
     std::array<V2, 2> candidates;
-    {
-      std::size_t lo = kBest, hi = kBest;  // the run of best grey scores holding kBest
-      while (scores[(lo + 71) % 72] >= bestScore && (lo + 71) % 72 != kBest) lo = (lo + 71) % 72;
-      while (scores[(hi + 1) % 72] >= bestScore && (hi + 1) % 72 != lo) hi = (hi + 1) % 72;
-      const double phi =
-          (static_cast<double>(lo) + 0.5 * static_cast<double>((hi + 72 - lo) % 72)) * CV_PI / 36.0;
-      candidates[0] = V2{std::cos(phi), std::sin(phi)};
-    }
+    candidates[0] = shaft.runMiddle();  // the middle of the run of best grey scores
     candidates[1] = V2{-blob.principalAxis.y, blob.principalAxis.x};
     double bestRatio = out.ok ? ratio(support) : -1;
     for (V2 d : candidates) {

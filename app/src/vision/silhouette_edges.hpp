@@ -3,6 +3,7 @@
 // (profiles sampled along lines, colour unmixing, edge integration, robust
 // line fit, ray-cylinder intersection).
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
@@ -10,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/vision/blob.hpp"
 #include "app/vision/camera_intrinsics.hpp"
 
 namespace ts::vision::edges {
@@ -80,6 +82,24 @@ int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const
 constexpr int kShaftStations = 6;
 int shaftStations(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
                   double step, double mid, double hb);
+
+// q more than margin inside the FOV circle and inside the image.
+bool inFovCircle(const cv::Mat& img, const FovCircle& fov, const V2& q, double margin);
+// The blob's pixels' extent along d, measured from c0.
+std::pair<double, double> blobExtent(const Blob& blob, const V2& c0, const V2& d);
+
+// Step 1 of measureMarker (shaft_direction.cpp): the direction from the blob
+// along which the image stays grey the longest, of its two ways the shaft's.
+struct ShaftDirection {
+  V2 dir{1, 0};                     // unit, from the blob along the shaft
+  bool found = false;               // best grey score >= 0.6 (else dir is across the long axis)
+  std::array<double, 72> scores{};  // grey score per 5 deg
+  std::size_t best = 0;             // the first direction with the best score
+  double bestScore = -1;
+  // The middle of the run of best scores that holds `best`.
+  [[nodiscard]] V2 runMiddle() const;
+};
+ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const FovCircle& fov);
 
 // Nearest intersection of a ray from the origin with the cylinder (axis point x0, unit a, radius r).
 std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r);
