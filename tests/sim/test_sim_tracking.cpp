@@ -268,5 +268,36 @@ TEST_F(SimTracking, RodsOfFigure211AllAcquired) {
   EXPECT_LE(std::sqrt(sz / 5.0), kTargetZ);
 }
 
+// The report's grid at 40 mm: on this broad shaft ~20 deg of directions are all
+// grey and the first of them (the run's edge, ~10 deg off) was the start; the
+// shaft lines drifted off the silhouette (12 edges of ~220) and pose (-8, 0, 40)
+// was 4.1 mm off in z (RMS z 1.37 at 40 mm). Since the weak-support re-measure
+// (a contradicted measurement with under 20 % of its shaft edges is measured
+// again from other start directions): 0.017 mm. The whole grid set is tracked
+// as the report does (its noise follows the sequence; the 40 mm poses alone do
+// not show it); every 40 mm pose within the targets.
+TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
+  const auto poses =
+      report::gridPoses(report::PoseSet::Grid, report::protocolDepths(report::PoseSet::Grid, false));
+  auto res = report::trackPoses(ctx(), report::protocolCamera(false), poses, report::ProtocolOptions{});
+  ASSERT_TRUE(res.ok()) << res.message();
+  double sz = 0;
+  int n = 0;
+  for (const report::PoseResult& r : *res) {
+    if (r.pose.depthBin != 40) continue;
+    ++n;
+    ASSERT_TRUE(r.tracked) << "pose " << r.pose.tip.transpose();
+    const Eigen::Vector3d e = r.error();
+    std::printf("grid 40 mm pose (%.0f, %.0f): error %.3f %.3f %.3f mm\n", r.pose.tip.x(), r.pose.tip.y(),
+                e.x(), e.y(), e.z());
+    EXPECT_LE(std::abs(e.x()), kTargetXY) << "pose " << r.pose.tip.transpose();
+    EXPECT_LE(std::abs(e.y()), kTargetXY) << "pose " << r.pose.tip.transpose();
+    EXPECT_LE(std::abs(e.z()), kTargetZ) << "pose " << r.pose.tip.transpose();
+    sz += e.z() * e.z();
+  }
+  ASSERT_EQ(n, 9);
+  EXPECT_LE(std::sqrt(sz / 9.0), kTargetZ);
+}
+
 }  // namespace
 }  // namespace ts::sim
