@@ -252,8 +252,10 @@ TEST_F(SimCli, VideoIsTrackedAgainstItsTruthAndACorruptFrameIsSkipped) {
   const fs::path damaged = dir_ / "damaged.mp4";
   std::ofstream(damaged, std::ios::binary) << video;
 
+  // sim wrote the camera it rendered with, in the form --calibration reads: track uses it as is.
+  ASSERT_TRUE(fs::exists(out / "camera.yml"));
   const fs::path csv = dir_ / "track.csv";
-  ASSERT_EQ(run({"track", damaged.string(), "--calibration", (dir_ / "cam.yml").string(), "--tools",
+  ASSERT_EQ(run({"track", damaged.string(), "--calibration", (out / "camera.yml").string(), "--tools",
                  (dir_ / "tools.toml").string(), "--out", csv.string()},
                 &err),
             0)

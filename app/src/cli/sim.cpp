@@ -1,12 +1,13 @@
 // toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames]
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/calib/camera_model.hpp"
 #include "app/cli.hpp"
 #include "app/sim/simulator.hpp"
 #include "core/log.hpp"
@@ -27,6 +28,24 @@ std::string fmt(double v, int prec) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", prec, v);
   return buf;
+}
+
+// The camera the frames were rendered with, as `--calibration` reads it (so `toolsight track`
+// runs on the output as is): the scope's FOV circle unless it covers the whole frame.
+Status writeCamera(const tv::CameraIntrinsics& cam, const fs::path& path) {
+  calib::CameraModel m;
+  m.image_width = cam.width;
+  m.image_height = cam.height;
+  m.fx = cam.fx;
+  m.fy = cam.fy;
+  m.cx = cam.cx;
+  m.cy = cam.cy;
+  m.distortion = cam.distortion;
+  if (cam.fov) {
+    const double halfDiagonal = 0.5 * std::hypot(cam.width, cam.height);
+    if (cam.fov->radius < halfDiagonal) m.fov = calib::FovCircle{{cam.fov->cx, cam.fov->cy}, cam.fov->radius};
+  }
+  return calib::saveCameraModel(m, path);
 }
 
 // Files written under a temporary name and renamed once complete.
@@ -70,7 +89,8 @@ int runSim(const SimArgs& a) {
   }
   if (cam.width != script->width || cam.height != script->height) {
     log::info("sim: calibration " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
-              " scaled to the script's " + std::to_string(script->width) + "x" + std::to_string(script->height));
+              " scaled to the script's " + std::to_string(script->width) + "x" +
+              std::to_string(script->height));
     cam = sim::fitCameraToSize(cam, script->width, script->height);
   }
   auto ctx = gfx::Context::create({});
@@ -83,11 +103,19 @@ int runSim(const SimArgs& a) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return fail(a.out + ": " + ec.message());
-  std::vector<Staged> staged{{dir / "truth.csv.part", dir / "truth.csv"}, {dir / "switches.csv.part", dir / "switches.csv"}};
-  std::ofstream truth(staged[0].tmp, std::ios::binary | std::ios::trunc), switches(staged[1].tmp, std::ios::binary | std::ios::trunc);
+  std::vector<Staged> staged{{dir / "truth.csv.part", dir / "truth.csv"},
+                             {dir / "switches.csv.part", dir / "switches.csv"}};
+  std::ofstream truth(staged[0].tmp, std::ios::binary | std::ios::trunc),
+      switches(staged[1].tmp, std::ios::binary | std::ios::trunc);
   if (!truth || !switches) return fail(a.out + ": cannot be written");
   truth << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm\n";
   switches << "frame,t_ms,tool,switch1,switch2,jaw_deg\n";
+
+  staged.push_back({dir / "camera.part.yml", dir / "camera.yml"});
+  if (auto st = writeCamera(s.camera(), staged.back().tmp); !st) {
+    discard(staged);
+    return fail(st.message());
+  }
 
   bool frames = a.frames;
   cv::VideoWriter video;
@@ -96,8 +124,8 @@ int runSim(const SimArgs& a) {
     video.open(videoTmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), script->fps,
                cv::Size(script->width, script->height), true);
     if (!video.isOpened()) {
-      std::cout << "sim: the mp4v codec is unavailable here, writing PNG frames to " << (dir / "frames").string()
-                << " instead\n";
+      std::cout << "sim: the mp4v codec is unavailable here, writing PNG frames to "
+                << (dir / "frames").string() << " instead\n";
       frames = true;
     } else {
       staged.push_back({videoTmp, dir / "video.mp4"});
@@ -132,7 +160,8 @@ int runSim(const SimArgs& a) {
       truth << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.visible ? 1 : 0) << ',';
       if (t.positionMm.z() > 1.0) {
         truth << fmt(t.pixel.x(), 3) << ',' << fmt(t.pixel.y(), 3) << ',' << fmt(t.breadthPx, 3) << ','
-              << fmt(t.positionMm.x(), 3) << ',' << fmt(t.positionMm.y(), 3) << ',' << fmt(t.positionMm.z(), 3);
+              << fmt(t.positionMm.x(), 3) << ',' << fmt(t.positionMm.y(), 3) << ','
+              << fmt(t.positionMm.z(), 3);
       } else {
         truth << ",,,,,";
       }
@@ -149,8 +178,10 @@ int runSim(const SimArgs& a) {
     return fail(a.out + ": write failed");
   }
   if (auto st = commit(staged); !st) return fail(st.message());
-  std::cout << "sim: " << n << " frames -> " << (frames ? (dir / "frames").string() : (dir / "video.mp4").string())
-            << ", " << (dir / "truth.csv").string() << ", " << (dir / "switches.csv").string() << '\n';
+  std::cout << "sim: " << n << " frames -> "
+            << (frames ? (dir / "frames").string() : (dir / "video.mp4").string()) << ", "
+            << (dir / "truth.csv").string() << ", " << (dir / "switches.csv").string() << ", "
+            << (dir / "camera.yml").string() << '\n';
   return 0;
 }
 
@@ -158,13 +189,15 @@ int runSim(const SimArgs& a) {
 
 void registerSim(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<SimArgs>();
-  auto* sub = app.add_subcommand("sim", "Render a motion script with the simulated endoscope, with ground truth");
+  auto* sub =
+      app.add_subcommand("sim", "Render a motion script with the simulated endoscope, with ground truth");
   sub->add_option("SCRIPT", args->script, "motion script (TOML, docs/SIM.md)")->required();
   sub->add_option("--calibration", args->calibration,
                   "OpenCV FileStorage YAML (default: fx = fy = 500 px per 640 px width, centred)");
   sub->add_option("--tools", args->tools, "tools.toml (colours, diameters)")->required();
   sub->add_option("--out", args->out, "output directory")->required();
-  sub->add_flag("--frames", args->frames, "write PNG frames (DIR/frames/NNNNNN.png) instead of DIR/video.mp4");
+  sub->add_flag("--frames", args->frames,
+                "write PNG frames (DIR/frames/NNNNNN.png) instead of DIR/video.mp4");
   sub->callback([&outcome, args] { outcome.status = runSim(*args); });
 }
 
