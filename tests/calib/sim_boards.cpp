@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/sim/camera_conversion.hpp"
 #include "app/sim/simulator.hpp"
 
 namespace ts::calib::testing {
@@ -81,16 +82,7 @@ sim::Prop whiteBackground(double depth_mm) {
 }
 
 vision::CameraIntrinsics simCamera(const CameraModel& truth, std::optional<vision::FovCircle> fov) {
-  vision::CameraIntrinsics cam;
-  cam.width = truth.image_width;
-  cam.height = truth.image_height;
-  cam.fx = truth.fx;
-  cam.fy = truth.fy;
-  cam.cx = truth.cx;
-  cam.cy = truth.cy;
-  cam.distortion = truth.distortion;
-  cam.fov = fov;
-  return cam;
+  return sim::toIntrinsics(truth, fov);
 }
 
 Result<cv::Mat> renderProps(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,

@@ -1,5 +1,4 @@
 // toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames]
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "app/calib/camera_model.hpp"
 #include "app/cli.hpp"
+#include "app/sim/camera_conversion.hpp"
 #include "app/sim/simulator.hpp"
 #include "core/log.hpp"
 
@@ -28,24 +27,6 @@ std::string fmt(double v, int prec) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", prec, v);
   return buf;
-}
-
-// The camera the frames were rendered with, as `--calibration` reads it (so `toolsight track`
-// runs on the output as is): the scope's FOV circle unless it covers the whole frame.
-Status writeCamera(const tv::CameraIntrinsics& cam, const fs::path& path) {
-  calib::CameraModel m;
-  m.image_width = cam.width;
-  m.image_height = cam.height;
-  m.fx = cam.fx;
-  m.fy = cam.fy;
-  m.cx = cam.cx;
-  m.cy = cam.cy;
-  m.distortion = cam.distortion;
-  if (cam.fov) {
-    const double halfDiagonal = 0.5 * std::hypot(cam.width, cam.height);
-    if (cam.fov->radius < halfDiagonal) m.fov = calib::FovCircle{{cam.fov->cx, cam.fov->cy}, cam.fov->radius};
-  }
-  return calib::saveCameraModel(m, path);
 }
 
 // Files written under a temporary name and renamed once complete.
@@ -112,7 +93,8 @@ int runSim(const SimArgs& a) {
   switches << "frame,t_ms,tool,switch1,switch2,jaw_deg\n";
 
   staged.push_back({dir / "camera.part.yml", dir / "camera.yml"});
-  if (auto st = writeCamera(s.camera(), staged.back().tmp); !st) {
+  // The camera the frames are rendered with, as --calibration reads it: track runs on the output as is.
+  if (auto st = calib::saveCameraModel(sim::toCameraModel(s.camera()), staged.back().tmp); !st) {
     discard(staged);
     return fail(st.message());
   }
