@@ -268,6 +268,20 @@ TEST_F(SimTracking, RodsOfFigure211AllAcquired) {
   EXPECT_LE(std::sqrt(sz / 5.0), kTargetZ);
 }
 
+// Every pose of a set of the report tracked, every depth row within the
+// issue's targets (RMS z <= 0.5, x, y <= 0.25 mm).
+void expectEveryRowWithinTargets(const std::vector<report::PoseResult>& res, const char* set) {
+  for (const report::PoseResult& r : res) EXPECT_TRUE(r.tracked) << set << " pose " << r.pose.tip.transpose();
+  for (const report::DepthRow& row : report::summarise(res)) {
+    std::printf("%s %3d mm: n %d lost %d RMS x %.3f y %.3f z %.3f mm\n", set, row.depth, row.n, row.lost,
+                row.rms.x(), row.rms.y(), row.rms.z());
+    EXPECT_EQ(row.lost, 0) << set << " depth " << row.depth;
+    EXPECT_LE(row.rms.z(), kTargetZ) << set << " depth " << row.depth;
+    EXPECT_LE(row.rms.x(), kTargetXY) << set << " depth " << row.depth;
+    EXPECT_LE(row.rms.y(), kTargetXY) << set << " depth " << row.depth;
+  }
+}
+
 // The report's grid at 40 mm: on this broad shaft ~20 deg of directions are all
 // grey and the first of them (the run's edge, ~10 deg off) was the start; the
 // shaft lines drifted off the silhouette (12 edges of ~220) and pose (-8, 0, 40)
@@ -297,6 +311,24 @@ TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   }
   ASSERT_EQ(n, 9);
   EXPECT_LE(std::sqrt(sz / 9.0), kTargetZ);
+  // The whole set: before the anchored re-fit (2026-12-16) the pose (10, -10)
+  // was lost at 90 and at 100 mm (see ReportDistortedOrganEdgeBesideTheShaft).
+  expectEveryRowWithinTargets(*res, "grid");
+}
+
+// The report's distorted set (k1 = -0.28) tracked whole. The pose (10, -10,
+// 100) has the gallbladder's edge running along the shaft's upper silhouette
+// from the strip on: the shaft lines follow it, a plain fit of that side takes
+// the organ's edge (46 of 64 edges), the strip's edges lie 14 px off it and
+// the strip meets no cylinder: 2.37 mm in z (row RMS z 0.835), and at 90 mm
+// that pose was lost. The contradicted measurement is now fitted again through
+// the strip's edges (anchoredEdges): that pose 0.63 mm, the row 0.34.
+TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
+  const auto poses =
+      report::gridPoses(report::PoseSet::Distorted, report::protocolDepths(report::PoseSet::Distorted, false));
+  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, report::ProtocolOptions{});
+  ASSERT_TRUE(res.ok()) << res.message();
+  expectEveryRowWithinTargets(*res, "distorted");
 }
 
 }  // namespace

@@ -32,6 +32,42 @@ struct EdgeSet {
   std::size_t stripLo = 0, stripHi = 0;  // the first ones, from the lines across the strip
 };
 
+// The edges of one side (the first nStrip from the strip's lines) that lie on
+// the line through the strip edges' mean and one of the shaft edges that most
+// shaft edges lie within kAnchorTolPx of (in undistorted coordinates, where a
+// silhouette is straight), with the strip's edges; unchanged when there are
+// too few.
+constexpr double kAnchorTolPx = 0.5;
+std::vector<V2> anchoredEdges(const std::vector<V2>& px, std::size_t nStrip, const CameraIntrinsics& camera) {
+  if (nStrip < 4 || px.size() < nStrip + 4) return px;
+  std::vector<V2> xs;
+  xs.reserve(px.size());
+  for (const V2& q : px) xs.push_back(camera.pixelToNormalized(q));
+  V2 anchor = V2::Zero();
+  for (std::size_t i = 0; i < nStrip; ++i) anchor += xs[i];
+  anchor /= static_cast<double>(nStrip);
+  const double tol = kAnchorTolPx / camera.fx, minSpan = 5.0 / camera.fx;
+  std::size_t bestCount = 0;
+  Line2 best;
+  for (std::size_t j = nStrip; j < xs.size(); ++j) {
+    const V2 d = xs[j] - anchor;
+    if (d.norm() < minSpan) continue;
+    const Line2 cand{anchor, d.normalized(), 0};
+    std::size_t count = 0;
+    for (std::size_t k = nStrip; k < xs.size(); ++k) count += cand.distance(xs[k]) <= tol ? 1 : 0;
+    if (count > bestCount) {
+      bestCount = count;
+      best = cand;
+    }
+  }
+  if (bestCount < 4) return px;
+  std::vector<V2> out(px.begin(), px.begin() + static_cast<std::ptrdiff_t>(nStrip));
+  for (std::size_t k = nStrip; k < xs.size(); ++k) {
+    if (best.distance(xs[k]) <= tol) out.push_back(px[k]);
+  }
+  return out;
+}
+
 }  // namespace
 
 double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera) {
@@ -390,7 +426,26 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     // shaft's edges, the majority, followed something parallel beside it).
     const bool contradicts = std::abs(tau0 - tilt) > 20.0 * CV_PI / 180.0 || stripOff > 1.0;
     sup.contradicted = contradicts;
-    if (meas.ok && contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
+    // First, the lines again through the strip's edges: of each side's shaft
+    // edges, those on the line through the strip's edges and one of them that
+    // most lie on (a consistent organ edge beside the shaft outnumbers the
+    // shaft's own edges in a plain fit, but does not pass through the strip's).
+    bool anchoredOk = false;
+    if (contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
+      EdgeSet anchored;
+      anchored.lo = anchoredEdges(edges.lo, edges.stripLo, camera);
+      anchored.hi = anchoredEdges(edges.hi, edges.stripHi, camera);
+      anchored.stripLo = edges.stripLo;
+      anchored.stripHi = edges.stripHi;
+      double t0 = 0, t1 = 0, off = 0;
+      MarkerMeasurement alt = solve(anchored, t0, t1, off);
+      const bool altContradicts = std::abs(t0 - t1) > 20.0 * CV_PI / 180.0 || off > 1.0;
+      if (alt.ok && !altContradicts) {
+        meas = alt;
+        anchoredOk = true;
+      }
+    }
+    if (!anchoredOk && meas.ok && contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
       EdgeSet onStrip;
       onStrip.lo.assign(edges.lo.begin(), edges.lo.begin() + static_cast<std::ptrdiff_t>(edges.stripLo));
       onStrip.hi.assign(edges.hi.begin(), edges.hi.begin() + static_cast<std::ptrdiff_t>(edges.stripHi));
