@@ -331,5 +331,20 @@ TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
   expectEveryRowWithinTargets(*res, "distorted");
 }
 
+// The report's random set (64 poses over 80 % of the FOV, shaft 50-90° from
+// the view ray) tracked whole. Its 100 mm row was RMS z 0.541 mm, mostly pose
+// 14 (1.06 mm): near the FOV edge, the edges of the shaft's far part on one
+// side drift 0.3-0.9 px off the silhouette (an organ's shading beside it),
+// inside the line fit's 3-sigma cut; with 2 sigma (fitLine, kRejectSigmas)
+// the row is 0.446.
+TEST_F(SimTracking, ReportRandomSetWhole) {
+  const report::ProtocolOptions options{};
+  const auto camera = report::protocolCamera(false);
+  const auto poses = report::randomPoses(camera, options.randomPoses, options.seed);
+  auto res = report::trackPoses(ctx(), camera, poses, options);
+  ASSERT_TRUE(res.ok()) << res.message();
+  expectEveryRowWithinTargets(*res, "random");
+}
+
 }  // namespace
 }  // namespace ts::sim

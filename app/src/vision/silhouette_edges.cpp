@@ -140,7 +140,13 @@ std::optional<std::pair<double, double>> coarseEdges(const Profile& p, double ha
 
 // Consensus first (the line through two edge points that most points lie
 // within 5·minResidual of: veins and highlights at the silhouette make
-// outliers), then total least squares with 3-sigma rejection.
+// outliers), then total least squares with kRejectSigmas rejection.
+// 2 sigma, not 3 (2026-12-16): edges pulled by an organ's shading beside the
+// far part of the shaft drift off the silhouette by 0.3-0.9 px, inside 3 sigma
+// (traced on the report's random pose 14: 1.06 mm in z). Chosen on the
+// analytic suite (test_vision_accuracy; 1.5, 2, 2.5, 3 tried), checked on the
+// simulator's report: see docs/TRACKING.md.
+constexpr double kRejectSigmas = 2.0;
 std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual) {
   Line2 l;
   if (pts.size() >= 6) {
@@ -185,7 +191,7 @@ std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual) {
     double ss = 0;
     for (const V2& q : pts) ss += l.distance(q) * l.distance(q);
     l.rms = std::sqrt(ss / static_cast<double>(pts.size()));
-    const double cut = 3.0 * std::max(l.rms, minResidual);
+    const double cut = kRejectSigmas * std::max(l.rms, minResidual);
     std::vector<V2> keep;
     for (const V2& q : pts) {
       if (l.distance(q) <= cut) keep.push_back(q);
