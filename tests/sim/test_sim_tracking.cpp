@@ -232,13 +232,12 @@ TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
   ASSERT_EQ(rows.size(), 2u);
   print("ToolTracker on simulated frames with jaws, random poses over 80 % of the FOV (rows: from 30, 65 mm)",
         rows);
-  // 30-65 mm: the targets. 65-100 mm: not quite (RMS z 0.51 mm, one pose
-  // 1.1 mm off, one pose not acquired); asserted: what is reached, x, y targets.
-  expectTargets({rows[0]});
-  EXPECT_LE(rows[1].lost, 1);
-  EXPECT_LE(rows[1].rms(rows[1].sz), 0.55);
-  EXPECT_LE(rows[1].rms(rows[1].sx), kTargetXY);
-  EXPECT_LE(rows[1].rms(rows[1].sy), kTargetXY);
+  // The targets in both rows. 65-100 mm was RMS z 0.51 mm with one pose
+  // never acquired ((-16.7, 3.0, 77.4): start direction 10 deg off the broad
+  // shaft, "too few silhouette edges" in every exposure) until failed, weakly
+  // supported measurements were also re-measured from other start directions
+  // (2026-12-16): that pose 0.013 mm, the row 0.48 (two poses ~1.06 mm off).
+  expectTargets(rows);
 }
 
 // Thesis fig. 2.11 (the report's [rods] set): the marker resting on five white

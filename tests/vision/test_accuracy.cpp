@@ -250,13 +250,15 @@ TEST(Accuracy, RandomPosesOverFov) {
   EXPECT_LE(r.rmsZ, 0.5);
 }
 
-// Reached: one of 32 poses not measured (a marker near the FOV edge); RMS x
-// 0.10, y 0.07, z 0.47 mm (0.16 mm at 30-65 mm, 0.60 mm at 65-100 mm).
+// Reached (2026-12-16): every pose measured (one near the FOV edge failed until
+// failed, weakly supported measurements were re-measured from other start
+// directions); RMS x 0.10, y 0.07, z 0.44 mm (0.16 mm at 30-65 mm, 0.56 mm at
+// 65-100 mm).
 TEST(Accuracy, RandomPosesOverFovDistorted) {
   tv::CameraIntrinsics cam = camera640();
   cam.distortion = {-0.28, 0.0, 0.0, 0.0, 0.0};
   const RandomResult r = runRandom(cam, 32, 2027);
-  EXPECT_LE(r.failed, 1);
+  EXPECT_EQ(r.failed, 0);
   EXPECT_LE(r.rmsX, 0.25);
   EXPECT_LE(r.rmsY, 0.25);
   EXPECT_LE(r.rmsZ, 0.5);

@@ -458,16 +458,18 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   };
   ShaftSupport support;
   out = measureAlong(shaftDir, support);
-  // Weakly supported: the consistency check failed and the shaft-following
-  // lines accepted under kWeakSupport of the two edges each should give. The
-  // start direction was then off the shaft (a broad shaft makes a run of ~20
-  // deg of all-grey directions and the first, its edge, was taken: the lines
-  // drift off the silhouette, 12 edges of ~220). Measure again from the
-  // middle of that run and from across the blob's long axis, and keep the
-  // measurement whose shaft lines found the most edges. Measurements that are
-  // consistent or well supported are not touched.
+  // Weakly supported: the consistency check failed (or the measurement did)
+  // and the shaft-following lines accepted under kWeakSupport of the two
+  // edges each should give. The start direction was then off the shaft (a
+  // broad shaft makes a run of ~20 deg of all-grey directions and the first,
+  // its edge, was taken: the lines drift off the silhouette, 12 edges of ~220;
+  // with jaws at 77 mm, 10 deg off: 4 edges of 164, "too few silhouette
+  // edges"). Measure again from the middle of that run and from across the
+  // blob's long axis, and keep the measurement whose shaft lines found the
+  // most edges. Measurements that are consistent or well supported are not
+  // touched.
   auto ratio = [](const ShaftSupport& s) { return s.lines > 0 ? s.edges / (2.0 * s.lines) : 0.0; };
-  if (shaftFound && support.contradicted && support.lines >= 8 && ratio(support) < kWeakSupport) {
+  if (shaftFound && (support.contradicted || !out.ok) && support.lines >= 8 && ratio(support) < kWeakSupport) {
     std::array<V2, 2> candidates;
     candidates[0] = shaft.runMiddle();  // the middle of the run of best grey scores
     candidates[1] = V2{-blob.principalAxis.y, blob.principalAxis.x};
