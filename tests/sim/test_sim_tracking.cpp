@@ -345,5 +345,21 @@ TEST_F(SimTracking, ReportRandomSetWhole) {
   expectEveryRowWithinTargets(*res, "random");
 }
 
+// The report's distorted set with the jaw blades (report tracking --jaws). At
+// (10, -10, 100) the first pass's lines took the gallbladder's edge beside the
+// shaft and turned the direction 20 deg off, weakly supported (19 of 126 shaft
+// edges), and so did the re-measures from other starts: 2.06 mm in z, row RMS
+// z 0.58 (grid 100 mm with jaws: 0.78). The re-measure now also fits the first
+// pass through the strip's edges: 0.29 (grid 0.33).
+TEST_F(SimTracking, ReportWithJawsDistortedOrganEdgeTurnsNoDirection) {
+  report::ProtocolOptions options;
+  options.jaws = true;
+  const auto poses =
+      report::gridPoses(report::PoseSet::Distorted, report::protocolDepths(report::PoseSet::Distorted, false));
+  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, options);
+  ASSERT_TRUE(res.ok()) << res.message();
+  expectEveryRowWithinTargets(*res, "distorted, jaws");
+}
+
 }  // namespace
 }  // namespace ts::sim

@@ -102,7 +102,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
 
   // Steps 2-5 from an initial shaft direction u0. support: the shaft lines
   // of the final pass that were inside the FOV and the edges they gave.
-  auto measureAlong = [&](const V2& u0, ShaftSupport& sup) {
+  auto measureAlong = [&](const V2& u0, ShaftSupport& sup, bool anchor0) {
     MarkerMeasurement meas;
     auto failAlong = [&](const char* why) {
       meas.ok = false;
@@ -196,7 +196,12 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
         }
       }
       if (pass == 0) {
-        const auto llo = fitLine(edges.lo, 0.1), lhi = fitLine(edges.hi, 0.1);
+        // anchor0: through the strip's edges (anchoredEdges), so that an organ's
+        // edge running along one side of the shaft does not turn the direction
+        // onto itself. Not by default: where the other tool's shaft hides part
+        // of the strip, the strip's edges are that shaft's.
+        const auto llo = fitLine(anchor0 ? anchoredEdges(edges.lo, edges.stripLo, camera) : edges.lo, 0.1),
+                   lhi = fitLine(anchor0 ? anchoredEdges(edges.hi, edges.stripHi, camera) : edges.hi, 0.1);
         if (!llo || !lhi) break;
         V2 d1 = llo->dir, d2 = lhi->dir;
         if (d1.dot(u) < 0) d1 = -d1;
@@ -457,31 +462,39 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     return meas;
   };
   ShaftSupport support;
-  out = measureAlong(shaftDir, support);
+  out = measureAlong(shaftDir, support, false);
   // Weakly supported: the consistency check failed (or the measurement did)
   // and the shaft-following lines accepted under kWeakSupport of the two
   // edges each should give. The start direction was then off the shaft (a
   // broad shaft makes a run of ~20 deg of all-grey directions and the first,
   // its edge, was taken: the lines drift off the silhouette, 12 edges of ~220;
   // with jaws at 77 mm, 10 deg off: 4 edges of 164, "too few silhouette
-  // edges"). Measure again from the middle of that run and from across the
-  // blob's long axis, and keep the measurement whose shaft lines found the
+  // edges"), or the first pass turned it onto an organ's edge beside the
+  // shaft (the report with jaws, k1 = -0.28, (10, -10, 100): 20 deg, 2.06 mm
+  // in z). Measure again from the middle of that run and from across the
+  // blob's long axis, and from all three with the first pass's lines through
+  // the strip's edges, and keep the measurement whose shaft lines found the
   // most edges. Measurements that are consistent or well supported are not
   // touched.
   auto ratio = [](const ShaftSupport& s) { return s.lines > 0 ? s.edges / (2.0 * s.lines) : 0.0; };
   if (shaftFound && (support.contradicted || !out.ok) && support.lines >= 8 && ratio(support) < kWeakSupport) {
-    std::array<V2, 2> candidates;
-    candidates[0] = shaft.runMiddle();  // the middle of the run of best grey scores
-    candidates[1] = V2{-blob.principalAxis.y, blob.principalAxis.x};
+    std::array<V2, 3> candidates;
+    candidates[0] = shaftDir;
+    candidates[1] = shaft.runMiddle();  // the middle of the run of best grey scores
+    candidates[2] = V2{-blob.principalAxis.y, blob.principalAxis.x};
     double bestRatio = out.ok ? ratio(support) : -1;
-    for (V2 d : candidates) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      V2 d = candidates[i];
       if (d.dot(shaftDir) < 0) d = -d;
-      if (d.dot(shaftDir) > std::cos(3.0 * CV_PI / 180.0)) continue;  // the same start
-      ShaftSupport s;
-      const MarkerMeasurement alt = measureAlong(d, s);
-      if (alt.ok && ratio(s) > bestRatio) {
-        bestRatio = ratio(s);
-        out = alt;
+      if (i > 0 && d.dot(shaftDir) > std::cos(3.0 * CV_PI / 180.0)) continue;  // the same start
+      for (const bool anchor0 : {false, true}) {
+        if (i == 0 && !anchor0) continue;  // measured already
+        ShaftSupport s;
+        const MarkerMeasurement alt = measureAlong(d, s, anchor0);
+        if (alt.ok && ratio(s) > bestRatio) {
+          bestRatio = ratio(s);
+          out = alt;
+        }
       }
     }
   }
