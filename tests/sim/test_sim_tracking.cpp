@@ -323,8 +323,8 @@ TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
 // that pose was lost. The contradicted measurement is now fitted again through
 // the strip's edges (anchoredEdges): that pose 0.63 mm, the row 0.34.
 TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
-  const auto poses =
-      report::gridPoses(report::PoseSet::Distorted, report::protocolDepths(report::PoseSet::Distorted, false));
+  const auto poses = report::gridPoses(report::PoseSet::Distorted,
+                                       report::protocolDepths(report::PoseSet::Distorted, false));
   auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, report::ProtocolOptions{});
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted");
@@ -354,8 +354,8 @@ TEST_F(SimTracking, ReportRandomSetWhole) {
 TEST_F(SimTracking, ReportWithJawsDistortedOrganEdgeTurnsNoDirection) {
   report::ProtocolOptions options;
   options.jaws = true;
-  const auto poses =
-      report::gridPoses(report::PoseSet::Distorted, report::protocolDepths(report::PoseSet::Distorted, false));
+  const auto poses = report::gridPoses(report::PoseSet::Distorted,
+                                       report::protocolDepths(report::PoseSet::Distorted, false));
   auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, options);
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted, jaws");

@@ -477,7 +477,8 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   // most edges. Measurements that are consistent or well supported are not
   // touched.
   auto ratio = [](const ShaftSupport& s) { return s.lines > 0 ? s.edges / (2.0 * s.lines) : 0.0; };
-  if (shaftFound && (support.contradicted || !out.ok) && support.lines >= 8 && ratio(support) < kWeakSupport) {
+  if (shaftFound && (support.contradicted || !out.ok) && support.lines >= 8 &&
+      ratio(support) < kWeakSupport) {
     std::array<V2, 3> candidates;
     candidates[0] = shaftDir;
     candidates[1] = shaft.runMiddle();  // the middle of the run of best grey scores
