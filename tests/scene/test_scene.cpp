@@ -5,6 +5,9 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <system_error>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -24,14 +27,21 @@ std::string withLayers(const std::string& layers) { return "{" + kCamera + R"(, 
 
 class SceneParse : public ::testing::Test {
  protected:
+  // One folder per process: ctest runs each test as its own process, in
+  // parallel, and a shared folder removed by one while another writes into it
+  // failed this SetUpTestSuite, which ctest reported as "Skipped".
   static void SetUpTestSuite() {
-    dir_ = fs::path(TOOLSIGHT_BINARY_DIR) / "test_scene_files";
+    dir_ = fs::path(TOOLSIGHT_BINARY_DIR) / ("test_scene_files_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "sub");
     fs::create_directories(dir_ / "folder.png");
     cv::Mat img(4, 6, CV_8UC3, cv::Scalar(10, 20, 30));
     ASSERT_TRUE(cv::imwrite((dir_ / "tissue.png").string(), img));
     std::ofstream(dir_ / "notes.txt") << "not an image\n";
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
   }
 
   static Scene parsed(const std::string& text) {
