@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <optional>
 
@@ -429,14 +428,18 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
     // again from the edges on the strip alone (short lines, but at the strip).
     // Likewise when the strip's own edges lie more than 1 px off a line (the
     // shaft's edges, the majority, followed something parallel beside it).
-    const bool contradicts = std::abs(tau0 - tilt) > 20.0 * CV_PI / 180.0 || stripOff > 1.0;
+    auto contradicted = [](double convergenceTilt, double stripTilt, double stripOffPx) {
+      return std::abs(convergenceTilt - stripTilt) > 20.0 * CV_PI / 180.0 || stripOffPx > 1.0;
+    };
+    const bool contradicts = contradicted(tau0, tilt, stripOff);
+    const bool stripEdges = edges.stripLo >= 4 && edges.stripHi >= 4;
     sup.contradicted = contradicts;
     // First, the lines again through the strip's edges: of each side's shaft
     // edges, those on the line through the strip's edges and one of them that
     // most lie on (a consistent organ edge beside the shaft outnumbers the
     // shaft's own edges in a plain fit, but does not pass through the strip's).
     bool anchoredOk = false;
-    if (contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
+    if (contradicts && stripEdges) {
       EdgeSet anchored;
       anchored.lo = anchoredEdges(edges.lo, edges.stripLo, camera);
       anchored.hi = anchoredEdges(edges.hi, edges.stripHi, camera);
@@ -444,13 +447,12 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
       anchored.stripHi = edges.stripHi;
       double t0 = 0, t1 = 0, off = 0;
       MarkerMeasurement alt = solve(anchored, t0, t1, off);
-      const bool altContradicts = std::abs(t0 - t1) > 20.0 * CV_PI / 180.0 || off > 1.0;
-      if (alt.ok && !altContradicts) {
+      if (alt.ok && !contradicted(t0, t1, off)) {
         meas = alt;
         anchoredOk = true;
       }
     }
-    if (!anchoredOk && meas.ok && contradicts && edges.stripLo >= 4 && edges.stripHi >= 4) {
+    if (!anchoredOk && meas.ok && contradicts && stripEdges) {
       EdgeSet onStrip;
       onStrip.lo.assign(edges.lo.begin(), edges.lo.begin() + static_cast<std::ptrdiff_t>(edges.stripLo));
       onStrip.hi.assign(edges.hi.begin(), edges.hi.begin() + static_cast<std::ptrdiff_t>(edges.stripHi));
@@ -479,24 +481,22 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   auto ratio = [](const ShaftSupport& s) { return s.lines > 0 ? s.edges / (2.0 * s.lines) : 0.0; };
   if (shaftFound && (support.contradicted || !out.ok) && support.lines >= 8 &&
       ratio(support) < kWeakSupport) {
-    std::array<V2, 3> candidates;
-    candidates[0] = shaftDir;
-    candidates[1] = shaft.runMiddle();  // the middle of the run of best grey scores
-    candidates[2] = V2{-blob.principalAxis.y, blob.principalAxis.x};
     double bestRatio = out.ok ? ratio(support) : -1;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-      V2 d = candidates[i];
-      if (d.dot(shaftDir) < 0) d = -d;
-      if (i > 0 && d.dot(shaftDir) > std::cos(3.0 * CV_PI / 180.0)) continue;  // the same start
-      for (const bool anchor0 : {false, true}) {
-        if (i == 0 && !anchor0) continue;  // measured already
-        ShaftSupport s;
-        const MarkerMeasurement alt = measureAlong(d, s, anchor0);
-        if (alt.ok && ratio(s) > bestRatio) {
-          bestRatio = ratio(s);
-          out = alt;
-        }
+    auto retry = [&](const V2& d, bool anchor0) {
+      ShaftSupport s;
+      const MarkerMeasurement alt = measureAlong(d, s, anchor0);
+      if (alt.ok && ratio(s) > bestRatio) {
+        bestRatio = ratio(s);
+        out = alt;
       }
+    };
+    retry(shaftDir, true);  // the plain first pass from shaftDir is `out`
+    // The middle of the run of best grey scores, and across the blob's long axis.
+    for (V2 d : {shaft.runMiddle(), V2{-blob.principalAxis.y, blob.principalAxis.x}}) {
+      if (d.dot(shaftDir) < 0) d = -d;
+      if (d.dot(shaftDir) > std::cos(3.0 * CV_PI / 180.0)) continue;  // the same start
+      retry(d, false);
+      retry(d, true);
     }
   }
   return out;
