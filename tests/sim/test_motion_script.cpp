@@ -74,6 +74,14 @@ TEST(MotionScript, SceneKnobs) {
   EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nnoise = 1.0\n"), "move.toml: scene: noise: unknown key");
   EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nmotion_blur = 0\n"),
             "move.toml: scene: motion_blur: value 0 out of range [1, 32]");
+  EXPECT_EQ(r->scene.subpixelPasses, 1);
+  auto four = parseMotionScript(std::string(kExample) + "[scene]\nsubpixel_passes = 4\n", "move.toml");
+  ASSERT_TRUE(four.ok()) << four.message();
+  EXPECT_EQ(four->scene.subpixelPasses, 4);
+  EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nsubpixel_passes = 3\n"),
+            "move.toml: scene: subpixel_passes: value 3 is not 1, 2, 4 or 8");
+  EXPECT_EQ(errorOf(std::string(kExample) + "[scene]\nsubpixel_passes = 2.0\n"),
+            "move.toml: scene: subpixel_passes: expected an integer");
 }
 
 TEST(MotionScript, BreathingAndVeinKnobs) {

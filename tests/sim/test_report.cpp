@@ -214,6 +214,7 @@ void checkAnEstimateIsTheTrackersOnThatPose(gfx::Context& ctx, const TrackingRep
   s.scene.seed = r.options.seed;
   s.scene.noiseSigma = r.options.noiseSigma;
   s.scene.jaws = r.options.jaws;
+  s.scene.subpixelPasses = r.options.subpixelPasses;
   sim::ToolTrack track;
   track.name = "grasper";
   track.keyframes.push_back(sim::Keyframe{0, p.pose.tip, p.pose.entry, 0, {false, false}});

@@ -1,6 +1,10 @@
 // Rendered frames of the simulated endoscope (engine, lavapipe): the marker
 // lands on its true pixel, the FOV outside is black, the noise is seeded.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -176,6 +180,78 @@ TEST_F(SimRender, SupersamplingKeepsThePixelGrid) {
   EXPECT_NEAR(c[1].y, c[2].y, 0.15);
   EXPECT_NEAR(c[0].x, c[2].x, 0.3);
   EXPECT_NEAR(c[0].y, c[2].y, 0.3);
+}
+
+// A near-vertical edge's coverage. With one render of the s x s grid every row
+// of an edge pixel samples the same s columns, so its coverage comes in steps of
+// 1/s and a straight edge 0.6 deg off vertical is drawn up to 1/(2s) px off its
+// true line, over tens of rows (the 78 mm rod of the accuracy protocol was
+// measured 0.6 mm deep for this). The rotated-grid passes resolve it in steps of
+// 1/(s·n). Edge position per row from the coverage of a flat white plate on
+// black, against the projection of its edge.
+TEST_F(SimRender, SubpixelPassesResolveANearVerticalEdge) {
+  const vision::CameraIntrinsics cam = camera(320, 240);
+  MotionScript s;
+  s.source = "test";
+  s.width = 320;
+  s.height = 240;
+  s.durationS = 1;
+  Prop plate;
+  plate.shape = Prop::Shape::Box;
+  const double tilt = 0.6 * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector3d xAxis(std::cos(tilt), std::sin(tilt), 0.0),
+      yAxis(-std::sin(tilt), std::cos(tilt), 0.0);
+  plate.centre = Eigen::Vector3d(20.3, 0, 60);
+  plate.axis = Eigen::Vector3d(0, 0, 1);
+  plate.xAxis = xAxis;
+  plate.size = Eigen::Vector3d(40, 70, 0.01);
+  plate.rgb = Eigen::Vector3d(0.8, 0.8, 0.8);
+  s.props.push_back(plate);
+  s.scene.noiseSigma = 0;
+  s.scene.tissue = false;
+  s.scene.vignetting = 0;
+  s.scene.specular = 0;
+  s.scene.fovRadiusFrac = 2.0;
+  s.scene.supersample = 3;
+  // The plate's near face's left edge, projected: u(v) on the line through two of its points.
+  const Eigen::Vector3d front = plate.centre - Eigen::Vector3d(0, 0, 0.005) - 20.0 * xAxis;
+  const Eigen::Vector2d a = cam.project(front - 30.0 * yAxis), b = cam.project(front + 30.0 * yAxis);
+  const auto trueU = [&](double v) { return a.x() + (b.x() - a.x()) * (v - a.y()) / (b.y() - a.y()); };
+  std::vector<double> maxError, rmsError;
+  for (const int passes : {1, 4}) {
+    s.scene.subpixelPasses = passes;
+    auto sim = Simulator::create(ctx(), s, {}, cam);
+    ASSERT_TRUE(sim.ok()) << sim.message();
+    auto f = (*sim)->frame(0);
+    ASSERT_TRUE(f.ok()) << f.message();
+    cv::Mat grey;
+    cv::cvtColor(f->image, grey, cv::COLOR_BGR2GRAY);
+    double worst = 0, sum2 = 0;
+    int rows = 0;
+    for (int v = 40; v < 200; ++v) {
+      const double u = trueU(v);
+      const int lo = static_cast<int>(std::floor(u)) - 3, hi = lo + 7;
+      const double full = grey.at<std::uint8_t>(v, hi + 2);
+      ASSERT_GT(full, 60.0) << "row " << v;
+      ASSERT_LT(full, 250.0) << "row " << v;
+      ASSERT_EQ(grey.at<std::uint8_t>(v, lo - 1), 0) << "row " << v;
+      double covered = 0;
+      for (int x = lo; x <= hi; ++x) covered += grey.at<std::uint8_t>(v, x) / full;
+      const double e = hi + 0.5 - covered - u;  // the coverage's edge, minus the true one, px
+      worst = std::max(worst, std::abs(e));
+      sum2 += e * e;
+      ++rows;
+    }
+    maxError.push_back(worst);
+    rmsError.push_back(std::sqrt(sum2 / rows));
+  }
+  std::printf("edge error vs truth, px: 1 pass max %.3f rms %.3f; 4 passes max %.3f rms %.3f\n", maxError[0],
+              rmsError[0], maxError[1], rmsError[1]);
+  // One pass: the steps of 1/3 (up to 1/6 px off); four: steps of 1/12 (1/24 px).
+  EXPECT_GT(maxError[0], 0.12);
+  EXPECT_LT(maxError[1], 0.06);
+  EXPECT_LT(rmsError[1], 0.03);
+  EXPECT_LT(rmsError[1], 0.5 * rmsError[0]);
 }
 
 TEST_F(SimRender, OutsideTheFovIsBlackAndTheTissueIsLit) {

@@ -244,10 +244,12 @@ TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
 // rod tops on a white base plate, no tissue. All grey there, so the shaft is
 // found by its silhouette keeping the blob's breadth, not by grey alone (which
 // picked a direction across the shaft: 2 of 5 never acquired, one 0.5 mm off).
-// Every pose acquired, x, y within the targets, z of the set within RMS 0.5 mm;
-// per pose |z| <= 0.65 mm: the 78 mm pose is 0.6 mm off (its shaft against the
-// grey plate: grey on grey, the colour unmixing of the shaft's edges is
-// degenerate and the lines come from the strip's edges alone).
+// Every pose acquired, every pose within the targets (|x|, |y| <= 0.25, |z| <=
+// 0.5 mm). The 78 mm pose was 0.59 mm off in z: its shaft lies against the grey
+// plate, so its lines come from the strip's ~13 px edges alone, within 1 deg of
+// vertical, and one render of the 3 x 3 supersample drew them up to 1/6 px inside
+// the silhouette (SimRender.SubpixelPassesResolveANearVerticalEdge); with the
+// protocol's four rotated-grid passes: 0.09 mm.
 TEST_F(SimTracking, RodsOfFigure211AllAcquired) {
   const auto poses = report::rodPoses();
   auto res = report::trackPoses(ctx(), report::protocolCamera(false), poses, report::ProtocolOptions{});
@@ -261,7 +263,7 @@ TEST_F(SimTracking, RodsOfFigure211AllAcquired) {
                 e.z());
     EXPECT_LE(std::abs(e.x()), kTargetXY) << "rod " << r.pose.rod;
     EXPECT_LE(std::abs(e.y()), kTargetXY) << "rod " << r.pose.rod;
-    EXPECT_LE(std::abs(e.z()), 0.65) << "rod " << r.pose.rod;
+    EXPECT_LE(std::abs(e.z()), kTargetZ) << "rod " << r.pose.rod;
     sz += e.z() * e.z();
   }
   EXPECT_LE(std::sqrt(sz / 5.0), kTargetZ);

@@ -25,6 +25,7 @@ sim::MotionScript protocolScript(const vision::CameraIntrinsics& camera, const s
   s.scene.noiseSigma = options.noiseSigma;
   s.scene.seed = options.seed;
   s.scene.jaws = options.jaws;
+  s.scene.subpixelPasses = options.subpixelPasses;
   sim::ToolTrack track;
   track.name = tool.name;
   for (std::size_t i = 0; i < poses.size(); ++i) {

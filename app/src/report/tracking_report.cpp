@@ -47,6 +47,8 @@ std::string formatTrackingReport(const TrackingReport& report) {
   s += fmt("640x480, fx = fy = 500 px, noise sigma %.1f, tool %.0f mm shaft with a %.0f mm strip, %s%s\n", o.noiseSigma,
            report.tool.diameterMm, report.tool.markerWidthMm, o.jaws ? "with jaws" : "without jaws",
            o.quick ? ", quick" : "");
+  const int ss = sim::SceneOptions{}.supersample;  // the protocol keeps the simulator's supersample
+  s += fmt("render: %dx%d supersample x %d rotated-grid passes per frame\n", ss, ss, o.subpixelPasses);
   s += fmt("estimate: ToolTracker state after %d exposures of each pose; error = estimate - truth, mm\n", o.exposures);
   s += fmt("issue 3 targets: RMS z <= %.2f mm, RMS x, y <= %.2f mm; thesis columns: table 2.1 (calculated z, errors)\n",
            kTargetRmsZ, kTargetRmsXY);

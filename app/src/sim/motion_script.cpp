@@ -91,10 +91,13 @@ Result<Eigen::Vector3d> vec3(const toml::table& t, const std::string& key, const
 }
 
 Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
-  static const std::set<std::string> known{"noise_sigma", "vignetting", "fov_radius", "motion_blur", "shutter",
-                                           "supersample", "distortion", "tissue", "jaws", "auto_exposure", "light_reference_mm",
-                                           "tissue_exposure_mm", "ambient", "specular", "shininess", "seed",
-                                           "breathing_mm", "breathing_hz", "vein_rgb", "vein_strength"};
+  static const std::set<std::string> known{
+      "noise_sigma",    "vignetting",    "fov_radius",         "motion_blur",
+      "shutter",        "supersample",   "distortion",         "tissue",
+      "jaws",           "auto_exposure", "light_reference_mm", "tissue_exposure_mm",
+      "ambient",        "specular",      "shininess",          "seed",
+      "breathing_mm",   "breathing_hz",  "vein_rgb",           "vein_strength",
+      "subpixel_passes"};
   if (auto st = unknownKeys(t, known, w); !st) return st.error();
   SceneOptions o;
 #define TS_NUM(field, key, lo, hi)                                      \
@@ -133,7 +136,7 @@ Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
     if (v->minCoeff() < 0.0 || v->maxCoeff() > 1.0) return w.err("vein_rgb", "values must lie in [0, 1]");
     o.veinRgb = *v;
   }
-  for (const char* key : {"motion_blur", "supersample", "seed"}) {
+  for (const char* key : {"motion_blur", "supersample", "subpixel_passes", "seed"}) {
     const toml::node* n = t.get(key);
     if (!n) continue;
     if (!n->is_integer()) return w.err(key, "expected an integer");
@@ -145,6 +148,10 @@ Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
     } else if (k == "supersample") {
       if (v < 1 || v > 4) return w.err(k, "value " + std::to_string(v) + " out of range [1, 4]");
       o.supersample = static_cast<int>(v);
+    } else if (k == "subpixel_passes") {
+      if (v != 1 && v != 2 && v != 4 && v != 8)
+        return w.err(k, "value " + std::to_string(v) + " is not 1, 2, 4 or 8");
+      o.subpixelPasses = static_cast<int>(v);
     } else {
       if (v < 0 || v > 0xffffffffLL) return w.err(k, "value " + std::to_string(v) + " out of range [0, 4294967295]");
       o.seed = static_cast<std::uint32_t>(v);

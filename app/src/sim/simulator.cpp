@@ -26,9 +26,39 @@ struct Simulator::Gpu {
   std::vector<gfx::MeshHandle> props;    // one per script prop
   ToolGeometry geometry;
   int canvasW = 0, canvasH = 0, supersample = 1;
+  gfx::Intrinsics hi;                       // the supersampled pinhole camera
+  std::vector<glm::dvec2> subpixelOffsets;  // per pass, in supersampled pixels
   gfx::FrameContent content;
-  cv::Mat hiFloat, lowFloat;
+  cv::Mat hiFloat, hiSum, lowFloat;
 };
+
+namespace {
+
+// Sub-pixel offsets of the n renders, in units of one supersampled pixel: the
+// standard n-rooks (rotated-grid) sample patterns (Direct3D's 2x/4x/8x, in
+// 1/16 px), so that every pass samples a distinct column and a distinct row.
+// A near-vertical edge's coverage is then resolved in 1/(s·n) steps, not 1/s.
+std::vector<glm::dvec2> subpixelPattern(int n) {
+  static const int two[][2] = {{4, 4}, {-4, -4}};
+  static const int four[][2] = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
+  static const int eight[][2] = {{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}};
+  std::vector<glm::dvec2> out;
+  const auto take = [&out](const auto& table) {
+    for (const auto& o : table) out.emplace_back(o[0] / 16.0, o[1] / 16.0);
+  };
+  if (n == 2) {
+    take(two);
+  } else if (n == 4) {
+    take(four);
+  } else if (n == 8) {
+    take(eight);
+  } else {
+    out.emplace_back(0.0, 0.0);
+  }
+  return out;
+}
+
+}  // namespace
 
 vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height) {
   if (camera.width == width && camera.height == height) return camera;
@@ -184,6 +214,8 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
   hi.cy = s * (camera.cy + sim->padY_ + 0.5) - 0.5;
   hi.width = gpu->canvasW * s;
   hi.height = gpu->canvasH * s;
+  gpu->hi = hi;
+  gpu->subpixelOffsets = subpixelPattern(o.subpixelPasses);
   auto renderer = gfx::Renderer::create(ctx, *gpu->target, hi);
   if (!renderer) return makeError("sim: " + renderer.message());
   gpu->renderer = std::move(renderer).value();
@@ -296,13 +328,27 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
   f.lighting.ambient = static_cast<float>(o.ambient);
   f.lighting.specular = static_cast<float>(o.specular);
   f.lighting.shininess = static_cast<float>(o.shininess);
-  auto img = g.renderer->renderAndRead(f);
-  if (!img) return makeError("sim: " + img.message());
-  img->convertTo(g.hiFloat, CV_32FC3);
+  const std::size_t passes = g.subpixelOffsets.size();
+  for (std::size_t p = 0; p < passes; ++p) {
+    // Shifting the principal point by +d moves the image by +d: the samples sit at -d.
+    gfx::Intrinsics k = g.hi;
+    k.cx += g.subpixelOffsets[p].x;
+    k.cy += g.subpixelOffsets[p].y;
+    g.renderer->setCamera(k);
+    auto img = g.renderer->renderAndRead(f);
+    if (!img) return makeError("sim: " + img.message());
+    if (p == 0) {
+      img->convertTo(g.hiSum, CV_32FC3);
+    } else {
+      img->convertTo(g.hiFloat, CV_32FC3);
+      g.hiSum += g.hiFloat;
+    }
+  }
+  if (passes > 1) g.hiSum *= 1.0 / static_cast<double>(passes);
   if (g.supersample > 1) {
-    cv::resize(g.hiFloat, g.lowFloat, cv::Size(g.canvasW, g.canvasH), 0, 0, cv::INTER_AREA);
+    cv::resize(g.hiSum, g.lowFloat, cv::Size(g.canvasW, g.canvasH), 0, 0, cv::INTER_AREA);
   } else {
-    g.hiFloat.copyTo(g.lowFloat);
+    g.hiSum.copyTo(g.lowFloat);
   }
   if (accumulate.empty()) accumulate = cv::Mat::zeros(g.canvasH, g.canvasW, CV_32FC3);
   accumulate += g.lowFloat;

@@ -34,6 +34,10 @@ struct ProtocolOptions {
   int exposures = 3;           // frames per pose (the tracker needs 2 to acquire)
   int randomPoses = 64;        // poses of the random set (quick: 8)
   std::uint32_t seed = 21;     // noise, tissue and the random set
+  // Renders of the 3 x 3 supersampled frame at rotated-grid offsets (sim::SceneOptions).
+  // One render draws a near-vertical edge up to 1/6 px off its line (coverage in
+  // steps of 1/3), which alone put the 78 mm rod 0.59 mm off in z; four: 1/24 px.
+  int subpixelPasses = 4;
 };
 
 struct ProtocolPose {

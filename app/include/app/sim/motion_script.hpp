@@ -37,6 +37,7 @@ struct SceneOptions {
   int motionBlur = 1;             // sub-frames averaged per frame, 1 = off [1]
   double shutter = 0.5;           // exposure as a fraction of the frame period (motion blur) [0.5]
   int supersample = 3;            // render at n x n and area-average (anti-aliasing) [3]
+  int subpixelPasses = 1;         // renders of that grid at rotated-grid offsets: 1, 2, 4, 8 [1]
   bool distortion = true;         // apply the calibration's distortion coefficients [true]
   bool tissue = true;             // the abdomen meshes [true]
   bool jaws = true;               // the two jaw blades (false: the shaft ends 2 mm past the strip) [true]
