@@ -135,27 +135,41 @@ TEST_F(SimRobustness, PartialOcclusionByTheOtherTool) {
   EXPECT_EQ(visibleAfter, 5) << "tracked again once free";
 }
 
-// Finding for the marker measurement (app/src/vision/marker_measurement.cpp),
-// not yet met: a blue marker lying in front of the green tool's grey shaft.
-// The shaft-direction search takes the green shaft for the blue tool's, the
-// breadth comes out ~20 % small and z 9-14 mm too far; the gate rejects it
-// once, the track is lost and re-acquired on the wrong measurement.
-// Run with --gtest_also_run_disabled_tests.
-TEST_F(SimRobustness, DISABLED_MarkerInFrontOfTheOtherToolsShaft) {
+// A blue marker lying in front of the green tool's grey shaft, moving across
+// it. From the blob, the two shafts' grey directions merge into one run of
+// 60-65 deg (13 of the 72 directions within 0.1 of the best; one shaft gives
+// 7-8), and the grey test's first best was the green shaft's: the breadth came
+// out ~20 % small, z 1.6-15.5 mm off in frames 4-6, the gate then refused the
+// good measurement and the track was lost in frames 7-8. A run wider than 40 deg
+// is now resolved by the silhouette scan (the direction whose silhouette keeps
+// the blob's breadth): every frame within 0.6 mm.
+TEST_F(SimRobustness, MarkerInFrontOfTheOtherToolsShaft) {
   MotionScript s = script(0.3, 32);  // 9 frames
   s.tools.push_back(track("scissors", {key(0, {0, 0, 75}, {1, -0.7, -0.5})}));
   s.tools.push_back(track("grasper", {key(0, {14, -7, 50}, {-1, 0, -0.3}), key(0.3, {14, -12.0, 50}, {-1, 0, -0.3})}));
   const Tracked run = render(ctx(), s);
   ASSERT_EQ(run.frames.size(), 9u);
+  double worst = 0, worstGreen = 0;
   for (std::size_t f = 0; f < run.frames.size(); ++f) {
     const tv::ToolState& b = stateOf(run.states[f], "grasper");
+    const tv::ToolState& g = stateOf(run.states[f], "scissors");
     if (f >= 1) {
       EXPECT_TRUE(b.visible) << "frame " << f;
+      EXPECT_TRUE(g.visible) << "frame " << f;
     }
     if (b.visible) {
-      EXPECT_LT((b.positionMm - truthOf(run.frames[f], "grasper").positionMm).norm(), 1.0) << "frame " << f;
+      const double e = (b.positionMm - truthOf(run.frames[f], "grasper").positionMm).norm();
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1.0) << "frame " << f;
+    }
+    if (g.visible) {
+      const double e = (g.positionMm - truthOf(run.frames[f], "scissors").positionMm).norm();
+      worstGreen = std::max(worstGreen, e);
+      EXPECT_LT(e, 1.0) << "frame " << f;
     }
   }
+  std::printf("marker in front of the other shaft: worst error blue %.3f mm, green %.3f mm\n", worst,
+              worstGreen);
 }
 
 // Single frames with a saturated glare on the marker (a specular flash): on the

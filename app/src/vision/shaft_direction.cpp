@@ -62,11 +62,13 @@ ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const Fo
   }
   r.found = r.bestScore >= 0.6;
   if (!r.found) r.dir = V2{-blob.principalAxis.y, blob.principalAxis.x};
-  // Ambiguous grey: the near-best directions are not one run of at most 90 deg
-  // (a white or grey background, another tool's shaft behind the marker). The
-  // grey test alone then picked the first of them (on a white rod top: across
-  // the shaft, breadth = the strip's width, z 2.5x; or no edges at all). Take
-  // the direction along which the silhouette keeps the blob's breadth.
+  // Ambiguous grey: the near-best directions are not one run of at most 40 deg
+  // (a white or grey background; another tool's shaft behind the marker, whose
+  // grey merges with this shaft's into one run of ~60 deg; one shaft alone gives
+  // 35-40 deg). The grey test alone then picked the first of them (on a white
+  // rod top: across the shaft, breadth = the strip's width, z 2.5x; or no edges
+  // at all; the other tool's shaft: breadth ~20 % small). Take the direction
+  // along which the silhouette keeps the blob's breadth.
   bool chosenBySilhouette = false;
   if (r.found) {
     int near = 0, runs = 0;
@@ -75,7 +77,7 @@ ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const Fo
       near += in ? 1 : 0;
       runs += in && !prevIn ? 1 : 0;
     }
-    if (runs > 1 || near > 18) {
+    if (runs > 1 || near > 8) {
       const V2 greyBest = r.dir;
       int bestStations = 0;
       double bestGrey = -1, bestAcross = -1;
