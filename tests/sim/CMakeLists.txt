@@ -12,7 +12,7 @@ add_dependencies(test_sim_cli toolsight)
 # The tracking report (app/report): structure and numbers against independent computations.
 toolsight_test(NAME test_report SOURCES test_report.cpp LIBS toolsight_app LABELS render)
 target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-toolsight_test(NAME test_report_cli SOURCES test_report_cli.cpp LABELS unit)
+toolsight_test(NAME test_report_cli SOURCES test_report_cli.cpp LABELS render)
 target_compile_definitions(test_report_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_report_cli toolsight)
 

@@ -35,6 +35,24 @@ TEST_F(ReportCli, UnknownOptionIsOneLine) {
   EXPECT_EQ(r.err, "error: report: unexpected argument '--fast'\n");
 }
 
+TEST_F(ReportCli, SubpixelPassesOutOfRangeIsOneLineAndWritesNothing) {
+  const auto r =
+      run({"report", "tracking", "--quick", "--subpixel-passes", "3", "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "error: report: --subpixel-passes: value 3 is not 1, 2, 4 or 8\n");
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// The option reaches the render (the header names it): the one-pass figures
+// that docs/TRACKING.md compares with can be reproduced.
+TEST_F(ReportCli, SubpixelPassesReachTheRender) {
+  const auto r = run({"report", "tracking", "--quick", "--subpixel-passes", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("render: 3x3 supersample x 1 rotated-grid passes per frame\n"), std::string::npos)
+      << r.out;
+}
+
 TEST_F(ReportCli, MissingNameIsOneLine) {
   const auto r = run({"report"});
   EXPECT_EQ(r.status, 2);

@@ -1,4 +1,4 @@
-// toolsight report tracking [--out DIR] [--quick] [--jaws] [--seed N]
+// toolsight report tracking [--out DIR] [--quick] [--jaws] [--seed N] [--subpixel-passes N]
 #include <filesystem>
 #include <iostream>
 
@@ -15,12 +15,16 @@ struct ReportArgs {
   std::string name, out;
   bool quick = false, jaws = false;
   std::uint32_t seed = 21;
+  int subpixelPasses = report::ProtocolOptions{}.subpixelPasses;
 };
 
 int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
   if (a.name.empty()) return fail("report: name the report to run (known: tracking)");
   if (a.name != "tracking") return fail("report: unknown report '" + a.name + "' (known: tracking)");
+  if (a.subpixelPasses != 1 && a.subpixelPasses != 2 && a.subpixelPasses != 4 && a.subpixelPasses != 8)
+    return fail("report: --subpixel-passes: value " + std::to_string(a.subpixelPasses) +
+                " is not 1, 2, 4 or 8");
   if (!a.out.empty()) {
     std::error_code ec;
     if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return fail(a.out + ": exists and is not a directory");
@@ -31,6 +35,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   o.quick = a.quick;
   o.jaws = a.jaws;
   o.seed = a.seed;
+  o.subpixelPasses = a.subpixelPasses;
   auto r = report::runTrackingReport(**ctx, o);
   if (!r) return fail(r.message());
   std::cout << report::formatTrackingReport(*r);
@@ -54,6 +59,9 @@ void registerReport(CLI::App& app, Outcome& outcome) {
   sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
   sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");
   sub->add_option("--seed", args->seed, "noise and random-pose seed (default 21)");
+  sub->add_option(
+      "--subpixel-passes", args->subpixelPasses,
+      "renders per frame at rotated-grid offsets: 1, 2, 4 or 8 (default 4; 1 = the simulator's default)");
   sub->allow_extras();
   sub->callback([&outcome, args, sub] { outcome.status = runReport(*args, sub->remaining()); });
 }
