@@ -22,7 +22,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
   if (a.name.empty()) return fail("report: name the report to run (known: tracking)");
   if (a.name != "tracking") return fail("report: unknown report '" + a.name + "' (known: tracking)");
-  if (a.subpixelPasses != 1 && a.subpixelPasses != 2 && a.subpixelPasses != 4 && a.subpixelPasses != 8)
+  if (!sim::isSubpixelPassCount(a.subpixelPasses))
     return fail("report: --subpixel-passes: value " + std::to_string(a.subpixelPasses) +
                 " is not 1, 2, 4 or 8");
   if (!a.out.empty()) {

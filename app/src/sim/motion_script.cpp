@@ -149,8 +149,7 @@ Result<SceneOptions> parseScene(const toml::table& t, const Where& w) {
       if (v < 1 || v > 4) return w.err(k, "value " + std::to_string(v) + " out of range [1, 4]");
       o.supersample = static_cast<int>(v);
     } else if (k == "subpixel_passes") {
-      if (v != 1 && v != 2 && v != 4 && v != 8)
-        return w.err(k, "value " + std::to_string(v) + " is not 1, 2, 4 or 8");
+      if (!isSubpixelPassCount(v)) return w.err(k, "value " + std::to_string(v) + " is not 1, 2, 4 or 8");
       o.subpixelPasses = static_cast<int>(v);
     } else {
       if (v < 0 || v > 0xffffffffLL) return w.err(k, "value " + std::to_string(v) + " out of range [0, 4294967295]");

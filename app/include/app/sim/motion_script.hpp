@@ -58,6 +58,9 @@ struct SceneOptions {
   double veinStrength = 0.6;
 };
 
+// The pass counts SceneOptions::subpixelPasses takes (its rotated-grid patterns): 1, 2, 4, 8.
+constexpr bool isSubpixelPassCount(std::int64_t n) { return n == 1 || n == 2 || n == 4 || n == 8; }
+
 // A static object of the scene: the rods and base plate of thesis fig. 2.11,
 // calibration boards (a plate with black squares or dots). Lit like the tools
 // (no tissue gain). [[prop]] tables in the script (docs/SIM.md).
