@@ -50,6 +50,15 @@ TEST(VirtualCube, BoxToCameraIsColumnMajorAffineFromUnitBox) {
   expectNear(c.toBox({10, 0, 150}), {0.1, 0, 0.5});
 }
 
+TEST(VirtualCube, BoxOfExtentCarriesAScanOfThatSize) {
+  const VirtualCube box =
+      VirtualCube::boxOfExtent({0, 0, 120}, Eigen::Quaterniond::Identity(), {80, 60, 120});
+  EXPECT_EQ(box.sideMm(), 120);
+  EXPECT_TRUE(box.isDeformed());
+  expectNear(box.axisLengthsMm(), {80, 60, 120});
+  expectNear(box.corner(2), {40, 30, 60});
+}
+
 TEST(ThesisAxisRotation, RotationAboutZCounterClockwiseKeepsSide) {
   // Fig. 3.11: Cc = (50, 50), Cc' = (-10, 70): |Cc'| = |Cc|, RD = 50·70 - 50·(-10) = 4000 >= 0,
   // cos θ = (-500 + 3500) / 5000 = 0.6.

@@ -31,6 +31,12 @@ class VirtualCube {
   VirtualCube(const Eigen::Vector3d& centreMm, const Eigen::Quaterniond& rotation, double sideMm,
               const Eigen::Matrix3d& deformation = Eigen::Matrix3d::Identity());
 
+  // A box of the given extent (mm along its own x, y, z) to carry a scan of that
+  // size: side the largest extent, D = diag(extent / side).
+  [[nodiscard]] static VirtualCube boxOfExtent(const Eigen::Vector3d& centreMm,
+                                               const Eigen::Quaterniond& rotation,
+                                               const Eigen::Vector3d& extentMm);
+
   [[nodiscard]] const Eigen::Vector3d& centre() const { return centre_; }
   [[nodiscard]] const Eigen::Quaterniond& rotation() const { return rotation_; }
   [[nodiscard]] double sideMm() const { return side_; }

@@ -21,6 +21,12 @@ VirtualCube::VirtualCube(const Eigen::Vector3d& centreMm, const Eigen::Quaternio
                          const Eigen::Matrix3d& deformation)
     : centre_(centreMm), rotation_(rotation.normalized()), side_(sideMm), deformation_(deformation) {}
 
+VirtualCube VirtualCube::boxOfExtent(const Eigen::Vector3d& centreMm, const Eigen::Quaterniond& rotation,
+                                     const Eigen::Vector3d& extentMm) {
+  const double side = extentMm.maxCoeff();
+  return {centreMm, rotation, side, (extentMm / side).asDiagonal()};
+}
+
 Eigen::Vector3d VirtualCube::axisLengthsMm() const {
   return side_ * deformation_.colwise().norm().transpose();
 }
