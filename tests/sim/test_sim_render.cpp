@@ -368,7 +368,7 @@ TEST_F(SimRender, SimulatorSourceYieldsEveryFrameThenEnds) {
   SimulatorSource source(**sim);
   EXPECT_EQ(source.width(), 160);
   EXPECT_EQ(source.height(), 120);
-  VideoFrame f;
+  frames::Frame f;
   for (int i = 0; i < 3; ++i) {
     auto more = source.next(f);
     ASSERT_TRUE(more.ok()) << more.message();

@@ -1,26 +1,16 @@
 #include "app/calib/frame_source.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <system_error>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/frames/frame_source.hpp"
+
 namespace ts::calib {
 namespace {
-
-std::string lowerExtension(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-bool isImageExtension(const std::string& ext) {
-  static const char* const kExts[] = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm", ".pnm", ".webp"};
-  return std::any_of(std::begin(kExts), std::end(kExts), [&](const char* e) { return ext == e; });
-}
 
 Status readImage(const std::string& path, const FrameSink& sink) {
   cv::Mat img;
@@ -62,12 +52,6 @@ Status readVideo(const std::string& path, int every, const FrameSink& sink) {
 
 }  // namespace
 
-bool isVideoPath(const std::string& path) {
-  static const char* const kExts[] = {".mp4", ".avi", ".mov", ".mkv", ".m4v", ".mpg", ".mpeg", ".webm", ".wmv"};
-  const std::string ext = lowerExtension(path);
-  return std::any_of(std::begin(kExts), std::end(kExts), [&](const char* e) { return ext == e; });
-}
-
 Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every, const FrameSink& sink) {
   if (video_every < 1) return makeError("--every: expected a positive frame step");
   if (inputs.empty()) return makeError("no images given");
@@ -77,7 +61,7 @@ Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every
     if (std::filesystem::is_directory(p, ec)) {
       std::vector<std::string> files;
       for (const auto& entry : std::filesystem::directory_iterator(p, ec)) {
-        if (entry.is_regular_file() && isImageExtension(lowerExtension(entry.path()))) files.push_back(entry.path().string());
+        if (entry.is_regular_file() && frames::isImagePath(entry.path().string())) files.push_back(entry.path().string());
       }
       if (ec) return makeError(input + ": cannot list the directory (" + ec.message() + ")");
       if (files.empty()) return makeError(input + ": the directory holds no image files");
@@ -86,7 +70,7 @@ Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every
         if (auto s = readImage(f, sink); !s) return s;
     } else if (!std::filesystem::exists(p, ec)) {
       return makeError(input + ": no such file or directory");
-    } else if (isVideoPath(input)) {
+    } else if (frames::isVideoPath(input)) {
       if (auto s = readVideo(input, video_every, sink); !s) return s;
     } else {
       if (auto s = readImage(input, sink); !s) return s;

@@ -61,12 +61,8 @@ int runSim(const SimArgs& a) {
     auto c = tv::loadIntrinsics(a.calibration);
     if (!c) return fail(c.message());
     cam = *c;
-  } else {  // a 65° scope at the script's size
-    cam.width = script->width;
-    cam.height = script->height;
-    cam.fx = cam.fy = 500.0 * script->width / 640.0;
-    cam.cx = (script->width - 1) / 2.0;
-    cam.cy = (script->height - 1) / 2.0;
+  } else {
+    cam = sim::defaultCamera(script->width, script->height);
   }
   if (cam.width != script->width || cam.height != script->height) {
     log::info("sim: calibration " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +

@@ -433,13 +433,24 @@ Result<SimFrame> Simulator::frame(int index) {
   return f;
 }
 
-Result<bool> SimulatorSource::next(VideoFrame& frame) {
+vision::CameraIntrinsics defaultCamera(int width, int height) {
+  vision::CameraIntrinsics cam;
+  cam.width = width;
+  cam.height = height;
+  cam.fx = cam.fy = 500.0 * width / 640.0;
+  cam.cx = (width - 1) / 2.0;
+  cam.cy = (height - 1) / 2.0;
+  return cam;
+}
+
+Result<bool> SimulatorSource::next(frames::Frame& frame) {
   if (next_ >= sim_.frameCount()) return false;
   auto f = sim_.frame(next_);
   if (!f) return f.error();
   frame.bgr = f->image;
   frame.index = f->index;
   frame.timeMs = f->timeMs;
+  frame.capturedAtMs = frames::steadyNowMs();
   truth_ = std::move(f->truth);
   ++next_;
   return true;

@@ -23,6 +23,7 @@ struct ToolTracker::Track {
   int hits = 0, misses = 0, rejects = 0;
   bool visible = false;
   double breadthPx = 0;
+  Eigen::Vector3d axis{0, 0, 0};
   cv::Rect window;
 
   void predict(double dtS, double accel) {
@@ -204,6 +205,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       ++tr.hits;
       tr.misses = 0;
       tr.breadthPx = meas->breadthPx;
+      tr.axis = meas->axis;
     } else {
       ++tr.misses;
       tr.hits = 0;
@@ -225,6 +227,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       st.velocityMmPerS = tr.x.tail<3>();
       st.pixel = accepted ? meas->pixel : camera_.project(st.positionMm);
       st.breadthPx = tr.breadthPx;
+      st.axis = tr.axis;
       st.confidence = accepted ? meas->confidence : st.confidence * 0.5;
     } else {
       st.confidence = 0;

@@ -18,11 +18,11 @@ void TrackingThread::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void TrackingThread::submit(cv::Mat bgr, std::int64_t frameIndex, double captureTimeMs) {
+void TrackingThread::submit(cv::Mat bgr, std::int64_t frameIndex, double captureTimeMs, double capturedAtMs) {
   {
     std::lock_guard lock(mutex_);
     if (pending_) ++dropped_;
-    pending_ = Pending{std::move(bgr), frameIndex, captureTimeMs};
+    pending_ = Pending{std::move(bgr), frameIndex, captureTimeMs, capturedAtMs};
   }
   cv_.notify_all();
 }
@@ -35,6 +35,22 @@ std::vector<ToolState> TrackingThread::latest() const {
 bool TrackingThread::waitFor(std::int64_t frameIndex, int timeoutMs) const {
   std::unique_lock lock(mutex_);
   return cv_.wait_for(lock, std::chrono::milliseconds(timeoutMs), [&] { return latestIndex_ >= frameIndex; });
+}
+
+bool TrackingThread::takeNewer(std::int64_t afterIndex, int timeoutMs, TrackedFrame& out) {
+  std::unique_lock lock(mutex_);
+  if (!cv_.wait_for(lock, std::chrono::milliseconds(timeoutMs),
+                    [&] { return stop_ || (!newestTaken_ && newest_.index > afterIndex); }))
+    return false;
+  if (newestTaken_ || newest_.index <= afterIndex) return false;
+  out = newest_;  // shares the image (cv::Mat is reference-counted); the states are copied
+  newestTaken_ = true;
+  return true;
+}
+
+std::int64_t TrackingThread::droppedUntaken() const {
+  std::lock_guard lock(mutex_);
+  return droppedUntaken_;
 }
 
 std::int64_t TrackingThread::droppedFrames() const {
@@ -53,10 +69,19 @@ void TrackingThread::run() {
       pending_.reset();
     }
     const std::vector<ToolState>& states = tracker_->process(job.bgr, job.index, job.timeMs);
+    const auto trackedAt = std::chrono::steady_clock::now().time_since_epoch();
     {
       std::lock_guard lock(mutex_);
       latest_ = states;
       latestIndex_ = job.index;
+      if (!newestTaken_) ++droppedUntaken_;
+      newest_.bgr = std::move(job.bgr);
+      newest_.index = job.index;
+      newest_.timeMs = job.timeMs;
+      newest_.capturedAtMs = job.capturedAtMs;
+      newest_.trackedAtMs = std::chrono::duration<double, std::milli>(trackedAt).count();
+      newest_.states = states;
+      newestTaken_ = false;
     }
     cv_.notify_all();
   }

@@ -21,7 +21,4 @@ using FrameSink = std::function<Status(const std::string& name, const cv::Mat& i
 // error naming it.
 Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every, const FrameSink& sink);
 
-// True for the extensions read as video (.mp4 .avi .mov .mkv .m4v .mpg .mpeg .webm .wmv).
-bool isVideoPath(const std::string& path);
-
 }  // namespace ts::calib

@@ -12,7 +12,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/sim/motion_script.hpp"
-#include "app/sim/video_source.hpp"
+#include "app/frames/frame_source.hpp"
 #include "app/vision/camera_intrinsics.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
@@ -40,6 +40,10 @@ struct SimFrame {
 
 // The camera at the script's frame size: the calibration scaled when its size differs.
 vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height);
+
+// The camera `toolsight sim` and the viewer's sim: source use without a calibration:
+// a 65° scope (fx = fy = 500 px at 640 px wide), principal point at the centre, no distortion.
+vision::CameraIntrinsics defaultCamera(int width, int height);
 
 // Truth for one tool pose (no rendering).
 ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool, const Keyframe& pose);
@@ -86,13 +90,17 @@ class Simulator {
   cv::Mat sensorGain_;        // CV_32F: vignetting x FOV coverage
 };
 
-// The simulator as a VideoSource (frames 0 .. frameCount-1).
-class SimulatorSource final : public VideoSource {
+// The simulator as a frame source (frames 0 .. frameCount-1), with the truth of
+// the last frame (its tools' poses and handle switches).
+class SimulatorSource final : public frames::FrameSource {
  public:
   explicit SimulatorSource(Simulator& sim) : sim_(sim) {}
-  Result<bool> next(VideoFrame& frame) override;
+  Result<bool> next(frames::Frame& frame) override;
   [[nodiscard]] int width() const override { return sim_.camera().width; }
   [[nodiscard]] int height() const override { return sim_.camera().height; }
+  [[nodiscard]] double fps() const override { return sim_.script().fps; }
+  [[nodiscard]] std::int64_t frameCount() const override { return sim_.frameCount(); }
+  [[nodiscard]] std::string name() const override { return "sim:" + sim_.script().source; }
   [[nodiscard]] const std::vector<ToolTruth>& lastTruth() const { return truth_; }
 
  private:

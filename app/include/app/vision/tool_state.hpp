@@ -17,6 +17,7 @@ struct ToolState {
   double breadthPx = 0;                   // marker breadth across the shaft, px
   Eigen::Vector3d positionMm{0, 0, 0};    // strip centre on the axis, camera frame (filtered)
   Eigen::Vector3d velocityMmPerS{0, 0, 0};
+  Eigen::Vector3d axis{0, 0, 0};          // unit shaft direction, tip towards the entry (last accepted measurement)
   std::int64_t frameIndex = 0;
   double captureTimeMs = 0;
 };

@@ -3,6 +3,7 @@
 // out. Thread-safe; a frame submitted while the previous one is still waiting
 // replaces it (stale frames are dropped, never queued).
 #include <condition_variable>
+#include <memory>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -15,6 +16,17 @@
 
 namespace ts::vision {
 
+// A processed frame: the image, its stamps and the states measured on it, handed on
+// together so that the overlay is drawn on the frame it was measured on.
+struct TrackedFrame {
+  cv::Mat bgr;
+  std::int64_t index = -1;
+  double timeMs = 0;        // stream time of the frame
+  double capturedAtMs = 0;  // steady-clock capture stamp (latency origin)
+  double trackedAtMs = 0;   // steady clock when the tracker finished it
+  std::vector<ToolState> states;
+};
+
 class TrackingThread {
  public:
   explicit TrackingThread(std::unique_ptr<ToolTracker> tracker);
@@ -23,12 +35,18 @@ class TrackingThread {
   TrackingThread& operator=(const TrackingThread&) = delete;
 
   // The frame is shared, not copied: the caller must not write to it afterwards.
-  void submit(cv::Mat bgr, std::int64_t frameIndex, double captureTimeMs);
+  void submit(cv::Mat bgr, std::int64_t frameIndex, double captureTimeMs, double capturedAtMs = 0);
   // States of the newest processed frame (empty before the first).
   [[nodiscard]] std::vector<ToolState> latest() const;
   // Blocks until a frame with index >= frameIndex has been processed (tests, CLI).
   bool waitFor(std::int64_t frameIndex, int timeoutMs) const;
+  // Waits up to timeoutMs for a processed frame newer than `afterIndex`; true when `out`
+  // was filled with the newest one. A processed frame replaced before anyone took it
+  // counts as dropped at the consumer (droppedUntaken).
+  bool takeNewer(std::int64_t afterIndex, int timeoutMs, TrackedFrame& out);
+  // Frames replaced at the tracker's input before it got to them.
   [[nodiscard]] std::int64_t droppedFrames() const;
+  [[nodiscard]] std::int64_t droppedUntaken() const;
   void stop();
 
  private:
@@ -36,6 +54,7 @@ class TrackingThread {
     cv::Mat bgr;
     std::int64_t index = 0;
     double timeMs = 0;
+    double capturedAtMs = 0;
   };
   void run();
 
@@ -46,6 +65,9 @@ class TrackingThread {
   std::vector<ToolState> latest_;
   std::int64_t latestIndex_ = -1;
   std::int64_t dropped_ = 0;
+  TrackedFrame newest_;
+  bool newestTaken_ = true;
+  std::int64_t droppedUntaken_ = 0;
   bool stop_ = false;
   std::thread thread_;
 };

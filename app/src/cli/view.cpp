@@ -1,0 +1,120 @@
+// toolsight view [SOURCE] [--config toolsight.toml] [options]: the live augmented feed (docs/VIEWER.md).
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli.hpp"
+#include "app/cli/view_sim_source.hpp"
+#include "app/viewer/viewer_session.hpp"
+
+namespace ts::cli {
+namespace {
+
+struct ViewArgs {
+  std::string source, config, calibration, tools, scans, volume, switchSource, pointerTool, menu, out, events, size;
+  std::int64_t frames = 0;
+  double fps = 30;
+  bool headless = false, lockstep = false, loop = false, predict = false, printConfig = false;
+};
+
+Status parseSize(const std::string& text, int& w, int& h) {
+  const auto x = text.find('x');
+  auto whole = [](const std::string& s, int& v) {
+    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    v = std::stoi(s);
+    return v >= 16 && v <= 16384;
+  };
+  if (x == std::string::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h))
+    return makeError("--size: expected WxH with sides 16-16384, got '" + text + "'");
+  return {};
+}
+
+int runView(const ViewArgs& a, const CLI::App& sub) {
+  viewer::ViewerConfig c;
+  if (!a.config.empty())
+    if (auto st = viewer::loadViewerConfig(a.config, c); !st) return fail(st.message());
+  auto given = [&](const char* name) { return sub.count(name) > 0; };
+  if (!a.source.empty()) c.source = a.source;
+  if (given("--calibration")) c.calibration = a.calibration;
+  if (given("--tools")) c.tools = a.tools;
+  if (given("--scans")) c.scans = a.scans;
+  if (given("--volume")) c.volume = a.volume;
+  if (given("--switch")) c.switchSource = a.switchSource;
+  if (given("--pointer-tool")) c.pointerTool = a.pointerTool;
+  if (given("--menu")) {
+    auto m = viewer::parseMenuMode(a.menu, "--menu");
+    if (!m) return fail(m.message());
+    c.menu.mode = *m;
+  }
+  if (given("--out")) c.out = a.out;
+  if (given("--events")) c.events = a.events;
+  if (given("--frames")) {
+    if (a.frames < 1) return fail("--frames: expected a positive frame count, got " + std::to_string(a.frames));
+    c.frames = a.frames;
+  }
+  if (given("--fps")) {
+    if (!std::isfinite(a.fps) || a.fps <= 0 || a.fps > 1000) return fail("--fps: expected a rate in (0, 1000]");
+    c.fps = a.fps;
+  }
+  if (given("--size"))
+    if (auto st = parseSize(a.size, c.width, c.height); !st) return fail(st.message());
+  if (a.headless) c.headless = true;
+  if (a.lockstep) c.lockstep = true;
+  if (a.loop) c.loop = true;
+  if (a.predict) c.predict = true;
+  if (a.printConfig) {
+    std::cout << viewer::toToml(c);
+    return 0;
+  }
+  registerSimSourceForViewer();
+  auto session = viewer::ViewerSession::create(c);
+  if (!session) return fail(session.message());
+  auto summary = (*session)->run();
+  if (!summary) return fail(summary.message());
+  const viewer::SessionSummary& s = *summary;
+  std::ostringstream os;
+  os << "view: " << s.frames << " frames, " << s.streamSeconds << " s of stream; " << s.stats.summary() << "\n";
+  if (!s.eventsByType.empty()) {
+    os << "events:";
+    for (const auto& [type, n] : s.eventsByType) os << ' ' << type << '=' << n;
+    os << '\n';
+  }
+  for (const std::string& out : s.outputs) os << "wrote " << out << '\n';
+  std::cout << os.str();
+  if (s.deviceLost) {
+    std::cerr << "error: the GPU device was lost; the session log was written\n";
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerView(CLI::App& app, Outcome& outcome) {
+  auto a = std::make_shared<ViewArgs>();
+  auto* sub = app.add_subcommand("view", "The live augmented view: track the tools on the endoscope feed and draw the overlays");
+  sub->add_option("SOURCE", a->source,
+                  "cam:N, /dev/videoN, a video file, a directory of images, gst:PIPELINE or sim:SCRIPT.toml");
+  sub->add_option("--config", a->config, "toolsight.toml (docs/VIEWER.md); flags override it");
+  sub->add_option("--calibration", a->calibration, "camera YAML (optional with sim:)");
+  sub->add_option("--tools", a->tools, "tools.toml");
+  sub->add_option("--scans", a->scans, "scans folder for the scan view");
+  sub->add_option("--volume", a->volume, "volume in the cube's box: phantom:ct, phantom:mr or a series folder");
+  sub->add_option("--switch", a->switchSource, "serial:/dev/ttyUSB0[,BAUD], keyboard or none (sim: its script)");
+  sub->add_option("--pointer-tool", a->pointerTool, "the tool that points (default: the grasper)");
+  sub->add_option("--menu", a->menu, "dwell, switch or gesture")->default_str("dwell");
+  sub->add_option("--out", a->out, "output folder for --headless");
+  sub->add_option("--events", a->events, "session log, JSON lines (docs/EVENTS.md)");
+  sub->add_option("--frames", a->frames, "stop after this many frames (default: the source's length)");
+  sub->add_option("--fps", a->fps, "image directories: frame rate; cameras: requested rate")->default_str("30");
+  sub->add_option("--size", a->size, "cameras: requested size WxH");
+  sub->add_flag("--headless", a->headless, "render off-screen to OUT/surgeon.mp4 and OUT/scans.mp4");
+  sub->add_flag("--lockstep", a->lockstep, "capture, track and render every frame in order (implied by --headless with a file or sim:)");
+  sub->add_flag("--loop", a->loop, "video files and image directories: start again at the end");
+  sub->add_flag("--predict", a->predict, "extrapolate the overlays to the newest frame");
+  sub->add_flag("--print-config", a->printConfig, "print the effective configuration as TOML and exit");
+  sub->footer("Example: toolsight view sim:examples/demo/session.toml --tools examples/demo/tools.toml --headless --out out");
+  sub->callback([&outcome, a, sub] { outcome.status = runView(*a, *sub); });
+}
+
+}  // namespace ts::cli

@@ -1,0 +1,19 @@
+# app/viewer: `toolsight view` — capture, tracking thread, surgeon and scan
+# views, headless outputs, the session log (docs/VIEWER.md). The simulator
+# source is registered by the binary (app/src/cli/view_sim_source.cpp).
+add_library(toolsight_viewer STATIC
+  event_log.cpp
+  stage_stats.cpp
+  interaction_layer.cpp
+  scan_library.cpp
+  surgeon_overlay.cpp
+  video_output.cpp
+  viewer_config.cpp
+  viewer_session.cpp
+  viewer_source.cpp)
+target_include_directories(toolsight_viewer PUBLIC ${PROJECT_SOURCE_DIR}/app/include)
+target_link_libraries(toolsight_viewer
+  PUBLIC toolsight_frames toolsight_interaction toolsight_app
+  PRIVATE toolsight_warnings glfw)
+target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/view.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli/view_sim_source.cpp)
+target_link_libraries(toolsight PRIVATE toolsight_viewer)

@@ -1,0 +1,263 @@
+#include "app/viewer/viewer_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "app/toml_document.hpp"
+#include "core/text_file.hpp"
+
+namespace ts::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One table's keys: each known key has a reader; any other key is an error.
+class TableReader {
+ public:
+  TableReader(const std::string& source, std::string prefix, const fs::path& baseDir)
+      : source_(source), prefix_(std::move(prefix)), baseDir_(baseDir) {}
+
+  void text(const std::string& key, std::string& field) {
+    readers_[key] = [this, key, &field](const toml::node& n) -> Status {
+      auto v = n.value<std::string>();
+      if (!n.is_string() || !v) return err(key, "expected a string");
+      field = *v;
+      return {};
+    };
+  }
+  // A path: relative to the config file's folder (a "sim:" or "phantom:" prefix is kept).
+  void path(const std::string& key, std::string& field) {
+    readers_[key] = [this, key, &field](const toml::node& n) -> Status {
+      auto v = n.value<std::string>();
+      if (!n.is_string() || !v) return err(key, "expected a string");
+      field = resolve(*v);
+      return {};
+    };
+  }
+  void flag(const std::string& key, bool& field) {
+    readers_[key] = [this, key, &field](const toml::node& n) -> Status {
+      auto v = n.value<bool>();
+      if (!n.is_boolean() || !v) return err(key, "expected true or false");
+      field = *v;
+      return {};
+    };
+  }
+  void integer(const std::string& key, std::int64_t lo, std::int64_t hi, const std::function<void(std::int64_t)>& set) {
+    readers_[key] = [this, key, lo, hi, set](const toml::node& n) -> Status {
+      auto v = n.value<std::int64_t>();
+      if (!n.is_integer() || !v) return err(key, "expected an integer");
+      if (*v < lo || *v > hi) return err(key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      set(*v);
+      return {};
+    };
+  }
+  void number(const std::string& key, double lo, double hi, double& field) {
+    readers_[key] = [this, key, lo, hi, &field](const toml::node& n) -> Status {
+      auto v = n.value<double>();
+      if (!n.is_number() || !v) return err(key, "expected a number");
+      if (!std::isfinite(*v) || *v < lo || *v > hi) {
+        std::ostringstream os;
+        os << *v << " is outside [" << lo << ", " << hi << "]";
+        return err(key, os.str());
+      }
+      field = *v;
+      return {};
+    };
+  }
+  void custom(const std::string& key, std::function<Status(const toml::node&)> read) { readers_[key] = std::move(read); }
+
+  Status read(const toml::table& table) const {
+    for (const auto& [k, node] : table) {
+      const std::string key(k.str());
+      auto it = readers_.find(key);
+      if (it == readers_.end()) return err(key, "unknown key");
+      if (auto st = it->second(node); !st) return st;
+    }
+    return {};
+  }
+  [[nodiscard]] Error err(const std::string& key, const std::string& why) const {
+    return makeError(source_ + ": " + prefix_ + key + ": " + why);
+  }
+
+ private:
+  [[nodiscard]] std::string resolve(const std::string& p) const {
+    if (p.empty()) return p;
+    for (const char* scheme : {"sim:", "phantom:", "cam:", "gst:", "serial:"}) {
+      const std::string s(scheme);
+      if (p.rfind(s, 0) == 0) {
+        if (s != "sim:" && s != "serial:") return p;
+        const fs::path rest(p.substr(s.size()));
+        return s == "sim:" && rest.is_relative() ? s + (baseDir_ / rest).lexically_normal().string() : p;
+      }
+    }
+    const fs::path q(p);
+    return q.is_relative() ? (baseDir_ / q).lexically_normal().string() : p;
+  }
+
+  const std::string& source_;
+  std::string prefix_;
+  fs::path baseDir_;
+  std::map<std::string, std::function<Status(const toml::node&)>> readers_;
+};
+
+}  // namespace
+
+Result<interaction::MenuMode> parseMenuMode(const std::string& text, const std::string& what) {
+  if (auto m = interaction::menuModeFromName(text)) return *m;
+  return makeError(what + ": '" + text + "' is not one of dwell, switch, gesture");
+}
+
+bool isViewerKey(const std::string& key) {
+  static const char* const kKeys[] = {"C", "B", "G", "R", "M", "V", "P"};
+  return std::any_of(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; });
+}
+
+Status parseViewerConfig(std::string_view text, const std::string& sourceName, const fs::path& baseDir,
+                         ViewerConfig& c) {
+  auto doc = parseTomlDocument(text, sourceName);
+  if (!doc) return doc.error();
+  const toml::table& root = *doc;
+
+  TableReader top(sourceName, "", baseDir);
+  top.path("source", c.source);
+  top.path("calibration", c.calibration);
+  top.path("tools", c.tools);
+  top.text("pointer_tool", c.pointerTool);
+  top.path("scans", c.scans);
+  top.path("volume", c.volume);
+  top.custom("mode", [&](const toml::node& n) -> Status {
+    auto v = n.value<std::string>();
+    if (!n.is_string() || !v || (*v != "cube" && *v != "contour")) return top.err("mode", "expected \"cube\" or \"contour\"");
+    c.mode = *v;
+    return {};
+  });
+  TableReader sw(sourceName, "switch.", baseDir);
+  sw.path("source", c.switchSource);
+  TableReader cube(sourceName, "cube.", baseDir);
+  cube.custom("centre_mm", [&](const toml::node& n) -> Status {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 3) return cube.err("centre_mm", "expected [x, y, z]");
+    for (std::size_t i = 0; i < 3; ++i) {
+      auto v = (*a)[i].value<double>();
+      if (!v || !std::isfinite(*v)) return cube.err("centre_mm", "expected three finite numbers");
+      c.cube.centreMm[i] = *v;
+    }
+    if (c.cube.centreMm[2] <= 0) return cube.err("centre_mm", "z must be in front of the camera (> 0)");
+    return {};
+  });
+  cube.number("side_mm", 5, 500, c.cube.sideMm);
+  TableReader overlays(sourceName, "overlays.", baseDir);
+  overlays.flag("markers", c.overlays.markers);
+  overlays.flag("status", c.overlays.status);
+  overlays.flag("volume", c.overlays.volume);
+  TableReader run(sourceName, "run.", baseDir);
+  run.path("out", c.out);
+  run.path("events", c.events);
+  run.integer("frames", 0, 100'000'000, [&](std::int64_t v) { c.frames = v; });
+  run.flag("headless", c.headless);
+  run.flag("lockstep", c.lockstep);
+  run.flag("loop", c.loop);
+  run.flag("predict", c.predict);
+  run.number("fps", 0.1, 1000, c.fps);
+  run.integer("width", 0, 16384, [&](std::int64_t v) { c.width = static_cast<int>(v); });
+  run.integer("height", 0, 16384, [&](std::int64_t v) { c.height = static_cast<int>(v); });
+  run.custom("key", [&](const toml::node& n) -> Status {
+    const toml::array* a = n.as_array();
+    if (!a) return run.err("key", "expected an array of tables [[run.key]] with t and key");
+    double lastT = -1;
+    for (const toml::node& item : *a) {
+      const toml::table* t = item.as_table();
+      if (!t) return run.err("key", "expected tables with t and key");
+      ScriptedKey k;
+      TableReader kr(sourceName, "run.key.", baseDir);
+      kr.number("t", 0, 1e7, k.tS);
+      kr.text("key", k.key);
+      if (auto st = kr.read(*t); !st) return st;
+      if (!t->contains("t") || !t->contains("key")) return run.err("key", "each entry needs t and key");
+      if (!isViewerKey(k.key)) return run.err("key", "'" + k.key + "' is not a viewer key (C, B, G, R, M, V, P)");
+      if (k.tS < lastT) return run.err("key", "entries must be in time order");
+      lastT = k.tS;
+      c.keys.push_back(k);
+    }
+    return {};
+  });
+  run.integer("scan_width", 16, 8192, [&](std::int64_t v) { c.scanWidth = static_cast<int>(v); });
+  run.integer("scan_height", 16, 8192, [&](std::int64_t v) { c.scanHeight = static_cast<int>(v); });
+
+  const std::map<std::string, const TableReader*> tables = {
+      {"switch", &sw}, {"cube", &cube}, {"overlays", &overlays}, {"run", &run}};
+  toml::table scalars;
+  for (const auto& [k, node] : root) {
+    const std::string key(k.str());
+    if (key == "menu") {
+      const toml::table* sub = node.as_table();
+      if (!sub) return top.err(key, "expected a table [menu]");
+      auto m = interaction::parseMenuConfig(*sub, sourceName);
+      if (!m) return m.error();
+      c.menu = *m;
+      continue;
+    }
+    auto t = tables.find(key);
+    if (t == tables.end()) {
+      scalars.insert(k, node);
+      continue;
+    }
+    const toml::table* sub = node.as_table();
+    if (!sub) return top.err(key, "expected a table [" + key + "]");
+    if (auto st = t->second->read(*sub); !st) return st;
+  }
+  return top.read(scalars);
+}
+
+Status loadViewerConfig(const fs::path& path, ViewerConfig& config) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return makeError(path.string() + ": is a directory, not a TOML file");
+  if (!fs::exists(path, ec)) return makeError(path.string() + ": no such file");
+  auto text = readTextFile(path);
+  if (!text) return makeError(path.string() + ": cannot be read");
+  return parseViewerConfig(*text, path.string(), path.parent_path(), config);
+}
+
+std::string toToml(const ViewerConfig& c) {
+  auto q = [](const std::string& s) {
+    std::ostringstream os;
+    os << toml::value<std::string>(s);
+    return os.str();
+  };
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  std::ostringstream os;
+  os << "source = " << q(c.source) << "\n"
+     << "calibration = " << q(c.calibration) << "\n"
+     << "tools = " << q(c.tools) << "\n"
+     << "pointer_tool = " << q(c.pointerTool) << "\n"
+     << "scans = " << q(c.scans) << "\n"
+     << "volume = " << q(c.volume) << "\n"
+     << "mode = " << q(c.mode) << "\n\n"
+     << "[cube]\ncentre_mm = [" << c.cube.centreMm[0] << ", " << c.cube.centreMm[1] << ", " << c.cube.centreMm[2]
+     << "]\nside_mm = " << c.cube.sideMm << "\n\n"
+     << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
+     << "[menu]\nmode = " << q(std::string(interaction::menuModeName(c.menu.mode))) << "\n\n"
+     << "[overlays]\nmarkers = " << b(c.overlays.markers) << "\nstatus = " << b(c.overlays.status)
+     << "\nvolume = " << b(c.overlays.volume) << "\n\n"
+     << "[run]\nout = " << q(c.out) << "\nevents = " << q(c.events) << "\nframes = " << c.frames
+     << "\nheadless = " << b(c.headless) << "\nlockstep = " << b(c.lockstep) << "\nloop = " << b(c.loop)
+     << "\npredict = " << b(c.predict) << "\nfps = " << c.fps << "\nwidth = " << c.width << "\nheight = " << c.height
+     << "\nscan_width = " << c.scanWidth << "\nscan_height = " << c.scanHeight << "\n";
+  for (const ScriptedKey& k : c.keys) os << "\n[[run.key]]\nt = " << k.tS << "\nkey = " << q(k.key) << "\n";
+  return os.str();
+}
+
+Status validate(const ViewerConfig& c) {
+  if (c.source.empty()) return makeError("SOURCE: no source given (on the command line or as source in the config)");
+  if (c.tools.empty()) return makeError("--tools: no tools file given (on the command line or as tools in the config)");
+  if (c.calibration.empty() && c.source.rfind("sim:", 0) != 0)
+    return makeError("--calibration: required for a source other than sim:");
+  if (c.headless && c.out.empty()) return makeError("--out: a headless run needs an output folder");
+  return {};
+}
+
+}  // namespace ts::viewer
