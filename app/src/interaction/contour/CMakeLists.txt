@@ -1,0 +1,7 @@
+# Seed-point contour (issue 12 §2; thesis §3.2–3.3, future work §5.3.1–5.3.2).
+target_sources(toolsight_interaction PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/closed_spline.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_metrics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/active_contour.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/organ_phantom.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_experiment.cpp)
