@@ -26,7 +26,7 @@ class ReportCli : public ::testing::Test {
 TEST_F(ReportCli, UnknownReportIsOneLine) {
   const auto r = run({"report", "accuracy"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: report: unknown report 'accuracy' (known: tracking)\n");
+  EXPECT_EQ(r.err, "error: report: unknown report 'accuracy' (known: tracking, contour)\n");
 }
 
 TEST_F(ReportCli, UnknownOptionIsOneLine) {
@@ -56,7 +56,7 @@ TEST_F(ReportCli, SubpixelPassesReachTheRender) {
 TEST_F(ReportCli, MissingNameIsOneLine) {
   const auto r = run({"report"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: report: name the report to run (known: tracking)\n");
+  EXPECT_EQ(r.err, "error: report: name the report to run (known: tracking, contour)\n");
 }
 
 TEST_F(ReportCli, OutputThatIsAFileIsOneLineAndUntouched) {

@@ -1,8 +1,11 @@
 // toolsight report tracking [--out DIR] [--quick] [--jaws] [--seed N] [--subpixel-passes N]
+// toolsight report contour [--out DIR] [--quick] [--seed N]
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "app/calib/atomic_file.hpp"
+#include "app/interaction/contour_experiment.hpp"
 #include "app/report/tracking_report.hpp"
 
 namespace ts::cli {
@@ -18,10 +21,27 @@ struct ReportArgs {
   int subpixelPasses = report::ProtocolOptions{}.subpixelPasses;
 };
 
+// Tables 3.1.a-c, 3.2, 3.3 on generated organ shapes (no renderer needed).
+int runContourReport(const ReportArgs& a) {
+  interaction::ContourExperimentOptions o;
+  o.seed = a.seed;
+  if (a.quick) o.trialsPerDepth = 2, o.userStudyTrials = 12;
+  const std::string text = interaction::formatContourReport(interaction::runContourExperiment(o), o);
+  std::cout << text;
+  if (a.out.empty()) return 0;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) return fail(a.out + ": " + ec.message());
+  if (auto st = calib::writeFileAtomically(fs::path(a.out) / "contour_report.txt", text); !st) return fail(st.message());
+  std::cout << "\nreport: " << (fs::path(a.out) / "contour_report.txt").string() << '\n';
+  return 0;
+}
+
 int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
-  if (a.name.empty()) return fail("report: name the report to run (known: tracking)");
-  if (a.name != "tracking") return fail("report: unknown report '" + a.name + "' (known: tracking)");
+  if (a.name.empty()) return fail("report: name the report to run (known: tracking, contour)");
+  if (a.name != "tracking" && a.name != "contour")
+    return fail("report: unknown report '" + a.name + "' (known: tracking, contour)");
   if (!sim::isSubpixelPassCount(a.subpixelPasses))
     return fail("report: --subpixel-passes: value " + std::to_string(a.subpixelPasses) +
                 " is not 1, 2, 4 or 8");
@@ -29,6 +49,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
     std::error_code ec;
     if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return fail(a.out + ": exists and is not a directory");
   }
+  if (a.name == "contour") return runContourReport(a);
   auto ctx = gfx::Context::create({});
   if (!ctx) return fail(ctx.message());
   report::ProtocolOptions o;
@@ -54,7 +75,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
 void registerReport(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<ReportArgs>();
   auto* sub = app.add_subcommand("report", "Reproduce the thesis's experiments in the simulator and print the tables");
-  sub->add_option("NAME", args->name, "which report: tracking (thesis table 2.1, figs 2.12/2.13)");
+  sub->add_option("NAME", args->name, "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3)");
   sub->add_option("--out", args->out, "also write CSV files into this directory");
   sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
   sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");

@@ -14,10 +14,9 @@
 // information; the force is zero within clipMarginSigmas·σ of them, so the
 // snake bridges a highlight on internal forces and anchors alone.
 // All image work is done in the contour's bounding box plus a margin.
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "app/interaction/contour_metrics.hpp"
 #include "core/result.hpp"
@@ -25,19 +24,19 @@
 namespace ts::interaction {
 
 struct ActiveContourParams {
-  double spacingPx = 3.0;          // distance between snake points (initial contour resampled)
-  double alpha = 0.05;             // tension weight w1, per point
-  double beta = 0.05;              // stiffness weight w2, per point
-  double gamma = 1.0;              // viscosity: the step is (edge force)/γ px at most
-  double kappa = 1.0;              // weight of the normalised edge force
-  double balloon = 0.0;            // pressure along the outward normal, px per step (+ inflates)
-  double anchorWeight = 0.05;      // spring constant of the seed anchors (0: free snake)
+  double spacingPx = 3.0;                // distance between snake points (initial contour resampled)
+  double alpha = 0.05;                   // tension weight w1, per point
+  double beta = 0.05;                    // stiffness weight w2, per point
+  double gamma = 1.0;                    // viscosity: the step is (edge force)/γ px at most
+  double kappa = 1.0;                    // weight of the normalised edge force
+  double balloon = 0.0;                  // pressure along the outward normal, px per step (+ inflates)
+  double anchorWeight = 0.05;            // spring constant of the seed anchors (0: free snake)
   std::vector<double> sigmas{4.0, 1.5};  // Gaussian σ per pass, px, coarse to fine
-  int maxIterationsPerPass = 120;  // steps per pass at most
-  double convergedPx = 0.005;      // a pass ends when the mean point motion per step is below this
-  double clipLevel = 250.0;        // grey level (8-bit scale) at or above which a pixel is clipped
-  double clipMarginSigmas = 2.5;   // no edge force within this many σ of a clipped pixel
-  double roiMarginPx = 24.0;       // image margin around the contour's bounding box
+  int maxIterationsPerPass = 120;        // steps per pass at most
+  double convergedPx = 0.005;            // a pass ends when the mean point motion per step is below this
+  double clipLevel = 250.0;              // grey level (8-bit scale) at or above which a pixel is clipped
+  double clipMarginSigmas = 2.5;         // no edge force within this many σ of a clipped pixel
+  double roiMarginPx = 24.0;             // image margin around the contour's bounding box
 };
 
 struct ActiveContourResult {

@@ -11,9 +11,8 @@
 //     = 6 ((P_{i+1} - P_i) / h_i - (P_i - P_{i-1}) / h_{i-1}),   indices mod n,
 // which is symmetric positive definite (strictly diagonally dominant); Eigen's
 // sparse LDLᵀ solves it for all coordinates at once.
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/result.hpp"
 

@@ -18,13 +18,13 @@ namespace ts::interaction {
 
 struct ContourExperimentOptions {
   std::uint32_t seed = 21;
-  int trialsPerDepth = 5;               // the thesis's 5 trials (table 3.1)
+  int trialsPerDepth = 5;  // the thesis's 5 trials (table 3.1)
   std::vector<int> seedCounts{12, 10, 8};
   std::vector<int> depthsMm{50, 60, 70, 80, 90, 100};
-  double placementErrorPx = 1.5;        // per-axis σ of a seed around the boundary
-  double splineSpacingPx = 1.0;         // dense sampling of the spline
-  bool snake = true;                    // refine on a synthetic frame too
-  int userStudyTrials = 36;             // tables 3.2/3.3: 6 subjects × 6 trials, 12 seeds, 70 mm
+  double placementErrorPx = 1.5;  // per-axis σ of a seed around the boundary
+  double splineSpacingPx = 1.0;   // dense sampling of the spline
+  bool snake = true;              // refine on a synthetic frame too
+  int userStudyTrials = 36;       // tables 3.2/3.3: 6 subjects × 6 trials, 12 seeds, 70 mm
   OrganPhantomParams phantom;
   ActiveContourParams activeContour;
 };
@@ -43,7 +43,7 @@ struct ThesisRow {
 
 struct ContourTableRow {
   int seeds = 0;
-  int depthMm = 0;      // 0: the user-study row (12 seeds at 70 mm)
+  int depthMm = 0;  // 0: the user-study row (12 seeds at 70 mm)
   int trials = 0;
   double actualPx = 0;  // mean true pixel count of the generated regions
   MethodStats spline, polygon, snake;
@@ -54,6 +54,7 @@ struct ContourTableRow {
 // Rows for every seed count × depth, then one user-study row.
 std::vector<ContourTableRow> runContourExperiment(const ContourExperimentOptions& options);
 // The tables, thesis values beside the measured ones, then the means per seed count.
-std::string formatContourReport(const std::vector<ContourTableRow>& rows, const ContourExperimentOptions& options);
+std::string formatContourReport(const std::vector<ContourTableRow>& rows,
+                                const ContourExperimentOptions& options);
 
 }  // namespace ts::interaction

@@ -8,10 +8,9 @@
 // unbiased estimate of the enclosed area; cv::fillPoly would also count every
 // pixel the outline touches (+ about half the perimeter). polygonArea() gives
 // the exact (shoelace) area of the polyline for comparison.
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace ts::interaction {
 

@@ -5,27 +5,26 @@
 // error, and a synthetic endoscope-like frame of it for the active contour
 // (organ darker or brighter than a shaded background, sensor noise, a few
 // clipped specular highlights). Everything is drawn from one seeded RNG.
-#include <random>
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <random>
+#include <vector>
 
 #include "app/interaction/contour_metrics.hpp"
 
 namespace ts::interaction {
 
 struct OrganPhantomParams {
-  cv::Size imageSize{640, 480};        // the thesis's 640×480 frames (§3.3.1)
+  cv::Size imageSize{640, 480};             // the thesis's 640×480 frames (§3.3.1)
   int firstHarmonic = 2, lastHarmonic = 5;  // harmonics of the boundary
-  double harmonicAmplitude = 0.35;     // a_k drawn from U(0, harmonicAmplitude / k)
-  double centreJitterPx = 30;          // centre drawn within this of the image centre
-  double contrast = 35;                // |organ − background| grey levels
-  double shadingAmplitude = 12;        // smooth low-frequency shading, grey levels
-  double noiseSigma = 8;               // Gaussian sensor noise, grey levels
-  double edgeBlurSigmaPx = 0.8;        // optics: the boundary is a blurred step
-  int highlights = 4;                  // specular spots, clipped to 255
-  double highlightRadiusPx = 6;        // spot radius (Gaussian σ of the spot ≈ radius / 2)
+  double harmonicAmplitude = 0.35;          // a_k drawn from U(0, harmonicAmplitude / k)
+  double centreJitterPx = 30;               // centre drawn within this of the image centre
+  double contrast = 35;                     // |organ − background| grey levels
+  double shadingAmplitude = 12;             // smooth low-frequency shading, grey levels
+  double noiseSigma = 8;                    // Gaussian sensor noise, grey levels
+  double edgeBlurSigmaPx = 0.8;             // optics: the boundary is a blurred step
+  int highlights = 4;                       // specular spots, clipped to 255
+  double highlightRadiusPx = 6;             // spot radius (Gaussian σ of the spot ≈ radius / 2)
 };
 
 struct OrganShape {

@@ -4,4 +4,7 @@ target_sources(toolsight_interaction PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/contour_metrics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/active_contour.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/organ_phantom.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/contour_experiment.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_experiment.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/seed_contour.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_job.cpp)
+target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/contour.cpp)

@@ -1,12 +1,11 @@
 #include "app/interaction/active_contour.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 namespace ts::interaction {
 
@@ -68,7 +67,8 @@ ForceField edgeForce(const cv::Mat& grey, const cv::Mat& clipped, double sigma, 
   return f;
 }
 
-Eigen::SparseMatrix<double> internalMatrix(int n, const ActiveContourParams& p, const std::vector<double>& w) {
+Eigen::SparseMatrix<double> internalMatrix(int n, const ActiveContourParams& p,
+                                           const std::vector<double>& w) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(5 * n));
   const double far = p.beta, near = -p.alpha - 4 * p.beta, diag = 2 * p.alpha + 6 * p.beta + p.gamma;
@@ -90,23 +90,28 @@ Result<ActiveContourResult> refineContour(const cv::Mat& image, const Polyline2&
                                           const Polyline2& anchors, const ActiveContourParams& p) {
   if (image.empty()) return makeError("active contour: empty image");
   double length = 0;
-  for (std::size_t i = 0; i < initial.size(); ++i) length += (initial[(i + 1) % initial.size()] - initial[i]).norm();
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    length += (initial[(i + 1) % initial.size()] - initial[i]).norm();
   const int n = static_cast<int>(std::lround(length / p.spacingPx));
   if (initial.size() < 3 || n < kMinSnakePoints)
-    return makeError("active contour: the initial contour is shorter than " + std::to_string(kMinSnakePoints) +
-                     " point spacings");
+    return makeError("active contour: the initial contour is shorter than " +
+                     std::to_string(kMinSnakePoints) + " point spacings");
 
   // Region of interest: the contour's box plus the margin, inside the image.
   Eigen::Vector2d lo = initial.front(), hi = initial.front();
   for (const Eigen::Vector2d& q : initial) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   const cv::Rect whole(0, 0, image.cols, image.rows);
-  const int x0 = static_cast<int>(std::floor(lo.x() - p.roiMarginPx)), y0 = static_cast<int>(std::floor(lo.y() - p.roiMarginPx));
-  const int x1 = static_cast<int>(std::ceil(hi.x() + p.roiMarginPx)), y1 = static_cast<int>(std::ceil(hi.y() + p.roiMarginPx));
+  const int x0 = static_cast<int>(std::floor(lo.x() - p.roiMarginPx)),
+            y0 = static_cast<int>(std::floor(lo.y() - p.roiMarginPx));
+  const int x1 = static_cast<int>(std::ceil(hi.x() + p.roiMarginPx)),
+            y1 = static_cast<int>(std::ceil(hi.y() + p.roiMarginPx));
   const cv::Rect roi = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) & whole;
   if (roi.area() == 0) return makeError("active contour: the contour lies outside the image");
   cv::Mat grey8;
-  if (image.channels() == 3) cv::cvtColor(image(roi), grey8, cv::COLOR_BGR2GRAY);
-  else image(roi).copyTo(grey8);
+  if (image.channels() == 3)
+    cv::cvtColor(image(roi), grey8, cv::COLOR_BGR2GRAY);
+  else
+    image(roi).copyTo(grey8);
   cv::Mat grey;
   grey8.convertTo(grey, CV_32F);
   const cv::Mat clipped = grey >= p.clipLevel;
@@ -126,7 +131,8 @@ Result<ActiveContourResult> refineContour(const cv::Mat& image, const Polyline2&
     target.row(best) += p.anchorWeight * (s - origin).transpose();
   }
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(internalMatrix(n, p, weight));
-  if (solver.info() != Eigen::Success) return makeError("active contour: the internal-energy matrix is singular");
+  if (solver.info() != Eigen::Success)
+    return makeError("active contour: the internal-energy matrix is singular");
 
   ActiveContourResult result;
   Eigen::MatrixX2d x(n, 2), rhs(n, 2);

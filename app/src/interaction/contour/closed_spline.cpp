@@ -1,11 +1,10 @@
 #include "app/interaction/closed_spline.hpp"
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 namespace ts::interaction {
 
@@ -29,7 +28,8 @@ Result<ClosedSpline<Dim>> ClosedSpline<Dim>::fit(const std::vector<Point>& point
     entries.emplace_back(r, static_cast<int>(prev), h[prev]);
     entries.emplace_back(r, r, 2.0 * (h[prev] + h[i]));
     entries.emplace_back(r, static_cast<int>(next), h[i]);
-    rhs.row(r) = (6.0 * ((points[next] - points[i]) / h[i] - (points[i] - points[prev]) / h[prev])).transpose();
+    rhs.row(r) =
+        (6.0 * ((points[next] - points[i]) / h[i] - (points[i] - points[prev]) / h[prev])).transpose();
   }
   Eigen::SparseMatrix<double> system(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   system.setFromTriplets(entries.begin(), entries.end());
@@ -68,7 +68,8 @@ template <int Dim>
 std::vector<typename ClosedSpline<Dim>::Point> ClosedSpline<Dim>::sample(std::size_t n) const {
   std::vector<Point> out;
   out.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) out.push_back(at(period() * static_cast<double>(k) / static_cast<double>(n)));
+  for (std::size_t k = 0; k < n; ++k)
+    out.push_back(at(period() * static_cast<double>(k) / static_cast<double>(n)));
   return out;
 }
 

@@ -16,28 +16,27 @@ namespace {
 
 // Thesis tables 3.1.a–c: mean of 5 trials, actual count, error %, std per depth.
 const std::map<int, std::map<int, ThesisRow>>& thesisTables() {
-  static const std::map<int, std::map<int, ThesisRow>> t{
-      {12,
-       {{50, {39614, 40935, 3.23, 496.77}},
-        {60, {30767, 31812, 3.28, 410.12}},
-        {70, {22758, 23479, 3.07, 290.80}},
-        {80, {17606, 18170, 3.10, 240.97}},
-        {90, {13919, 14375, 3.17, 207.96}},
-        {100, {11512, 11880, 3.08, 259.65}}}},
-      {10,
-       {{50, {38396, 40935, 6.20, 575.41}},
-        {60, {29805, 31812, 6.31, 503.63}},
-        {70, {22007, 23479, 6.27, 304.75}},
-        {80, {17058, 18170, 6.12, 454.26}},
-        {90, {13475, 14375, 6.26, 446.51}},
-        {100, {11139, 11880, 6.24, 310.44}}}},
-      {8,
-       {{50, {37423, 40935, 8.58, 704.84}},
-        {60, {28659, 31812, 9.91, 615.22}},
-        {70, {21512, 23479, 8.38, 742.02}},
-        {80, {16638, 18170, 8.43, 482.57}},
-        {90, {13188, 14375, 8.26, 464.37}},
-        {100, {10715, 11880, 9.81, 414.68}}}}};
+  static const std::map<int, std::map<int, ThesisRow>> t{{12,
+                                                          {{50, {39614, 40935, 3.23, 496.77}},
+                                                           {60, {30767, 31812, 3.28, 410.12}},
+                                                           {70, {22758, 23479, 3.07, 290.80}},
+                                                           {80, {17606, 18170, 3.10, 240.97}},
+                                                           {90, {13919, 14375, 3.17, 207.96}},
+                                                           {100, {11512, 11880, 3.08, 259.65}}}},
+                                                         {10,
+                                                          {{50, {38396, 40935, 6.20, 575.41}},
+                                                           {60, {29805, 31812, 6.31, 503.63}},
+                                                           {70, {22007, 23479, 6.27, 304.75}},
+                                                           {80, {17058, 18170, 6.12, 454.26}},
+                                                           {90, {13475, 14375, 6.26, 446.51}},
+                                                           {100, {11139, 11880, 6.24, 310.44}}}},
+                                                         {8,
+                                                          {{50, {37423, 40935, 8.58, 704.84}},
+                                                           {60, {28659, 31812, 9.91, 615.22}},
+                                                           {70, {21512, 23479, 8.38, 742.02}},
+                                                           {80, {16638, 18170, 8.43, 482.57}},
+                                                           {90, {13188, 14375, 8.26, 464.37}},
+                                                           {100, {10715, 11880, 9.81, 414.68}}}}};
   return t;
 }
 constexpr int kUserStudyDepthMm = 70;
@@ -166,14 +165,19 @@ std::string methodCells(const MethodStats& s) {
 
 std::string formatContourReport(const std::vector<ContourTableRow>& rows, const ContourExperimentOptions& o) {
   std::string out = line(
-      "Seed-point contour accuracy (thesis §3.3, tables 3.1.a-c, 3.2, 3.3): generated organ shapes, %d trials per "
-      "depth,\nseeds evenly spaced on the true boundary and moved by a Gaussian of %.2f px per axis; seed %u.",
+      "Seed-point contour accuracy (thesis §3.3, tables 3.1.a-c, 3.2, 3.3): generated organ shapes, %d "
+      "trials per "
+      "depth,\nseeds evenly spaced on the true boundary and moved by a Gaussian of %.2f px per axis; seed "
+      "%u.",
       o.trialsPerDepth, o.placementErrorPx, o.seed);
-  out += "area = pixels whose centre is inside the contour; err = |mean - actual| / actual (the thesis's); "
-         "|err| = mean per-trial error;\nIoU, d (mean boundary distance, px) and H (Hausdorff, px) against the true "
-         "mask. snake = spline refined by the active contour on a synthetic frame.\n";
+  out +=
+      "area = pixels whose centre is inside the contour; err = |mean - actual| / actual (the thesis's); "
+      "|err| = mean per-trial error;\nIoU, d (mean boundary distance, px) and H (Hausdorff, px) against the "
+      "true "
+      "mask. snake = spline refined by the active contour on a synthetic frame.\n";
   const char* head =
-      "depth  actual | thesis: mean   err%    std | spline: mean   err%  |err|%   IoU     d     H | polygon IoU | "
+      "depth  actual | thesis: mean   err%    std | spline: mean   err%  |err|%   IoU     d     H | polygon "
+      "IoU | "
       "snake: mean   err%  |err|%   IoU     d     H   ms\n";
   int current = -1;
   const char tableLetter[] = {'a', 'b', 'c'};
@@ -188,11 +192,14 @@ std::string formatContourReport(const std::vector<ContourTableRow>& rows, const 
     }
     std::string s = methodCells(r.spline), k = methodCells(r.snake);
     s.pop_back(), k.pop_back();
-    out += line("%3dmm %7.0f | %12.0f %6.2f %6.1f | %s |   %6.3f    | %s %4.1f", r.depthMm, r.actualPx, r.thesis.meanPx,
-                r.thesis.errorPct, r.thesis.stdPx, s.c_str(), r.polygon.iou, k.c_str(), r.snakeMedianMs);
+    out += line("%3dmm %7.0f | %12.0f %6.2f %6.1f | %s |   %6.3f    | %s %4.1f", r.depthMm, r.actualPx,
+                r.thesis.meanPx, r.thesis.errorPct, r.thesis.stdPx, s.c_str(), r.polygon.iou, k.c_str(),
+                r.snakeMedianMs);
   }
   out += "\nMeans over depths (per seed count):\n";
-  out += "seeds | thesis err% | spline |err|%  IoU     d     H | polygon |err|%  IoU | snake |err|%  IoU     d     H\n";
+  out +=
+      "seeds | thesis err% | spline |err|%  IoU     d     H | polygon |err|%  IoU | snake |err|%  IoU     d  "
+      "   H\n";
   for (const int seeds : o.seedCounts) {
     MethodStats sp, po, sn;
     double thesisErr = 0;

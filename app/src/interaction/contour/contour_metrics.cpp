@@ -1,10 +1,9 @@
 #include "app/interaction/contour_metrics.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
 namespace ts::interaction {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
 #include <opencv2/imgproc.hpp>
 
 namespace ts::interaction {
@@ -83,7 +82,8 @@ cv::Mat renderOrganFrame(const OrganShape& shape, const OrganPhantomParams& p, s
   const double sign = unit(rng) < 0.5 ? -1.0 : 1.0;
   const double background = 110 + 20 * unit(rng);
   // Low-frequency shading: two random plane waves across the frame.
-  const double w1 = 2 * std::numbers::pi / (300 + 300 * unit(rng)), w2 = 2 * std::numbers::pi / (300 + 300 * unit(rng));
+  const double w1 = 2 * std::numbers::pi / (300 + 300 * unit(rng)),
+               w2 = 2 * std::numbers::pi / (300 + 300 * unit(rng));
   const double a1 = unit(rng) * 2 * std::numbers::pi, a2 = unit(rng) * 2 * std::numbers::pi;
   const double ph1 = unit(rng) * 2 * std::numbers::pi, ph2 = unit(rng) * 2 * std::numbers::pi;
   cv::Mat grey(size, CV_32F);
@@ -105,11 +105,14 @@ cv::Mat renderOrganFrame(const OrganShape& shape, const OrganPhantomParams& p, s
   for (int h = 0; h < p.highlights; ++h) {
     const double theta = unit(rng) * 2 * std::numbers::pi;
     const double along = 0.5 + 0.55 * unit(rng);  // fraction of the boundary radius
-    const Eigen::Vector2d c = shape.centre + along * shape.radiusAt(theta) * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    const Eigen::Vector2d c =
+        shape.centre + along * shape.radiusAt(theta) * Eigen::Vector2d(std::cos(theta), std::sin(theta));
     const double s = p.highlightRadiusPx * (0.5 + unit(rng)) / 2.0;
     const int r = static_cast<int>(std::ceil(4 * s));
-    for (int y = std::max(0, static_cast<int>(c.y()) - r); y <= std::min(size.height - 1, static_cast<int>(c.y()) + r); ++y)
-      for (int x = std::max(0, static_cast<int>(c.x()) - r); x <= std::min(size.width - 1, static_cast<int>(c.x()) + r); ++x) {
+    for (int y = std::max(0, static_cast<int>(c.y()) - r);
+         y <= std::min(size.height - 1, static_cast<int>(c.y()) + r); ++y)
+      for (int x = std::max(0, static_cast<int>(c.x()) - r);
+           x <= std::min(size.width - 1, static_cast<int>(c.x()) + r); ++x) {
         const double d2 = (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y());
         grey.at<float>(y, x) += static_cast<float>(400.0 * std::exp(-d2 / (2 * s * s)));
       }
