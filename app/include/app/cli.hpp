@@ -23,7 +23,7 @@ void registerTrack(CLI::App& app, Outcome& outcome);
 void registerSim(CLI::App& app, Outcome& outcome);
 void registerReport(CLI::App& app, Outcome& outcome);
 void registerView(CLI::App& app, Outcome& outcome);
-// Further subsystems (calibrate, track, sim, scan, report) register here.
+void registerContour(CLI::App& app, Outcome& outcome);
 void registerAll(CLI::App& app, Outcome& outcome);
 
 }  // namespace ts::cli

@@ -19,6 +19,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerSim(app, outcome);
   registerReport(app, outcome);
   registerView(app, outcome);
+  registerContour(app, outcome);
 }
 
 }  // namespace ts::cli
