@@ -12,6 +12,7 @@ constexpr double kHighlightAlphaGain = 1.8;
 const glm::vec4 kLabelColour{1.0f, 1.0f, 1.0f, 0.95f};
 const glm::vec4 kProgressColour{1.0f, 0.9f, 0.2f, 0.95f};
 const glm::vec4 kCubeColour{0.35f, 0.85f, 1.0f, 1.0f};
+const glm::vec4 kSeedColour{1.0f, 0.95f, 0.3f, 1.0f};
 
 glm::vec4 toGlm(const interaction::Rgba& c, double alphaGain = 1.0) {
   return {c.r, c.g, c.b, static_cast<float>(std::min(1.0, c.a * alphaGain))};
@@ -27,6 +28,13 @@ void centredText(gfx::Overlay& overlay, const std::string& text, const Eigen::Ve
                size, colour);
 }
 
+interaction::SeedContourParams contourParams(const std::string& pointerTool, const gfx::Intrinsics& camera) {
+  interaction::SeedContourParams p;
+  p.pointerTool = pointerTool;
+  p.imageSize = cv::Size(camera.width, camera.height);
+  return p;
+}
+
 }  // namespace
 
 InteractionLayer::InteractionLayer(const interaction::MenuConfig& menu, const interaction::FovCircle& fov,
@@ -36,7 +44,8 @@ InteractionLayer::InteractionLayer(const interaction::MenuConfig& menu, const in
       fov_(fov),
       scans_(scans),
       camera_(camera),
-      cube_(pointerTool, interaction::PinholeProjection{camera.fx, camera.fy, camera.cx, camera.cy}, {}, cube) {
+      cube_(pointerTool, interaction::PinholeProjection{camera.fx, camera.fy, camera.cx, camera.cy}, {}, cube),
+      contour_(contourParams(pointerTool, camera)) {
   if (menuConfig_.pointerTool.empty()) menuConfig_.pointerTool = pointerTool;
   menu_ = interaction::makeMenu(menuConfig_, fov_, scans_);
 }
@@ -60,11 +69,14 @@ void InteractionLayer::setMode(ToolMode mode, double tS, interaction::EventList&
 
 interaction::EventList InteractionLayer::update(const interaction::FrameInput& input) {
   interaction::EventList events = menu_->update(input);
-  if (mode_ == ToolMode::Cube) {
-    interaction::EventList c = cube_.update(input);
-    events.insert(events.end(), c.begin(), c.end());
-  }
+  interaction::EventList tool = mode_ == ToolMode::Cube ? cube_.update(input) : contour_.update(input);
+  events.insert(events.end(), tool.begin(), tool.end());
   return events;
+}
+
+interaction::EventList InteractionLayer::reset(const interaction::VirtualCube& cube, double tS) {
+  contour_.reset();
+  return cube_.setCube(cube, tS);
 }
 
 void InteractionLayer::draw(gfx::Overlay& overlay) const {
@@ -86,6 +98,19 @@ void InteractionLayer::draw(gfx::Overlay& overlay) const {
     if (d.hereLabel) label3D(*d.hereLabel);
     if (d.grabbedPointMm)
       overlay.marker3D(toGlm(*d.grabbedPointMm), gfx::MarkerShape::Circle, 12.0f, 2.0f, kProgressColour, false);
+  }
+  const interaction::ContourDrawing c = contour_.drawing();
+  for (const Eigen::Vector2d& p : c.seedsPx)
+    overlay.marker(glm::dvec2(p.x(), p.y()), gfx::MarkerShape::Plus, 12.0f, 2.0f, kSeedColour);
+  if (c.provisionalSeedPx)
+    overlay.marker(glm::dvec2(c.provisionalSeedPx->x(), c.provisionalSeedPx->y()), gfx::MarkerShape::Plus, 12.0f, 2.0f,
+                   kSeedColour * glm::vec4(1, 1, 1, 0.5f));
+  if (!c.contourPx.empty()) {
+    std::vector<glm::dvec2> line;
+    line.reserve(c.contourPx.size());
+    for (const Eigen::Vector2d& p : c.contourPx) line.emplace_back(p.x(), p.y());
+    overlay.polyline(line, true, 2.0f, kSeedColour);
+    centredText(overlay, c.label, c.labelPx, kLabelPx, kLabelColour);
   }
   const interaction::MenuDraw m = menu_->draw();
   const glm::dvec2 centre(m.centre.x(), m.centre.y());

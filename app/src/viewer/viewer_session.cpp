@@ -376,7 +376,7 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
     Event e{tS, "menu_mode", {}};
     e.fields["mode"] = std::string(interaction::menuModeName(next));
     out.push_back(e);
-  } else if (key == "R") out = layer->setCube(startCube, tS);
+  } else if (key == "R") out = layer->reset(startCube, tS);
   else if (key == "M") config.overlays.markers = !config.overlays.markers;
   else if (key == "V") config.overlays.volume = !config.overlays.volume;
   else if (key == "P") screenshot = true;

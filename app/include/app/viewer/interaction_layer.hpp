@@ -13,6 +13,7 @@
 #include "app/interaction/frame_input.hpp"
 #include "app/interaction/menu.hpp"
 #include "app/interaction/menu_config.hpp"
+#include "app/interaction/seed_contour.hpp"
 #include "engine/camera.hpp"
 #include "engine/overlay.hpp"
 
@@ -38,6 +39,9 @@ class InteractionLayer {
   // The box the volume is drawn in: the cube (it carries the scan).
   [[nodiscard]] const interaction::VirtualCube& cube() const { return cube_.cube(); }
   interaction::EventList setCube(const interaction::VirtualCube& cube, double tS) { return cube_.setCube(cube, tS); }
+  // Back to the start: the given cube, no seeds, no contour.
+  interaction::EventList reset(const interaction::VirtualCube& cube, double tS);
+  [[nodiscard]] const interaction::SeedContour& contour() const { return contour_; }
 
  private:
   interaction::MenuConfig menuConfig_;
@@ -46,6 +50,7 @@ class InteractionLayer {
   gfx::Intrinsics camera_;
   std::unique_ptr<interaction::Menu> menu_;
   interaction::CubeGrab cube_;
+  interaction::SeedContour contour_;
   ToolMode mode_ = ToolMode::Cube;
 };
 
