@@ -4,6 +4,7 @@ add_library(toolsight_scans STATIC
   src/preflight.cpp
   src/gdcm_support.cpp
   src/scan_header.cpp
+  src/stored_samples.cpp
   src/scan_image.cpp
   src/display.cpp
   src/series_volume.cpp

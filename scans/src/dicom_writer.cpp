@@ -9,12 +9,14 @@
 #include <gdcmTransferSyntax.h>
 #include <gdcmWriter.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 #include <system_error>
 
 #include "gdcm_support.hpp"
+#include "stored_samples.hpp"
 
 namespace ts::scans {
 namespace {
@@ -82,6 +84,26 @@ gdcm::DataSet wrapped(std::uint16_t g, std::uint16_t e, const gdcm::DataSet& ite
   return out;
 }
 
+// RT Dose module (PS3.3 C.8.8.3): physical dose in Gy, Dose Grid Scaling and,
+// for a multi-frame grid, frame offsets of Slice Thickness along the normal.
+void putRtDose(gdcm::DataSet& d, const ScanHeader& h) {
+  put(d, 0x3004, 0x0002, gdcm::VR::CS, "GY");
+  put(d, 0x3004, 0x0004, gdcm::VR::CS, "PHYSICAL");
+  put(d, 0x3004, 0x000A, gdcm::VR::CS, "PLAN");
+  put(d, 0x3004, 0x000E, gdcm::VR::DS, ds(*h.doseGridScaling));
+  if (h.frames > 1) {
+    std::string offsets;
+    for (unsigned f = 0; f < h.frames; ++f)
+      offsets += (f == 0 ? "" : "\\") + ds(f * h.geometry.sliceThickness);
+    put(d, 0x3004, 0x000C, gdcm::VR::DS, offsets);
+    const std::array<std::uint16_t, 2> pointer{0x3004, 0x000C};  // Frame Increment Pointer -> offsets
+    gdcm::DataElement de(gdcm::Tag(0x0028, 0x0009));
+    de.SetVR(gdcm::VR::AT);
+    de.SetByteValue(reinterpret_cast<const char*>(pointer.data()), 4);
+    d.Replace(de);
+  }
+}
+
 }  // namespace
 
 Status writeScanImage(const ScanImage& image, const std::filesystem::path& path, const DicomWriteOptions& o) {
@@ -94,6 +116,13 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     return makeError(name + ": writer supports Bits Allocated 8, 16, 32");
   const std::size_t samples = static_cast<std::size_t>(h.rows) * h.columns * h.frames * image.samples;
   if (image.values.size() != samples) return makeError(name + ": value count does not match the header");
+  const gdcm::TransferSyntax::TSType syntax = gdcm::TransferSyntax::GetTSType(o.transferSyntaxUid.c_str());
+  if (syntax != gdcm::TransferSyntax::ExplicitVRLittleEndian &&
+      syntax != gdcm::TransferSyntax::ImplicitVRLittleEndian &&
+      syntax != gdcm::TransferSyntax::ExplicitVRBigEndian)
+    return makeError(name + ": writer supports transfer syntaxes " + kExplicitVrLittleEndian + ", " +
+                     kImplicitVrLittleEndian + " and " + kExplicitVrBigEndian + ", not " +
+                     o.transferSyntaxUid);
 
   // Stored values.
   const std::size_t bytesPer = h.bitsAllocated / 8;
@@ -102,6 +131,7 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   const double hi = h.pixelSigned ? std::ldexp(1.0, static_cast<int>(h.bitsStored) - 1) - 1.0
                                   : std::ldexp(1.0, static_cast<int>(h.bitsStored)) - 1.0;
   const bool grey = image.samples == 1;
+  const double scale = grey ? h.valueScale() : 1.0;
   // Enhanced multi-frame: Shared and Per-frame Functional Groups instead of the
   // classic geometry and rescale tags.
   const bool enhanced = h.frames > 1 && h.framePositions.size() == h.frames;
@@ -110,7 +140,8 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   for (std::size_t i = 0; i < samples; ++i) {
     const double slope = perFrameRescale ? h.frameRescale[i / perFrame][0] : h.rescaleSlope;
     const double intercept = perFrameRescale ? h.frameRescale[i / perFrame][1] : h.rescaleIntercept;
-    double stored = grey ? std::round((image.values[i] - intercept) / slope) : std::round(image.values[i]);
+    double stored =
+        grey ? std::round((image.values[i] / scale - intercept) / slope) : std::round(image.values[i]);
     if (grey && h.paddingValue && image.isPadding(i)) stored = *h.paddingValue;
     if (stored < lo || stored > hi)
       return makeError(name + ": value " + std::to_string(image.values[i]) + " does not fit " +
@@ -127,9 +158,14 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     }
   }
 
+  const gdcm::VR pixelVr = h.bitsAllocated == 8 ? gdcm::VR::OB : gdcm::VR::OW;
+  if (syntax == gdcm::TransferSyntax::ExplicitVRBigEndian)
+    detail::reorderWideBigEndianSamples(pixels, detail::vrUnitBytes(pixelVr),
+                                        static_cast<unsigned>(bytesPer));
+
   gdcm::Writer writer;
   gdcm::File& file = writer.GetFile();
-  file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  file.GetHeader().SetDataSetTransferSyntax(syntax);
   gdcm::DataSet& d = file.GetDataSet();
   put(d, 0x0008, 0x0008, gdcm::VR::CS, o.imageType);
   put(d, 0x0008, 0x0016, gdcm::VR::UI, h.sopClassUid);
@@ -230,8 +266,9 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     if (h.modality == "CT") put(d, 0x0028, 0x1054, gdcm::VR::LO, "HU");
   }
   if (h.modality == "DX") put(d, 0x0008, 0x0068, gdcm::VR::CS, "FOR PRESENTATION");
+  if (h.modality == "RTDOSE" && h.doseGridScaling) putRtDose(d, h);
   gdcm::DataElement pd(gdcm::Tag(0x7FE0, 0x0010));
-  pd.SetVR(h.bitsAllocated == 8 ? gdcm::VR::OB : gdcm::VR::OW);
+  pd.SetVR(pixelVr);
   if (pixels.size() % 2 != 0) pixels.push_back('\0');
   pd.SetByteValue(pixels.data(), static_cast<std::uint32_t>(pixels.size()));
   d.Replace(pd);

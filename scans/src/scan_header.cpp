@@ -220,6 +220,13 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   }
   if (h.rescaleSlope == 0.0 || !std::isfinite(h.rescaleSlope) || !std::isfinite(h.rescaleIntercept))
     return makeError("Rescale Slope/Intercept invalid");
+  if (h.modality == "RTDOSE" && ds.FindDataElement(gdcm::Tag(0x3004, 0x000E))) {
+    const auto scaling = firstNumber(ds, gdcm::Tag(0x3004, 0x000E));
+    if (!scaling || *scaling <= 0.0 || !std::isfinite(*scaling))
+      return makeError("Dose Grid Scaling (3004,000e) \"" + stringValue(ds, gdcm::Tag(0x3004, 0x000E)) +
+                       "\" is not a positive number");
+    h.doseGridScaling = *scaling;
+  }
 
   const auto wc = numberValues(ds, gdcm::Tag(0x0028, 0x1050));
   const auto ww = numberValues(ds, gdcm::Tag(0x0028, 0x1051));

@@ -10,12 +10,14 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 
 #include "core/log.hpp"
 #include "gdcm_support.hpp"
 #include "preflight.hpp"
 #include "scan_header_parse.hpp"
 #include "scan_image_decode.hpp"
+#include "stored_samples.hpp"
 
 namespace ts::scans {
 namespace {
@@ -28,7 +30,6 @@ std::uint64_t storedBytes(const ScanHeader& h) {
   return (samples * h.bitsAllocated + 7) / 8;
 }
 
-// Reads one stored sample: mask to Bits Stored at High Bit, sign-extend.
 }  // namespace
 
 namespace detail {
@@ -36,49 +37,6 @@ unsigned OpenedImage::outputSamples() const { return header.isColour() ? 3u : 1u
 }  // namespace detail
 
 namespace {
-
-struct SampleDecoder {
-  unsigned bitsAllocated;
-  unsigned bitsStored;
-  unsigned shift;
-  bool isSigned;
-  std::uint32_t mask;
-
-  explicit SampleDecoder(const gdcm::PixelFormat& pf)
-      : bitsAllocated(pf.GetBitsAllocated()),
-        bitsStored(pf.GetBitsStored()),
-        shift(pf.GetHighBit() + 1u - pf.GetBitsStored()),
-        isSigned(pf.GetPixelRepresentation() == 1),
-        mask(pf.GetBitsStored() >= 32 ? 0xFFFFFFFFu : ((1u << pf.GetBitsStored()) - 1u)) {}
-
-  [[nodiscard]] double decode(std::uint32_t raw) const {
-    const std::uint32_t v = (raw >> shift) & mask;
-    if (isSigned && bitsStored < 32 && (v & (1u << (bitsStored - 1))) != 0) {
-      return static_cast<double>(static_cast<std::int64_t>(v) - (std::int64_t{1} << bitsStored));
-    }
-    if (isSigned && bitsStored == 32) return static_cast<double>(static_cast<std::int32_t>(v));
-    return static_cast<double>(v);
-  }
-};
-
-std::uint32_t rawSample(const char* buf, std::size_t i, unsigned bitsAllocated) {
-  switch (bitsAllocated) {
-    case 1:
-      return (static_cast<unsigned char>(buf[i / 8]) >> (i % 8)) & 1u;
-    case 8:
-      return static_cast<unsigned char>(buf[i]);
-    case 16: {
-      std::uint16_t v;
-      std::memcpy(&v, buf + 2 * i, 2);
-      return v;
-    }
-    default: {
-      std::uint32_t v;
-      std::memcpy(&v, buf + 4 * i, 4);
-      return v;
-    }
-  }
-}
 
 float clampToFloat(double v) { return static_cast<float>(v); }
 
@@ -179,9 +137,13 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
                 std::to_string(h.frames) + " pixels exceeds the 2 GiB limit");
   const gdcm::TransferSyntax ts = o.reader->GetImage().GetTransferSyntax();
   if (!ts.IsEncapsulated() && !pre->deflated) {
+    // Longer is accepted (trailing padding, as other readers do); shorter is not.
     const std::uint64_t need = storedBytes(h);
     const std::uint64_t have = pre->pixelDataLength;
-    if (have != need && have != need + (need % 2)) {
+    if (have > need + (need % 2))
+      ts::log::debug(name + ": Pixel Data has " + std::to_string(have - need) + " bytes beyond the " +
+                     std::to_string(need) + " the image needs (trailing padding, ignored)");
+    if (have < need) {
       return fail("Pixel Data is " + std::to_string(have) +
                   " bytes, Rows×Columns×Frames×SamplesPerPixel×BitsAllocated (" + std::to_string(h.rows) +
                   "×" + std::to_string(h.columns) + "×" + std::to_string(h.frames) + "×" +
@@ -255,15 +217,27 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   }
   if (!got) return fail("decoding the Pixel Data failed (corrupt or truncated data)");
 
-  const SampleDecoder dec(pf);
+  // The file's own buffer is in GDCM's order for the file's transfer syntax;
+  // a codec's or the palette's output is little endian.
+  const bool fileBuffer = decoded == &image;
+  const gdcm::TransferSyntax bufferSyntax =
+      fileBuffer ? ts : gdcm::TransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+  const gdcm::DataSet& ds = o.reader->GetFile().GetDataSet();
+  const gdcm::VR pixelVr = ds.FindDataElement(gdcm::Tag(0x7FE0, 0x0010))
+                               ? ds.GetDataElement(gdcm::Tag(0x7FE0, 0x0010)).GetVR()
+                               : gdcm::VR(gdcm::VR::OB);
+  const detail::StoredSamples stored = detail::hostOrderSamples(
+      std::span<char>(buffer.data(), bufLen), bufferSyntax, pixelVr,
+      {pf.GetBitsAllocated(), pf.GetBitsStored(), pf.GetHighBit(), pf.GetPixelRepresentation() == 1});
   info.samples = spp;
   info.sampleBits = pf.GetBitsStored();
   info.anyPadding = false;
   const std::size_t perFrame = static_cast<std::size_t>(h.rows) * h.columns;
   const bool planar = spp == 3 && decoded->GetPlanarConfiguration() == 1;
   const bool grey = spp == 1;
-  const double slopeAll = grey ? h.rescaleSlope : 1.0;
-  const double interceptAll = grey ? h.rescaleIntercept : 0.0;
+  const double scale = grey ? h.valueScale() : 1.0;
+  const double slopeAll = grey ? h.rescaleSlope * scale : 1.0;
+  const double interceptAll = grey ? h.rescaleIntercept * scale : 0.0;
   const bool padded = grey && h.paddingValue.has_value() && padding != nullptr;
   double padLo = 0, padHi = 0;
   if (padded) {
@@ -271,27 +245,22 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
     padHi = std::max(*h.paddingValue, h.paddingRangeLimit.value_or(*h.paddingValue));
   }
   const unsigned ba = pf.GetBitsAllocated();
-  const char* raw = buffer.data();
   // Enhanced multi-frame: each frame's own Rescale Slope/Intercept when the file gives them.
   const bool perFrameRescale = grey && h.frameRescale.size() == h.frames;
-  if (grey && !padded && ba == 16 && dec.shift == 0 && !perFrameRescale) {
+  if (grey && !padded && ba == 16 && stored.shift() == 0 && !perFrameRescale) {
     // Fast path for the common 16-bit grey case.
-    for (std::size_t i = 0; i < pixels; ++i) {
-      std::uint16_t v;
-      std::memcpy(&v, raw + 2 * i, 2);
-      values[i] = clampToFloat(dec.decode(v) * slopeAll + interceptAll);
-    }
+    for (std::size_t i = 0; i < pixels; ++i) values[i] = clampToFloat(stored[i] * slopeAll + interceptAll);
   } else {
     for (std::size_t f = 0; f < h.frames; ++f) {
-      const double slope = perFrameRescale ? h.frameRescale[f][0] : slopeAll;
-      const double intercept = perFrameRescale ? h.frameRescale[f][1] : interceptAll;
+      const double slope = perFrameRescale ? h.frameRescale[f][0] * scale : slopeAll;
+      const double intercept = perFrameRescale ? h.frameRescale[f][1] * scale : interceptAll;
       for (std::size_t p = 0; p < perFrame; ++p) {
         bool isPad = false;
         for (std::size_t c = 0; c < spp; ++c) {
           const std::size_t src = planar ? f * perFrame * 3 + c * perFrame + p : (f * perFrame + p) * spp + c;
-          const double stored = dec.decode(rawSample(raw, src, ba));
-          if (padded && stored >= padLo && stored <= padHi) isPad = true;
-          values[(f * perFrame + p) * spp + c] = clampToFloat(stored * slope + intercept);
+          const double value = stored[src];
+          if (padded && value >= padLo && value <= padHi) isPad = true;
+          values[(f * perFrame + p) * spp + c] = clampToFloat(value * slope + intercept);
         }
         if (padded) {
           padding[f * perFrame + p] = isPad ? 1 : 0;

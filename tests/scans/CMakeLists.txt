@@ -11,3 +11,10 @@ toolsight_test(NAME test_scans
   LABELS unit)
 # The CLI tests run the real binary.
 add_dependencies(test_scans toolsight)
+
+# Pixel Data byte order, length rule and RT dose scaling: library only, so it
+# builds without the toolsight binary.
+toolsight_test(NAME test_scans_encoding
+  SOURCES test_pixel_encoding.cpp
+  LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
+  LABELS unit)

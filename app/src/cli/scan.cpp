@@ -60,6 +60,7 @@ Json imageJson(const sc::ScanImage& im) {
   j["bits_stored"] = h.bitsStored;
   j["signed"] = h.pixelSigned;
   j["rescale"] = Json::array({h.rescaleSlope, h.rescaleIntercept});
+  if (h.doseGridScaling) j["dose_grid_scaling"] = *h.doseGridScaling;  // min/max/mean are in Gy
   j["window"] = Json::array({w.centre, w.width});
   j["window_source"] = windowSource(h);
   j["min"] = s.min;

@@ -1,7 +1,8 @@
 #pragma once
-// Writes a ScanImage back to a DICOM Part 10 file with GDCM (explicit VR
-// little endian). Used by the phantom and by tests that need files of a
-// particular kind (MONOCHROME1, 32-bit signed, multi-frame, RGB, ...).
+// Writes a ScanImage back to a DICOM Part 10 file with GDCM, in one of the
+// three native transfer syntaxes. Used by the phantom and by tests that need
+// files of a particular kind (MONOCHROME1, 32-bit signed, multi-frame, RGB,
+// big endian, RT dose, ...).
 #include <filesystem>
 #include <string>
 
@@ -20,10 +21,20 @@ struct DicomWriteOptions {
   std::string imageType = "ORIGINAL\\PRIMARY";
   std::string viewPosition;        // DX: "AP", "LL"
   std::string patientOrientation;  // DX: "L\F"
+  // Explicit VR Little Endian (default), Implicit VR Little Endian
+  // (kImplicitVrLittleEndian) or Explicit VR Big Endian (kExplicitVrBigEndian).
+  std::string transferSyntaxUid = "1.2.840.10008.1.2.1";
 };
 
-// Stored value = (value - intercept) / slope, rounded; padding pixels get the
-// header's paddingValue. Values that do not fit Bits Stored are an error.
+inline constexpr const char* kImplicitVrLittleEndian = "1.2.840.10008.1.2";
+inline constexpr const char* kExplicitVrLittleEndian = "1.2.840.10008.1.2.1";
+inline constexpr const char* kExplicitVrBigEndian = "1.2.840.10008.1.2.2";
+
+// Stored value = (value / doseGridScaling - intercept) / slope, rounded
+// (doseGridScaling 1 unless set); padding pixels get the header's
+// paddingValue. Values that do not fit Bits Stored are an error. Samples
+// wider than 8 bits are written as big-endian values of Bits Allocated in
+// Explicit VR Big Endian.
 // Writes to `path` via a temporary name and a rename.
 Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
                       const DicomWriteOptions& options = {});

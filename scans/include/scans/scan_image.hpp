@@ -76,6 +76,9 @@ struct ScanHeader {
 
   double rescaleSlope = 1.0;
   double rescaleIntercept = 0.0;
+  // Dose Grid Scaling (3004,000E) of an RT Dose (modality RTDOSE): dose in
+  // Dose Units (Gy) per modality unit. Absent for other modalities.
+  std::optional<double> doseGridScaling;
   std::optional<Window> window;  // first centre/width pair in the file
   std::optional<VoiLut> voiLut;
   // Pixel Padding Value (0028,0120) and Range Limit (0028,0121), stored values.
@@ -96,12 +99,16 @@ struct ScanHeader {
   // Display convention: MONOCHROME1 shows high values dark.
   [[nodiscard]] bool invertedForDisplay() const { return photometric == "MONOCHROME1"; }
   [[nodiscard]] bool isColour() const { return samplesPerPixel == 3 || photometric == "PALETTE COLOR"; }
+  // Factor from modality values (stored × slope + intercept) to the values a
+  // ScanImage holds: Dose Grid Scaling for RT Dose, else 1.
+  [[nodiscard]] double valueScale() const { return doseGridScaling.value_or(1.0); }
   // Series/study date for ordering: SeriesDate, else StudyDate, else ContentDate.
   [[nodiscard]] std::string bestDate() const;
 };
 
 // A decoded image. Grey images hold modality values (stored × slope +
-// intercept, e.g. HU for CT); colour images hold R,G,B samples after
+// intercept, e.g. HU for CT; for RT Dose times Dose Grid Scaling, i.e. Gy);
+// colour images hold R,G,B samples after
 // conversion to RGB (no rescale), interleaved.
 struct ScanImage {
   ScanHeader header;
