@@ -68,10 +68,6 @@ class StoredSamples {
       return static_cast<double>(static_cast<std::int64_t>(v) - (std::int64_t{1} << bitsStored_));
     return static_cast<double>(v);
   }
-  // True when raw() is already the stored value (no shift, no mask, no sign).
-  [[nodiscard]] bool unsignedFullWidth() const {
-    return !isSigned_ && shift_ == 0 && bitsStored_ == bitsAllocated_;
-  }
   [[nodiscard]] unsigned shift() const { return shift_; }
 
  private:

@@ -114,6 +114,23 @@ ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<doubl
   return im;
 }
 
+ScanImage rtDoseGrid(const std::vector<std::int64_t>& stored, double doseGridScaling, unsigned columns,
+                     unsigned rows, unsigned frames) {
+  ScanImage im = syntheticSlice(columns, rows, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 1);
+  ScanHeader& h = im.header;
+  h.modality = "RTDOSE";
+  h.sopClassUid = "1.2.840.10008.5.1.4.1.1.481.2";  // RT Dose Storage
+  h.bitsAllocated = h.bitsStored = 32;
+  h.highBit = 31;
+  h.pixelSigned = false;
+  h.frames = frames;
+  h.doseGridScaling = doseGridScaling;
+  im.values.clear();
+  for (std::int64_t v : stored)
+    im.values.push_back(static_cast<float>(static_cast<double>(v) * doseGridScaling));
+  return im;
+}
+
 std::string reencode(const fs::path& in, const fs::path& out, const std::string& tsUid) {
   const gdcm::TransferSyntax ts = gdcm::TransferSyntax::GetTSType(tsUid.c_str());
   if (ts == gdcm::TransferSyntax::TS_END) return "unknown transfer syntax " + tsUid;

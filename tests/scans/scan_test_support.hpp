@@ -23,6 +23,11 @@ ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<doubl
                          const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir,
                          int instance, const std::string& seriesUid = "1.2.3.4.1");
 
+// A multi-frame 32-bit unsigned RT dose grid (modality RTDOSE, RT Dose
+// Storage) of the given stored values and Dose Grid Scaling; values in Gy.
+ScanImage rtDoseGrid(const std::vector<std::int64_t>& stored, double doseGridScaling, unsigned columns,
+                     unsigned rows, unsigned frames);
+
 // Re-encodes `in` into `out` with the given transfer syntax UID using
 // gdcm::ImageChangeTransferSyntax (image codecs) or gdcm::Writer (deflate,
 // implicit, big endian). Returns "" or the reason it failed.

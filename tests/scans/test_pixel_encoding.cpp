@@ -228,11 +228,7 @@ TEST_P(RtDose, DoseGridScalingGivesGy) {
   const std::vector<std::int64_t> stored = {795000,  1254000, 0x00120160, 1000000, 999999,  800001,
                                             1249000, 1031000, 803000,     798000,  1250000, 1027000};
   constexpr double kScaling = 1.0e-5;  // Gy per stored unit
-  ScanImage im = imageOf(32, false, 1, stored, 3, 2, 2);
-  im.header.modality = "RTDOSE";
-  im.header.sopClassUid = "1.2.840.10008.5.1.4.1.1.481.2";  // RT Dose Storage
-  im.header.doseGridScaling = kScaling;
-  for (std::size_t i = 0; i < stored.size(); ++i) im.values[i] = static_cast<float>(stored[i] * kScaling);
+  const ScanImage im = test::rtDoseGrid(stored, kScaling, 3, 2, 2);
   const fs::path f = test::tempDir(std::string("rtdose-") + GetParam().label) / "dose";
   DicomWriteOptions options;
   options.transferSyntaxUid = GetParam().uid;

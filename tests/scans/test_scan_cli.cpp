@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "scan_test_support.hpp"
+#include "scans/dicom_writer.hpp"
 #include "scans/display.hpp"
 #include "scans/phantom.hpp"
 #include "scans/series_volume.hpp"
@@ -49,6 +50,27 @@ TEST(ScanCli, InfoJsonOnOneFile) {
   EXPECT_DOUBLE_EQ(j["max"].get<double>(), s.max);
   EXPECT_NEAR(j["mean"].get<double>(), s.mean, 1e-9);
   EXPECT_EQ(s.min, -1000.0);  // padding (-1024) excluded
+}
+
+// An RT dose grid in explicit VR big endian: values in Gy (stored × Dose Grid Scaling).
+TEST(ScanCli, InfoJsonOnAnRtDoseGridAppliesDoseGridScaling) {
+  const fs::path f = test::tempDir("cli-rtdose") / "dose";
+  DicomWriteOptions options;
+  options.transferSyntaxUid = kExplicitVrBigEndian;
+  ASSERT_TRUE(
+      writeScanImage(test::rtDoseGrid({795000, 1254000, 0x00120160, 1000000}, 2.0e-5, 2, 1, 2), f, options)
+          .ok());
+  std::string out;
+  ASSERT_EQ(tool("scan info --json " + q(f), out), 0) << out;
+  const Json j = Json::parse(out);
+  EXPECT_EQ(j["modality"], "RTDOSE");
+  EXPECT_EQ(j["frames"], 2);
+  EXPECT_EQ(j["bits_allocated"], 32);
+  ASSERT_TRUE(j.contains("dose_grid_scaling")) << out;
+  EXPECT_EQ(j.at("dose_grid_scaling").get<double>(), 2.0e-5);
+  EXPECT_NEAR(j["min"].get<double>(), 15.9, 1e-5);   // 795 000 × 2e-5 Gy
+  EXPECT_NEAR(j["max"].get<double>(), 25.08, 1e-5);  // 1 254 000 × 2e-5 Gy
+  EXPECT_NEAR(j["mean"].get<double>(), (15.9 + 25.08 + 23.6 + 20.0) / 4.0, 1e-5);
 }
 
 TEST(ScanCli, InfoJsonOnThePatientFolder) {
