@@ -20,7 +20,7 @@ target_link_libraries(toolsight PRIVATE toolsight_app CLI11::CLI11 toolsight_war
 
 # Module folders: each owns its CMakeLists.txt, which adds its sources to
 # toolsight_app (library code) and to toolsight (its src/cli/<name>.cpp).
-foreach(module scene calib render vision sim interaction viewer report scanview)
+foreach(module scene calib render vision sim input interaction viewer report scanview)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

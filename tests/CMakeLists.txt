@@ -20,7 +20,7 @@ function(toolsight_test)
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
-foreach(suite core engine render window scene calib scans scanview vision sim interaction viewer bench)
+foreach(suite core engine render window scene calib scans scanview vision sim input interaction viewer bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

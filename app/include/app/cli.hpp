@@ -22,6 +22,7 @@ void registerCalibrate(CLI::App& app, Outcome& outcome);
 void registerTrack(CLI::App& app, Outcome& outcome);
 void registerSim(CLI::App& app, Outcome& outcome);
 void registerReport(CLI::App& app, Outcome& outcome);
+void registerSwitch(CLI::App& app, Outcome& outcome);  // `switch SOURCE`: the handle switch's changes as JSON lines
 // Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 

@@ -18,6 +18,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerTrack(app, outcome);
   registerSim(app, outcome);
   registerReport(app, outcome);
+  registerSwitch(app, outcome);
 }
 
 }  // namespace ts::cli
