@@ -26,7 +26,7 @@ struct SerialSwitchOptions {
   RadioParams radio;
   BackoffParams backoff;
   int waitSliceMs = 20;  // longest blocking wait of the reader (bounds shutdown and tick latency)
-  ClockMs clock;         // empty: steadyClockMs()
+  ClockMs clock;         // called from the reader thread too; empty: steadyClockMs()
 };
 
 class SerialSwitch final : public SwitchSource {
