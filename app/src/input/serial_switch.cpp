@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/log.hpp"
-
 namespace ts::input {
 
 namespace {
@@ -51,7 +49,7 @@ void SerialSwitch::readOnce() {
   const std::lock_guard lock(mutex_);
   if (!n) {
     backoff_.closedAt(now);
-    pendingLog_.push_back(n.message() + "; reopening with back-off");
+    pendingLog_.emplace_back(log::Level::Warn, n.message() + "; reopening with back-off");
     decoder_.tick(now, pending_);
     return;
   }
@@ -65,7 +63,7 @@ void SerialSwitch::tryReopen() {
       backoff_.succeeded();
       const std::lock_guard lock(mutex_);
       ++reopenCount_;
-      pendingLog_.push_back(options_.device + ": reopened");
+      pendingLog_.emplace_back(log::Level::Info, options_.device + ": reopened");
       return;
     }
     backoff_.failedAt(now);
@@ -79,14 +77,14 @@ void SerialSwitch::tryReopen() {
 
 SwitchChanges SerialSwitch::poll(double /*nowMs*/) {
   SwitchChanges changes;
-  std::vector<std::string> messages;
+  std::vector<std::pair<log::Level, std::string>> messages;
   {
     const std::lock_guard lock(mutex_);
     changes.swap(pending_);
     messages.swap(pendingLog_);
     reported_ = decoder_.state();
   }
-  for (const std::string& m : messages) log::warn("switch: " + m);
+  for (const auto& [level, m] : messages) log::write(level, "switch: " + m);
   for (const SwitchChange& c : changes) {
     if (c.kind == SwitchChange::Kind::LinkLost)
       log::warn("switch: " + options_.device + ": " + std::string(kLinkLostWarning) + " (no valid byte for " +

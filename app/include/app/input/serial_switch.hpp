@@ -11,11 +11,13 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "app/input/radio_decoder.hpp"
 #include "app/input/serial_port.hpp"
 #include "app/input/switch_source.hpp"
+#include "core/log.hpp"
 #include "core/result.hpp"
 
 namespace ts::input {
@@ -63,8 +65,8 @@ class SerialSwitch final : public SwitchSource {
   mutable std::mutex mutex_;  // guards the fields below
   RadioDecoder decoder_;
   SwitchChanges pending_;
-  std::vector<std::string> pendingLog_;
-  interaction::SwitchState reported_;  // state after the changes poll() returned
+  std::vector<std::pair<log::Level, std::string>> pendingLog_;  // written by poll(), on the caller's thread
+  interaction::SwitchState reported_;                           // state after the changes poll() returned
   int reopenCount_ = 0;
 
   std::atomic<bool> stop_{false};
