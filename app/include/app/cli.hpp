@@ -24,6 +24,8 @@ void registerSim(CLI::App& app, Outcome& outcome);
 void registerReport(CLI::App& app, Outcome& outcome);
 void registerView(CLI::App& app, Outcome& outcome);
 void registerContour(CLI::App& app, Outcome& outcome);
+void registerSwitch(CLI::App& app, Outcome& outcome);  // `switch SOURCE`: the handle switch's changes as JSON lines
+// Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 
 }  // namespace ts::cli

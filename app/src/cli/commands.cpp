@@ -20,6 +20,7 @@ void registerAll(CLI::App& app, Outcome& outcome) {
   registerReport(app, outcome);
   registerView(app, outcome);
   registerContour(app, outcome);
+  registerSwitch(app, outcome);
 }
 
 }  // namespace ts::cli
