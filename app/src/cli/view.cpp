@@ -100,7 +100,7 @@ void registerView(CLI::App& app, Outcome& outcome) {
   sub->add_option("--tools", a->tools, "tools.toml");
   sub->add_option("--scans", a->scans, "scans folder for the scan view");
   sub->add_option("--volume", a->volume, "volume in the cube's box: phantom:ct, phantom:mr or a series folder");
-  sub->add_option("--switch", a->switchSource, "serial:/dev/ttyUSB0[,BAUD], keyboard or none (sim: its script)");
+  sub->add_option("--switch", a->switchSource, "auto (sim: its scripted presses, else keyboard), serial:/dev/ttyUSB0[,BAUD], keyboard[:K1,K2] or none");
   sub->add_option("--pointer-tool", a->pointerTool, "the tool that points (default: the grasper)");
   sub->add_option("--menu", a->menu, "dwell, switch or gesture")->default_str("dwell");
   sub->add_option("--out", a->out, "output folder for --headless");

@@ -16,6 +16,8 @@
 #include "app/render/engine_camera.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
+#include "app/input/key_switch.hpp"
+#include "app/input/switch_spec.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -57,6 +59,16 @@ glm::mat4 toGlm(const Eigen::Matrix4d& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) g[c][r] = static_cast<float>(m(r, c));
   return g;
+}
+
+// The switch's name for a key (input::KeyBindings: "Space", "Backspace", "Enter", "F1".."F12", "A".."Z").
+std::string switchKeyName(int key) {
+  if (key == GLFW_KEY_SPACE) return "Space";
+  if (key == GLFW_KEY_BACKSPACE) return "Backspace";
+  if (key == GLFW_KEY_ENTER) return "Enter";
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('A' + (key - GLFW_KEY_A)));
+  return "";
 }
 
 // The scripted or typed key for a GLFW key code ("" for keys the viewer does not map).
@@ -134,7 +146,11 @@ struct ViewerSession::Impl {
   double lastTS = 0;
   double nextToolEventT = 0;
   std::vector<int> toolVisible;  // -1 unknown, 0 lost, 1 visible
-  interaction::SwitchState keySwitch, lastSwitch;
+  // The handle switch: the source's own script (sim:), or a serial radio / the keyboard / none.
+  bool scriptedSwitch = false;
+  std::unique_ptr<input::SwitchSource> switchSource;
+  input::KeySwitch* keySwitch = nullptr;  // when switchSource is the keyboard (or a pedal)
+  interaction::SwitchState lastSwitch;
   bool firstSwitch = true;
   std::deque<double> recentStamps;  // stream times of the last frames (fps)
   vision::TrackedFrame lastFrame;
@@ -193,14 +209,11 @@ Status ViewerSession::Impl::setUp() {
       if (config.out.empty()) config.out = "out";
     }
   }
-  const bool fileLike = config.source.rfind("sim:", 0) == 0 ||
-                        (config.source.rfind("cam:", 0) != 0 && config.source.rfind("/dev/video", 0) != 0 &&
-                         config.source.rfind("gst:", 0) != 0);
-  lockstep = config.lockstep || (!windowed && fileLike);
-
   auto src = openViewerSource(config.source, config);
   if (!src) return src.error();
   source = std::move(*src);
+  // Headless, a file or the simulator is played in lock-step (deterministic); a live source never waits.
+  lockstep = config.lockstep || (!windowed && !source.frames->live());
   if (!config.calibration.empty()) {
     auto cam = vision::loadIntrinsics(config.calibration);
     if (!cam) return cam.error();
@@ -223,6 +236,15 @@ Status ViewerSession::Impl::setUp() {
       }
   if (pointerTool.empty() && !tools.empty()) pointerTool = tools.front().name;
   toolVisible.assign(tools.size(), -1);
+  scriptedSwitch = config.switchSource == "auto" && source.switchAt;
+  if (!scriptedSwitch) {
+    auto spec = input::parseSwitchSource(config.switchSource == "auto" ? "keyboard" : config.switchSource);
+    if (!spec) return makeError("--switch: " + spec.message());
+    auto sw = input::openSwitchSource(*spec);
+    if (!sw) return sw.error();
+    switchSource = std::move(*sw);
+    keySwitch = dynamic_cast<input::KeySwitch*>(switchSource.get());
+  }
 
   gfx::ContextOptions o;
   o.presentation = windowed;
@@ -352,8 +374,7 @@ void ViewerSession::Impl::handleKeys(double tS) {
   while (!keys.keys.empty()) {
     const auto [key, pressed] = keys.keys.front();
     keys.keys.pop_front();
-    if (key == GLFW_KEY_SPACE) keySwitch.button1 = pressed;
-    if (key == GLFW_KEY_BACKSPACE) keySwitch.button2 = pressed;
+    if (keySwitch) keySwitch->keyEvent(switchKeyName(key), pressed, frames::steadyNowMs());
     if (!pressed) continue;
     if (key == GLFW_KEY_ESCAPE) quit = true;
     else if (key == GLFW_KEY_SLASH) config.overlays.help = !config.overlays.help;  // '?' on US layouts
@@ -431,7 +452,13 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
   if (!stale) {
     lastTS = tS;
     handleKeys(tS);
-    const interaction::SwitchState sw = source.switchAt ? source.switchAt(frame.timeMs / 1000.0) : keySwitch;
+    interaction::SwitchState sw;
+    if (scriptedSwitch) {
+      sw = source.switchAt(frame.timeMs / 1000.0);
+    } else if (switchSource) {
+      (void)switchSource->poll(frames::steadyNowMs());
+      sw = switchSource->state();
+    }
     logFrameEvents(tS, frame.states, sw);
     writeEvents(layer->update(frameInput(frame, tS, sw)));
     recentStamps.push_back(frame.timeMs);
@@ -705,7 +732,7 @@ Result<SessionSummary> ViewerSession::Impl::run() {
   summary.stats = stats;
   summary.eventsByType = events.countsByType();
   if (surgeon->lateAllocations() > 0)
-    log::warn("view: " + std::to_string(surgeon->lateAllocations()) + " GPU allocations after warm-up");
+    log::info("view: " + std::to_string(surgeon->lateAllocations()) + " GPU buffer growths after the first frames");
   return summary;
 }
 

@@ -37,7 +37,8 @@ struct ViewerConfig {
   std::string source;          // SOURCE: cam:N, /dev/videoN, a video file, an image directory, gst:..., sim:SCRIPT.toml
   std::string calibration;     // camera YAML; optional with sim: (the simulator's own camera)
   std::string tools;           // tools.toml
-  std::string switchSource = "keyboard";  // serial:/dev/ttyUSB0[,BAUD], keyboard, none; sim: its scripted presses
+  // auto (sim: its scripted presses, else the keyboard), serial:/dev/ttyUSB0[,BAUD], keyboard[:K1,K2], none
+  std::string switchSource = "auto";
   std::string pointerTool;     // the tool that points (menus, grabs); empty: the tool whose role is grasper
   interaction::MenuConfig menu = interaction::MenuConfig::defaults();  // the [menu] table (docs/MENUS.md)
   std::string scans;           // scans folder (catalogue) for the scan view; empty: none
