@@ -136,7 +136,7 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
     return {};
   });
   TableReader sw(sourceName, "switch.", baseDir);
-  sw.path("source", c.switchSource);
+  sw.text("source", c.switchSource);
   TableReader cube(sourceName, "cube.", baseDir);
   cube.custom("centre_mm", [&](const toml::node& n) -> Status {
     const toml::array* a = n.as_array();

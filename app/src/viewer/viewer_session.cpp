@@ -51,7 +51,7 @@ constexpr PipelineTiming kTiming;
 
 const std::vector<std::string> kKeyHelp = {
     "Esc  quit",          "?  this help",       "Space  switch button 1", "Backspace  switch button 2",
-    "C  contour mode",    "B  cube mode",       "G  next menu system",    "R  reset cube and contour",
+    "C  contour mode",    "B  cube mode",       "G  gesture menu on/off",    "R  reset cube and contour",
     "M  tool markers on/off", "V  volume on/off", "P  screenshot (PNG)"};
 
 glm::mat4 toGlm(const Eigen::Matrix4d& m) {
@@ -392,7 +392,11 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
   if (key == "C") layer->setMode(ToolMode::Contour, tS, out);
   else if (key == "B") layer->setMode(ToolMode::Cube, tS, out);
   else if (key == "G") {
-    const auto next = static_cast<interaction::MenuMode>((static_cast<int>(layer->menuMode()) + 1) % 3);
+    // Gesture mode and back to the configured ring (dwell when the configuration is gesture).
+    const interaction::MenuMode ring =
+        config.menu.mode == interaction::MenuMode::Gesture ? interaction::MenuMode::Dwell : config.menu.mode;
+    const interaction::MenuMode next =
+        layer->menuMode() == interaction::MenuMode::Gesture ? ring : interaction::MenuMode::Gesture;
     layer->setMenuMode(next);
     Event e{tS, "menu_mode", {}};
     e.fields["mode"] = std::string(interaction::menuModeName(next));
@@ -729,6 +733,7 @@ Result<SessionSummary> ViewerSession::Impl::run() {
   if (auto s = events.finish(); !s) return s.error();
   if (!config.events.empty()) summary.outputs.push_back(config.events);
   summary.frames = stats.framesShown;
+  summary.validationMessages = ctx->validationMessages();
   summary.stats = stats;
   summary.eventsByType = events.countsByType();
   if (surgeon->lateAllocations() > 0)

@@ -22,6 +22,7 @@ struct SessionSummary {
   std::map<std::string, int> eventsByType;
   std::vector<std::string> outputs;  // files written (headless)
   bool deviceLost = false;           // the GPU was lost: the CLI exits with status 4
+  std::uint32_t validationMessages = 0;  // Vulkan validation messages (tests fail on any)
 };
 
 class ViewerSession {

@@ -1,0 +1,126 @@
+#include "app/viewer/viewer_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/viewer/stage_stats.hpp"
+
+namespace ts::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string parseError(const std::string& text) {
+  ViewerConfig c;
+  auto st = parseViewerConfig(text, "v.toml", "/base", c);
+  return st ? std::string("ok") : st.message();
+}
+
+// docs/VIEWER.md points at this file: it must stay loadable and mean what it says.
+TEST(ViewerConfig, TheDemoConfigurationLoads) {
+  const fs::path file = fs::path(TOOLSIGHT_SOURCE_DIR) / "examples/demo/toolsight.toml";
+  ViewerConfig c;
+  auto st = loadViewerConfig(file, c);
+  ASSERT_TRUE(st.ok()) << st.message();
+  const fs::path dir = file.parent_path();
+  EXPECT_EQ(c.source, "sim:" + (dir / "session.toml").lexically_normal().string());
+  EXPECT_EQ(c.tools, (dir / "tools.toml").lexically_normal().string());
+  EXPECT_EQ(c.volume, "phantom:ct");
+  EXPECT_EQ(c.switchSource, "auto");
+  EXPECT_EQ(c.menu.mode, interaction::MenuMode::Dwell);
+  EXPECT_DOUBLE_EQ(c.cube.sideMm, 30.0);
+  EXPECT_DOUBLE_EQ(c.cube.centreMm[2], 80.0);
+  ASSERT_EQ(c.keys.size(), 3u);
+  EXPECT_EQ(c.keys[0].key, "C");
+  EXPECT_DOUBLE_EQ(c.keys[0].tS, 8.0);
+  EXPECT_EQ(c.keys[2].key, "G");
+}
+
+TEST(ViewerConfig, RelativePathsAreTakenFromTheFilesFolderAndSchemesKept) {
+  ViewerConfig c;
+  ASSERT_TRUE(parseViewerConfig("source = \"cam:0\"\ntools = \"t.toml\"\nvolume = \"phantom:mr\"\n"
+                                "calibration = \"/abs/cam.yml\"\n",
+                                "v.toml", "/base", c));
+  EXPECT_EQ(c.source, "cam:0");
+  EXPECT_EQ(c.tools, "/base/t.toml");
+  EXPECT_EQ(c.volume, "phantom:mr");
+  EXPECT_EQ(c.calibration, "/abs/cam.yml");
+}
+
+TEST(ViewerConfig, EveryBadKeyIsOneLineNamingTheFileAndTheKey) {
+  EXPECT_EQ(parseError("colour = 1\n"), "v.toml: colour: unknown key");
+  EXPECT_EQ(parseError("[overlays]\ncolour = true\n"), "v.toml: overlays.colour: unknown key");
+  EXPECT_EQ(parseError("[run]\nframes = \"ten\"\n"), "v.toml: run.frames: expected an integer");
+  EXPECT_EQ(parseError("[run]\nframes = -3\n"), "v.toml: run.frames: -3 is outside [0, 100000000]");
+  EXPECT_EQ(parseError("[run]\nfps = 0\n"), "v.toml: run.fps: 0 is outside [0.1, 1000]");
+  EXPECT_EQ(parseError("[run]\nfps = nan\n"), "v.toml: run.fps: nan is outside [0.1, 1000]");
+  EXPECT_EQ(parseError("[overlays]\nmarkers = 1\n"), "v.toml: overlays.markers: expected true or false");
+  EXPECT_EQ(parseError("run = 3\n"), "v.toml: run: expected a table [run]");
+  EXPECT_EQ(parseError("mode = \"draw\"\n"), "v.toml: mode: expected \"cube\" or \"contour\"");
+  EXPECT_EQ(parseError("[cube]\ncentre_mm = [0, 0, -5]\n"), "v.toml: cube.centre_mm: z must be in front of the camera (> 0)");
+  EXPECT_EQ(parseError("[[run.key]]\nt = 1.0\nkey = \"Q\"\n"),
+            "v.toml: run.key: 'Q' is not a viewer key (C, B, G, R, M, V, P)");
+  EXPECT_EQ(parseError("[[run.key]]\nt = 2.0\nkey = \"C\"\n[[run.key]]\nt = 1.0\nkey = \"B\"\n"),
+            "v.toml: run.key: entries must be in time order");
+  EXPECT_EQ(parseError("[[run.key]]\nkey = \"C\"\n"), "v.toml: run.key: each entry needs t and key");
+  EXPECT_EQ(parseError("source = \n"), "v.toml:1: Error while parsing key-value pair: expected value, saw '\\n'");
+}
+
+TEST(ViewerConfig, AMissingFileOrAFolderIsNamed) {
+  ViewerConfig c;
+  EXPECT_EQ(loadViewerConfig("/nonexistent/toolsight.toml", c).message(), "/nonexistent/toolsight.toml: no such file");
+  EXPECT_EQ(loadViewerConfig(TOOLSIGHT_SOURCE_DIR, c).message(),
+            std::string(TOOLSIGHT_SOURCE_DIR) + ": is a directory, not a TOML file");
+}
+
+// --print-config writes what the file reads back to the same configuration.
+TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
+  ViewerConfig a;
+  ASSERT_TRUE(parseViewerConfig("source = \"sim:/s.toml\"\ntools = \"/t.toml\"\nmode = \"contour\"\n"
+                                "[cube]\nside_mm = 42.5\n[menu]\nmode = \"gesture\"\n[overlays]\nvolume = false\n"
+                                "[run]\nframes = 12\nfps = 25\nheadless = true\n[[run.key]]\nt = 1.5\nkey = \"B\"\n",
+                                "v.toml", "/", a));
+  ViewerConfig b;
+  auto st = parseViewerConfig(toToml(a), "printed", "/", b);
+  ASSERT_TRUE(st.ok()) << st.message() << "\n" << toToml(a);
+  EXPECT_EQ(toToml(b), toToml(a));
+  EXPECT_EQ(b.mode, "contour");
+  EXPECT_DOUBLE_EQ(b.cube.sideMm, 42.5);
+  EXPECT_EQ(b.menu.mode, interaction::MenuMode::Gesture);
+  EXPECT_FALSE(b.overlays.volume);
+  EXPECT_EQ(b.frames, 12);
+  EXPECT_TRUE(b.headless);
+  ASSERT_EQ(b.keys.size(), 1u);
+  EXPECT_EQ(b.keys[0].key, "B");
+}
+
+TEST(ViewerConfig, ValidateNamesWhatIsMissing) {
+  ViewerConfig c;
+  EXPECT_EQ(validate(c).message(), "SOURCE: no source given (on the command line or as source in the config)");
+  c.source = "clip.mp4";
+  EXPECT_EQ(validate(c).message(), "--tools: no tools file given (on the command line or as tools in the config)");
+  c.tools = "t.toml";
+  EXPECT_EQ(validate(c).message(), "--calibration: required for a source other than sim:");
+  c.source = "sim:s.toml";
+  c.headless = true;
+  EXPECT_EQ(validate(c).message(), "--out: a headless run needs an output folder");
+  c.out = "o";
+  EXPECT_TRUE(validate(c).ok());
+}
+
+TEST(StageStats, NearestRankPercentiles) {
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);
+  const Percentiles p = percentiles(v);
+  EXPECT_DOUBLE_EQ(p.median, 50);
+  EXPECT_DOUBLE_EQ(p.p99, 99);
+  EXPECT_DOUBLE_EQ(p.max, 100);
+  EXPECT_EQ(p.count, 100u);
+  EXPECT_DOUBLE_EQ(percentiles({7}).p99, 7);
+  EXPECT_EQ(percentiles({}).count, 0u);
+}
+
+}  // namespace
+}  // namespace ts::viewer
