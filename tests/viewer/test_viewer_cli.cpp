@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "../support/cli_run.hpp"
@@ -26,9 +25,12 @@ std::string dwellScript(double durationS) {
   return "duration_s = " + std::to_string(durationS) +
          "\nfps = 30\nwidth = 640\nheight = 480\n[scene]\nsupersample = 2\n"
          "[[tool]]\nname = \"grasper\"\nkeyframes = [\n"
-         "  { t = 0.0, tip = [-8.0, 4.0, 80.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, false] },\n"
-         "  { t = 0.2, tip = [-8.0, 4.0, 80.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, false] },\n"
-         "  { t = 0.6, tip = [38.2, 0.0, 90.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, false] },\n"
+         "  { t = 0.0, tip = [-8.0, 4.0, 80.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, "
+         "false] },\n"
+         "  { t = 0.2, tip = [-8.0, 4.0, 80.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, "
+         "false] },\n"
+         "  { t = 0.6, tip = [38.2, 0.0, 90.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0, switch = [false, "
+         "false] },\n"
          "]\n";
 }
 
@@ -56,10 +58,11 @@ class ViewCli : public ::testing::Test {
 };
 
 TEST_F(ViewCli, ACameraThatDoesNotExistIsOneLineAndNothingIsWritten) {
-  std::ofstream(dir_ / "cam.yml") << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
-                                     "  data: [500, 0, 319.5, 0, 500, 239.5, 0, 0, 1]\n"
-                                     "distortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n"
-                                     "  data: [0, 0, 0, 0, 0]\nimage_width: 640\nimage_height: 480\n";
+  std::ofstream(dir_ / "cam.yml")
+      << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
+         "  data: [500, 0, 319.5, 0, 500, 239.5, 0, 0, 1]\n"
+         "distortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n"
+         "  data: [0, 0, 0, 0, 0]\nimage_width: 640\nimage_height: 480\n";
   const CliResult r = view({"/dev/video97", "--calibration", (dir_ / "cam.yml").string(), "--tools",
                             (dir_ / "tools.toml").string(), "--headless", "--out", (dir_ / "out").string()});
   EXPECT_EQ(r.status, 2);
@@ -74,13 +77,16 @@ TEST_F(ViewCli, BadFlagsAndConfigurationsAreOneLineExitTwo) {
     std::string err;
   };
   const std::vector<Case> cases = {
-      {{"--config", (dir_ / "bad.toml").string()}, "error: " + (dir_ / "bad.toml").string() + ": overlays.colour: unknown key\n"},
-      {{"--config", (dir_ / "none.toml").string()}, "error: " + (dir_ / "none.toml").string() + ": no such file\n"},
+      {{"--config", (dir_ / "bad.toml").string()},
+       "error: " + (dir_ / "bad.toml").string() + ": overlays.colour: unknown key\n"},
+      {{"--config", (dir_ / "none.toml").string()},
+       "error: " + (dir_ / "none.toml").string() + ": no such file\n"},
       {{"sim:s.toml", "--frames", "0"}, "error: --frames: expected a positive frame count, got 0\n"},
       {{"sim:s.toml", "--menu", "wave"}, "error: --menu: 'wave' is not one of dwell, switch, gesture\n"},
       {{"sim:s.toml", "--fps", "nan"}, "error: --fps: expected a rate in (0, 1000]\n"},
       {{"cam:0", "--size", "64x0"}, "error: --size: expected WxH with sides 16-16384, got '64x0'\n"},
-      {{"sim:s.toml"}, "error: --tools: no tools file given (on the command line or as tools in the config)\n"},
+      {{"sim:s.toml"},
+       "error: --tools: no tools file given (on the command line or as tools in the config)\n"},
   };
   for (const Case& c : cases) {
     const CliResult r = view(c.args);
@@ -97,9 +103,9 @@ TEST_F(ViewCli, DwellingOnCtOpensItOneSecondAfterEnteringAndTheRunRepeatsExactly
   const CliResult ph = runCli(TOOLSIGHT_EXE, {"scan", "phantom", "--out", (dir_ / "patient").string()}, dir_);
   ASSERT_EQ(ph.status, 0) << ph.err;
   auto session = [&](const std::string& out) {
-    const CliResult r = view({"sim:" + (dir_ / "s.toml").string(), "--tools", (dir_ / "tools.toml").string(), "--scans",
-                              (dir_ / "patient").string(), "--headless", "--out", (dir_ / out).string(), "--events",
-                              (dir_ / out / "events.jsonl").string()});
+    const CliResult r = view({"sim:" + (dir_ / "s.toml").string(), "--tools", (dir_ / "tools.toml").string(),
+                              "--scans", (dir_ / "patient").string(), "--headless", "--out",
+                              (dir_ / out).string(), "--events", (dir_ / out / "events.jsonl").string()});
     EXPECT_EQ(r.status, 0) << r.err;
     return readEvents(dir_ / out / "events.jsonl");
   };
@@ -110,7 +116,8 @@ TEST_F(ViewCli, DwellingOnCtOpensItOneSecondAfterEnteringAndTheRunRepeatsExactly
   EXPECT_EQ(a.back()["frames_shown"], 57);
   double entered = -1, activated = -1, opened = -1;
   for (const auto& e : a) {
-    ASSERT_TRUE(e.contains("t") && e["t"].is_number() && e.contains("type") && e["type"].is_string()) << e.dump();
+    ASSERT_TRUE(e.contains("t") && e["t"].is_number() && e.contains("type") && e["type"].is_string())
+        << e.dump();
     if (e["type"] == "menu_entered" && e["item"] == "CT" && entered < 0) entered = e["t"];
     if (e["type"] == "menu_activated" && e["item"] == "CT") activated = e["t"];
     if (e["type"] == "scan_opened" && e["category"] == "CT") opened = e["t"];
@@ -138,13 +145,16 @@ TEST_F(ViewCli, DwellingOnCtOpensItOneSecondAfterEnteringAndTheRunRepeatsExactly
 // A recorded video played to its end: every frame shown once, then a clean stop.
 TEST_F(ViewCli, AVideoFileIsPlayedToItsEndAndStops) {
   std::ofstream(dir_ / "s.toml") << dwellScript(0.5);
-  const CliResult sim = runCli(TOOLSIGHT_EXE, {"sim", (dir_ / "s.toml").string(), "--tools", (dir_ / "tools.toml").string(),
-                                               "--out", (dir_ / "rec").string()}, dir_);
+  const CliResult sim = runCli(TOOLSIGHT_EXE,
+                               {"sim", (dir_ / "s.toml").string(), "--tools", (dir_ / "tools.toml").string(),
+                                "--out", (dir_ / "rec").string()},
+                               dir_);
   ASSERT_EQ(sim.status, 0) << sim.err;
-  const fs::path video = fs::exists(dir_ / "rec" / "video.mp4") ? dir_ / "rec" / "video.mp4" : dir_ / "rec" / "frames";
-  const CliResult r = view({video.string(), "--calibration", (dir_ / "rec" / "camera.yml").string(), "--tools",
-                            (dir_ / "tools.toml").string(), "--headless", "--out", (dir_ / "out").string(), "--events",
-                            (dir_ / "out" / "events.jsonl").string()});
+  const fs::path video =
+      fs::exists(dir_ / "rec" / "video.mp4") ? dir_ / "rec" / "video.mp4" : dir_ / "rec" / "frames";
+  const CliResult r = view({video.string(), "--calibration", (dir_ / "rec" / "camera.yml").string(),
+                            "--tools", (dir_ / "tools.toml").string(), "--headless", "--out",
+                            (dir_ / "out").string(), "--events", (dir_ / "out" / "events.jsonl").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto ev = readEvents(dir_ / "out" / "events.jsonl");
   ASSERT_FALSE(ev.empty());

@@ -1,11 +1,10 @@
-#include "app/viewer/viewer_config.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "app/viewer/stage_stats.hpp"
+#include "app/viewer/viewer_config.hpp"
 
 namespace ts::viewer {
 namespace {
@@ -40,9 +39,10 @@ TEST(ViewerConfig, TheDemoConfigurationLoads) {
 
 TEST(ViewerConfig, RelativePathsAreTakenFromTheFilesFolderAndSchemesKept) {
   ViewerConfig c;
-  ASSERT_TRUE(parseViewerConfig("source = \"cam:0\"\ntools = \"t.toml\"\nvolume = \"phantom:mr\"\n"
-                                "calibration = \"/abs/cam.yml\"\n",
-                                "v.toml", "/base", c));
+  ASSERT_TRUE(
+      parseViewerConfig("source = \"cam:0\"\ntools = \"t.toml\"\nvolume = \"phantom:mr\"\n"
+                        "calibration = \"/abs/cam.yml\"\n",
+                        "v.toml", "/base", c));
   EXPECT_EQ(c.source, "cam:0");
   EXPECT_EQ(c.tools, "/base/t.toml");
   EXPECT_EQ(c.volume, "phantom:mr");
@@ -59,18 +59,21 @@ TEST(ViewerConfig, EveryBadKeyIsOneLineNamingTheFileAndTheKey) {
   EXPECT_EQ(parseError("[overlays]\nmarkers = 1\n"), "v.toml: overlays.markers: expected true or false");
   EXPECT_EQ(parseError("run = 3\n"), "v.toml: run: expected a table [run]");
   EXPECT_EQ(parseError("mode = \"draw\"\n"), "v.toml: mode: expected \"cube\" or \"contour\"");
-  EXPECT_EQ(parseError("[cube]\ncentre_mm = [0, 0, -5]\n"), "v.toml: cube.centre_mm: z must be in front of the camera (> 0)");
+  EXPECT_EQ(parseError("[cube]\ncentre_mm = [0, 0, -5]\n"),
+            "v.toml: cube.centre_mm: z must be in front of the camera (> 0)");
   EXPECT_EQ(parseError("[[run.key]]\nt = 1.0\nkey = \"Q\"\n"),
             "v.toml: run.key: 'Q' is not a viewer key (C, B, G, R, M, V, P)");
   EXPECT_EQ(parseError("[[run.key]]\nt = 2.0\nkey = \"C\"\n[[run.key]]\nt = 1.0\nkey = \"B\"\n"),
             "v.toml: run.key: entries must be in time order");
   EXPECT_EQ(parseError("[[run.key]]\nkey = \"C\"\n"), "v.toml: run.key: each entry needs t and key");
-  EXPECT_EQ(parseError("source = \n"), "v.toml:1: Error while parsing key-value pair: expected value, saw '\\n'");
+  EXPECT_EQ(parseError("source = \n"),
+            "v.toml:1: Error while parsing key-value pair: expected value, saw '\\n'");
 }
 
 TEST(ViewerConfig, AMissingFileOrAFolderIsNamed) {
   ViewerConfig c;
-  EXPECT_EQ(loadViewerConfig("/nonexistent/toolsight.toml", c).message(), "/nonexistent/toolsight.toml: no such file");
+  EXPECT_EQ(loadViewerConfig("/nonexistent/toolsight.toml", c).message(),
+            "/nonexistent/toolsight.toml: no such file");
   EXPECT_EQ(loadViewerConfig(TOOLSIGHT_SOURCE_DIR, c).message(),
             std::string(TOOLSIGHT_SOURCE_DIR) + ": is a directory, not a TOML file");
 }
@@ -78,10 +81,11 @@ TEST(ViewerConfig, AMissingFileOrAFolderIsNamed) {
 // --print-config writes what the file reads back to the same configuration.
 TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
   ViewerConfig a;
-  ASSERT_TRUE(parseViewerConfig("source = \"sim:/s.toml\"\ntools = \"/t.toml\"\nmode = \"contour\"\n"
-                                "[cube]\nside_mm = 42.5\n[menu]\nmode = \"gesture\"\n[overlays]\nvolume = false\n"
-                                "[run]\nframes = 12\nfps = 25\nheadless = true\n[[run.key]]\nt = 1.5\nkey = \"B\"\n",
-                                "v.toml", "/", a));
+  ASSERT_TRUE(
+      parseViewerConfig("source = \"sim:/s.toml\"\ntools = \"/t.toml\"\nmode = \"contour\"\n"
+                        "[cube]\nside_mm = 42.5\n[menu]\nmode = \"gesture\"\n[overlays]\nvolume = false\n"
+                        "[run]\nframes = 12\nfps = 25\nheadless = true\n[[run.key]]\nt = 1.5\nkey = \"B\"\n",
+                        "v.toml", "/", a));
   ViewerConfig b;
   auto st = parseViewerConfig(toToml(a), "printed", "/", b);
   ASSERT_TRUE(st.ok()) << st.message() << "\n" << toToml(a);
@@ -98,9 +102,11 @@ TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
 
 TEST(ViewerConfig, ValidateNamesWhatIsMissing) {
   ViewerConfig c;
-  EXPECT_EQ(validate(c).message(), "SOURCE: no source given (on the command line or as source in the config)");
+  EXPECT_EQ(validate(c).message(),
+            "SOURCE: no source given (on the command line or as source in the config)");
   c.source = "clip.mp4";
-  EXPECT_EQ(validate(c).message(), "--tools: no tools file given (on the command line or as tools in the config)");
+  EXPECT_EQ(validate(c).message(),
+            "--tools: no tools file given (on the command line or as tools in the config)");
   c.tools = "t.toml";
   EXPECT_EQ(validate(c).message(), "--calibration: required for a source other than sim:");
   c.source = "sim:s.toml";

@@ -52,12 +52,14 @@ TEST(ViewerFaults, AStalledSourceShowsNoSignalAndResumesAndAnUnreadableScanIsNam
   fs::remove_all(dir);
   fs::create_directories(dir / "scans");
   std::ofstream(dir / "scans" / "broken.dcm") << "not a DICOM file";
-  std::ofstream(dir / "tools.toml") << "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\n"
-                                       "min_saturation = 0.5\nmin_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
-  std::ofstream(dir / "cam.yml") << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
-                                    "  data: [250, 0, 159.5, 0, 250, 119.5, 0, 0, 1]\n"
-                                    "distortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n"
-                                    "  data: [0, 0, 0, 0, 0]\nimage_width: 320\nimage_height: 240\n";
+  std::ofstream(dir / "tools.toml")
+      << "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\n"
+         "min_saturation = 0.5\nmin_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
+  std::ofstream(dir / "cam.yml")
+      << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n  rows: 3\n  cols: 3\n  dt: d\n"
+         "  data: [250, 0, 159.5, 0, 250, 119.5, 0, 0, 1]\n"
+         "distortion_coefficients: !!opencv-matrix\n  rows: 1\n  cols: 5\n  dt: d\n"
+         "  data: [0, 0, 0, 0, 0]\nimage_width: 320\nimage_height: 240\n";
   registerSourceScheme("stall:", [](const std::string&, const ViewerConfig&) -> Result<ViewerSource> {
     ViewerSource s;
     s.frames = std::make_unique<StallingSource>(5, 1200);

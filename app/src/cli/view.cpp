@@ -11,7 +11,8 @@ namespace ts::cli {
 namespace {
 
 struct ViewArgs {
-  std::string source, config, calibration, tools, scans, volume, switchSource, pointerTool, menu, out, events, size;
+  std::string source, config, calibration, tools, scans, volume, switchSource, pointerTool, menu, out, events,
+      size;
   std::int64_t frames = 0;
   double fps = 30;
   bool headless = false, lockstep = false, loop = false, predict = false, printConfig = false;
@@ -49,11 +50,13 @@ int runView(const ViewArgs& a, const CLI::App& sub) {
   if (given("--out")) c.out = a.out;
   if (given("--events")) c.events = a.events;
   if (given("--frames")) {
-    if (a.frames < 1) return fail("--frames: expected a positive frame count, got " + std::to_string(a.frames));
+    if (a.frames < 1)
+      return fail("--frames: expected a positive frame count, got " + std::to_string(a.frames));
     c.frames = a.frames;
   }
   if (given("--fps")) {
-    if (!std::isfinite(a.fps) || a.fps <= 0 || a.fps > 1000) return fail("--fps: expected a rate in (0, 1000]");
+    if (!std::isfinite(a.fps) || a.fps <= 0 || a.fps > 1000)
+      return fail("--fps: expected a rate in (0, 1000]");
     c.fps = a.fps;
   }
   if (given("--size"))
@@ -73,7 +76,8 @@ int runView(const ViewArgs& a, const CLI::App& sub) {
   if (!summary) return fail(summary.message());
   const viewer::SessionSummary& s = *summary;
   std::ostringstream os;
-  os << "view: " << s.frames << " frames, " << s.streamSeconds << " s of stream; " << s.stats.summary() << "\n";
+  os << "view: " << s.frames << " frames, " << s.streamSeconds << " s of stream; " << s.stats.summary()
+     << "\n";
   if (!s.eventsByType.empty()) {
     os << "events:";
     for (const auto& [type, n] : s.eventsByType) os << ' ' << type << '=' << n;
@@ -92,28 +96,36 @@ int runView(const ViewArgs& a, const CLI::App& sub) {
 
 void registerView(CLI::App& app, Outcome& outcome) {
   auto a = std::make_shared<ViewArgs>();
-  auto* sub = app.add_subcommand("view", "The live augmented view: track the tools on the endoscope feed and draw the overlays");
+  auto* sub = app.add_subcommand(
+      "view", "The live augmented view: track the tools on the endoscope feed and draw the overlays");
   sub->add_option("SOURCE", a->source,
                   "cam:N, /dev/videoN, a video file, a directory of images, gst:PIPELINE or sim:SCRIPT.toml");
   sub->add_option("--config", a->config, "toolsight.toml (docs/VIEWER.md); flags override it");
   sub->add_option("--calibration", a->calibration, "camera YAML (optional with sim:)");
   sub->add_option("--tools", a->tools, "tools.toml");
   sub->add_option("--scans", a->scans, "scans folder for the scan view");
-  sub->add_option("--volume", a->volume, "volume in the cube's box: phantom:ct, phantom:mr or a series folder");
-  sub->add_option("--switch", a->switchSource, "auto (sim: its scripted presses, else keyboard), serial:/dev/ttyUSB0[,BAUD], keyboard[:K1,K2] or none");
+  sub->add_option("--volume", a->volume,
+                  "volume in the cube's box: phantom:ct, phantom:mr or a series folder");
+  sub->add_option("--switch", a->switchSource,
+                  "auto (sim: its scripted presses, else keyboard), serial:/dev/ttyUSB0[,BAUD], "
+                  "keyboard[:K1,K2] or none");
   sub->add_option("--pointer-tool", a->pointerTool, "the tool that points (default: the grasper)");
   sub->add_option("--menu", a->menu, "dwell, switch or gesture")->default_str("dwell");
   sub->add_option("--out", a->out, "output folder for --headless");
   sub->add_option("--events", a->events, "session log, JSON lines (docs/EVENTS.md)");
   sub->add_option("--frames", a->frames, "stop after this many frames (default: the source's length)");
-  sub->add_option("--fps", a->fps, "image directories: frame rate; cameras: requested rate")->default_str("30");
+  sub->add_option("--fps", a->fps, "image directories: frame rate; cameras: requested rate")
+      ->default_str("30");
   sub->add_option("--size", a->size, "cameras: requested size WxH");
   sub->add_flag("--headless", a->headless, "render off-screen to OUT/surgeon.mp4 and OUT/scans.mp4");
-  sub->add_flag("--lockstep", a->lockstep, "capture, track and render every frame in order (implied by --headless with a file or sim:)");
+  sub->add_flag("--lockstep", a->lockstep,
+                "capture, track and render every frame in order (implied by --headless with a file or sim:)");
   sub->add_flag("--loop", a->loop, "video files and image directories: start again at the end");
   sub->add_flag("--predict", a->predict, "extrapolate the overlays to the newest frame");
   sub->add_flag("--print-config", a->printConfig, "print the effective configuration as TOML and exit");
-  sub->footer("Example: toolsight view sim:examples/demo/session.toml --tools examples/demo/tools.toml --headless --out out");
+  sub->footer(
+      "Example: toolsight view sim:examples/demo/session.toml --tools examples/demo/tools.toml --headless "
+      "--out out");
   sub->callback([&outcome, a, sub] { outcome.status = runView(*a, *sub); });
 }
 

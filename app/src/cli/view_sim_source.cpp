@@ -11,7 +11,7 @@ namespace ts::cli {
 namespace {
 
 struct SimOwner {
-  std::unique_ptr<gfx::Context> ctx;    // the simulator's own GPU context: it may render on the capture thread
+  std::unique_ptr<gfx::Context> ctx;  // the simulator's own GPU context: it may render on the capture thread
   std::unique_ptr<sim::Simulator> sim;  // destroyed before its context
 };
 

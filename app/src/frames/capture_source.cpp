@@ -19,7 +19,8 @@ void CaptureSource::readGeometry() {
   if (f > 0 && std::isfinite(f)) fps_ = f;
 }
 
-Result<std::unique_ptr<FrameSource>> CaptureSource::openFile(const std::string& path, const SourceOptions& options) {
+Result<std::unique_ptr<FrameSource>> CaptureSource::openFile(const std::string& path,
+                                                             const SourceOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return makeError(path + ": no such file or directory");
   auto s = std::unique_ptr<CaptureSource>(new CaptureSource);
@@ -45,7 +46,8 @@ Result<std::unique_ptr<FrameSource>> CaptureSource::openCamera(const std::string
   s->name_ = spec;
   try {
     const bool ok = index >= 0 ? s->cap_.open(index, cv::CAP_V4L2) : s->cap_.open(device, cv::CAP_V4L2);
-    if (!ok || !s->cap_.isOpened()) return makeError(spec + ": the camera cannot be opened (no such device, or busy)");
+    if (!ok || !s->cap_.isOpened())
+      return makeError(spec + ": the camera cannot be opened (no such device, or busy)");
   } catch (const cv::Exception& e) {
     return makeError(spec + ": the camera cannot be opened (" + e.err + ")");
   }
@@ -57,7 +59,8 @@ Result<std::unique_ptr<FrameSource>> CaptureSource::openCamera(const std::string
   return std::unique_ptr<FrameSource>(std::move(s));
 }
 
-Result<std::unique_ptr<FrameSource>> CaptureSource::openPipeline(const std::string& spec, const std::string& pipeline) {
+Result<std::unique_ptr<FrameSource>> CaptureSource::openPipeline(const std::string& spec,
+                                                                 const std::string& pipeline) {
   if (!hasGStreamer()) return makeError(spec + ": this OpenCV build has no GStreamer backend");
   auto s = std::unique_ptr<CaptureSource>(new CaptureSource);
   s->kind_ = Kind::GStreamer;
@@ -94,7 +97,8 @@ Result<bool> CaptureSource::next(Frame& frame) {
         const double t = cap_.get(cv::CAP_PROP_POS_MSEC);
         frame.timeMs = loopOffsetMs_ + (t > 0 || index == 0 ? t : 1000.0 * static_cast<double>(index) / fps_);
       } else {
-        frame.timeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - opened_).count();
+        frame.timeMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - opened_).count();
       }
       lastTimeMs_ = frame.timeMs;
       if (width_ == 0) {

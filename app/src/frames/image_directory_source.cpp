@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/log.hpp"
 
 namespace ts::frames {
 
-Result<std::unique_ptr<FrameSource>> ImageDirectorySource::open(const std::string& dir, const SourceOptions& options) {
+Result<std::unique_ptr<FrameSource>> ImageDirectorySource::open(const std::string& dir,
+                                                                const SourceOptions& options) {
   if (!(options.fps > 0) || !std::isfinite(options.fps))
     return makeError("--fps: expected a positive frame rate for an image directory");
   auto s = std::unique_ptr<ImageDirectorySource>(new ImageDirectorySource);

@@ -20,7 +20,8 @@ Result<int> cameraIndex(const std::string& spec) {
 
 Result<std::unique_ptr<FrameSource>> openFrameSource(const std::string& spec, const SourceOptions& options) {
   if (spec.empty()) return makeError("SOURCE: empty");
-  if (!std::isfinite(options.fps) || options.fps < 0) return makeError("--fps: expected a positive, finite rate");
+  if (!std::isfinite(options.fps) || options.fps < 0)
+    return makeError("--fps: expected a positive, finite rate");
   if (options.width < 0 || options.height < 0) return makeError("--size: expected WxH with positive sides");
   if (spec.rfind("cam:", 0) == 0) {
     auto index = cameraIndex(spec);

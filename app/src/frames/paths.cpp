@@ -3,9 +3,8 @@
 #include <chrono>
 #include <filesystem>
 #include <iterator>
-#include <string_view>
-
 #include <opencv2/videoio/registry.hpp>
+#include <string_view>
 
 #include "app/frames/frame_source.hpp"
 
@@ -14,7 +13,8 @@ namespace {
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -26,17 +26,18 @@ bool oneOf(const std::string& ext, const std::string_view (&list)[N]) {
 }  // namespace
 
 double steadyNowMs() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 bool isImagePath(const std::string& path) {
-  static constexpr std::string_view kExts[] = {".png", ".jpg", ".jpeg", ".bmp", ".tif",
-                                               ".tiff", ".pgm", ".ppm", ".pnm", ".webp"};
+  static constexpr std::string_view kExts[] = {".png",  ".jpg", ".jpeg", ".bmp", ".tif",
+                                               ".tiff", ".pgm", ".ppm",  ".pnm", ".webp"};
   return oneOf(lowerExtension(path), kExts);
 }
 
 bool isVideoPath(const std::string& path) {
-  static constexpr std::string_view kExts[] = {".mp4", ".avi", ".mov", ".mkv", ".m4v",
+  static constexpr std::string_view kExts[] = {".mp4", ".avi",  ".mov",  ".mkv", ".m4v",
                                                ".mpg", ".mpeg", ".webm", ".wmv"};
   return oneOf(lowerExtension(path), kExts);
 }

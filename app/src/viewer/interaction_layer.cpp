@@ -24,7 +24,8 @@ glm::dvec3 toGlm(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 void centredText(gfx::Overlay& overlay, const std::string& text, const Eigen::Vector2d& px, float size,
                  const glm::vec4& colour) {
   const float halfWidth = 0.28f * size * static_cast<float>(text.size());
-  overlay.text(text, glm::vec2(static_cast<float>(px.x()) - halfWidth, static_cast<float>(px.y()) + 0.35f * size),
+  overlay.text(text,
+               glm::vec2(static_cast<float>(px.x()) - halfWidth, static_cast<float>(px.y()) + 0.35f * size),
                size, colour);
 }
 
@@ -44,7 +45,8 @@ InteractionLayer::InteractionLayer(const interaction::MenuConfig& menu, const in
       fov_(fov),
       scans_(scans),
       camera_(camera),
-      cube_(pointerTool, interaction::PinholeProjection{camera.fx, camera.fy, camera.cx, camera.cy}, {}, cube),
+      cube_(pointerTool, interaction::PinholeProjection{camera.fx, camera.fy, camera.cx, camera.cy}, {},
+            cube),
       contour_(contourParams(pointerTool, camera)) {
   if (menuConfig_.pointerTool.empty()) menuConfig_.pointerTool = pointerTool;
   menu_ = interaction::makeMenu(menuConfig_, fov_, scans_);
@@ -91,20 +93,21 @@ void InteractionLayer::draw(gfx::Overlay& overlay) const {
     auto label3D = [&](const interaction::CubeLabel& l) {
       if (l.anchorMm.z() <= camera_.nearMm) return;
       const glm::dvec2 px = gfx::projectToPixel(camera_, toGlm(l.anchorMm));
-      overlay.text(l.text, glm::vec2(static_cast<float>(px.x) + 6.0f, static_cast<float>(px.y) - 6.0f), kLabelPx,
-                   kLabelColour);
+      overlay.text(l.text, glm::vec2(static_cast<float>(px.x) + 6.0f, static_cast<float>(px.y) - 6.0f),
+                   kLabelPx, kLabelColour);
     };
     label3D(d.sideLabel);
     if (d.hereLabel) label3D(*d.hereLabel);
     if (d.grabbedPointMm)
-      overlay.marker3D(toGlm(*d.grabbedPointMm), gfx::MarkerShape::Circle, 12.0f, 2.0f, kProgressColour, false);
+      overlay.marker3D(toGlm(*d.grabbedPointMm), gfx::MarkerShape::Circle, 12.0f, 2.0f, kProgressColour,
+                       false);
   }
   const interaction::ContourDrawing c = contour_.drawing();
   for (const Eigen::Vector2d& p : c.seedsPx)
     overlay.marker(glm::dvec2(p.x(), p.y()), gfx::MarkerShape::Plus, 12.0f, 2.0f, kSeedColour);
   if (c.provisionalSeedPx)
-    overlay.marker(glm::dvec2(c.provisionalSeedPx->x(), c.provisionalSeedPx->y()), gfx::MarkerShape::Plus, 12.0f, 2.0f,
-                   kSeedColour * glm::vec4(1, 1, 1, 0.5f));
+    overlay.marker(glm::dvec2(c.provisionalSeedPx->x(), c.provisionalSeedPx->y()), gfx::MarkerShape::Plus,
+                   12.0f, 2.0f, kSeedColour * glm::vec4(1, 1, 1, 0.5f));
   if (!c.contourPx.empty()) {
     std::vector<glm::dvec2> line;
     line.reserve(c.contourPx.size());
@@ -118,7 +121,8 @@ void InteractionLayer::draw(gfx::Overlay& overlay) const {
     overlay.sector(centre, s.innerR, s.outerR, s.startDeg, s.endDeg,
                    toGlm(s.colour, s.highlighted ? kHighlightAlphaGain : 1.0));
   for (const interaction::LabelDraw& l : m.labels) centredText(overlay, l.text, l.px, kLabelPx, kLabelColour);
-  if (m.progress) overlay.arc(centre, m.progress->radius, m.progress->startDeg, m.progress->endDeg, 4.0f, kProgressColour);
+  if (m.progress)
+    overlay.arc(centre, m.progress->radius, m.progress->startDeg, m.progress->endDeg, 4.0f, kProgressColour);
   if (m.status) centredText(overlay, m.status->text, m.status->px, kLabelPx, kProgressColour);
 }
 

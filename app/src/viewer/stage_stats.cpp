@@ -32,11 +32,12 @@ std::string StageStats::summary() const {
   const Percentiles l = percentiles(latencyMs), t = percentiles(trackMs), c = percentiles(composeMs),
                     r = percentiles(renderMs);
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "added latency median %.1f ms, p99 %.1f ms; track %.1f/%.1f, compose %.1f/%.1f, render %.1f/%.1f ms "
-                "(median/p99); dropped %lld at the tracker, %lld at the display",
-                l.median, l.p99, t.median, t.p99, c.median, c.p99, r.median, r.p99,
-                static_cast<long long>(droppedAtTracker), static_cast<long long>(droppedAtDisplay));
+  std::snprintf(
+      buf, sizeof buf,
+      "added latency median %.1f ms, p99 %.1f ms; track %.1f/%.1f, compose %.1f/%.1f, render %.1f/%.1f ms "
+      "(median/p99); dropped %lld at the tracker, %lld at the display",
+      l.median, l.p99, t.median, t.p99, c.median, c.p99, r.median, r.p99,
+      static_cast<long long>(droppedAtTracker), static_cast<long long>(droppedAtDisplay));
   return buf;
 }
 

@@ -37,8 +37,10 @@ std::string statusText(const StatusLine& s) {
   if (s.latencyMs >= 0) t += " | +" + fixed(s.latencyMs, 0) + " ms";
   for (const std::string& tool : s.toolStates) t += " | " + tool;
   t += " | switch ";
-  if (!s.switchLinkOk) t += "LINK LOST";
-  else t += std::string(s.button1 ? "1" : "-") + (s.button2 ? "2" : "-");
+  if (!s.switchLinkOk)
+    t += "LINK LOST";
+  else
+    t += std::string(s.button1 ? "1" : "-") + (s.button2 ? "2" : "-");
   if (!s.mode.empty()) t += " | " + s.mode;
   return t;
 }
@@ -57,8 +59,9 @@ void drawStatusLine(gfx::Overlay& overlay, const StatusLine& status, int width, 
 void drawNoSignal(gfx::Overlay& overlay, int width, int height) {
   const std::vector<glm::dvec2> shade = {{0, 0}, {width, 0}, {width, height}, {0, height}};
   overlay.polygon(shade, glm::vec4(0.2f, 0.2f, 0.2f, 0.6f));
-  overlay.text("NO VIDEO SIGNAL", glm::vec2(static_cast<float>(width) / 2.0f - 80.0f, static_cast<float>(height) / 2.0f),
-               22.0f, kWarningColour);
+  overlay.text("NO VIDEO SIGNAL",
+               glm::vec2(static_cast<float>(width) / 2.0f - 80.0f, static_cast<float>(height) / 2.0f), 22.0f,
+               kWarningColour);
 }
 
 void drawKeyHelp(gfx::Overlay& overlay, const std::vector<std::string>& lines) {

@@ -1,7 +1,6 @@
 #include "app/viewer/video_output.hpp"
 
 #include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 
 namespace ts::viewer {
@@ -49,7 +48,8 @@ Status VideoOutput::write(const cv::Mat& bgr) {
   if (pngFrames_) {
     char file[32];
     std::snprintf(file, sizeof file, "%06lld.png", static_cast<long long>(count_));
-    if (!cv::imwrite((tmpFrames_ / file).string(), bgr)) return makeError((dir_ / name_).string() + ": frame cannot be written");
+    if (!cv::imwrite((tmpFrames_ / file).string(), bgr))
+      return makeError((dir_ / name_).string() + ": frame cannot be written");
   } else {
     writer_.write(bgr);
   }
@@ -63,7 +63,8 @@ Status VideoOutput::finish() {
   std::error_code ec;
   const fs::path png = dir_ / (name_ + ".png");
   const fs::path pngTmp = dir_ / ("." + name_ + ".part.png");
-  if (!last_.empty() && !cv::imwrite(pngTmp.string(), last_)) return makeError(png.string() + ": cannot be written");
+  if (!last_.empty() && !cv::imwrite(pngTmp.string(), last_))
+    return makeError(png.string() + ": cannot be written");
   const fs::path target = pngFrames_ ? dir_ / name_ : dir_ / (name_ + ".mp4");
   const fs::path from = pngFrames_ ? tmpFrames_ : tmpVideo_;
   if (fs::is_directory(target, ec)) fs::remove_all(target, ec);

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -46,11 +46,14 @@ class TableReader {
       return {};
     };
   }
-  void integer(const std::string& key, std::int64_t lo, std::int64_t hi, const std::function<void(std::int64_t)>& set) {
+  void integer(const std::string& key, std::int64_t lo, std::int64_t hi,
+               const std::function<void(std::int64_t)>& set) {
     readers_[key] = [this, key, lo, hi, set](const toml::node& n) -> Status {
       auto v = n.value<std::int64_t>();
       if (!n.is_integer() || !v) return err(key, "expected an integer");
-      if (*v < lo || *v > hi) return err(key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      if (*v < lo || *v > hi)
+        return err(
+            key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       set(*v);
       return {};
     };
@@ -68,7 +71,9 @@ class TableReader {
       return {};
     };
   }
-  void custom(const std::string& key, std::function<Status(const toml::node&)> read) { readers_[key] = std::move(read); }
+  void custom(const std::string& key, std::function<Status(const toml::node&)> read) {
+    readers_[key] = std::move(read);
+  }
 
   Status read(const toml::table& table) const {
     for (const auto& [k, node] : table) {
@@ -131,7 +136,8 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
   top.path("volume", c.volume);
   top.custom("mode", [&](const toml::node& n) -> Status {
     auto v = n.value<std::string>();
-    if (!n.is_string() || !v || (*v != "cube" && *v != "contour")) return top.err("mode", "expected \"cube\" or \"contour\"");
+    if (!n.is_string() || !v || (*v != "cube" && *v != "contour"))
+      return top.err("mode", "expected \"cube\" or \"contour\"");
     c.mode = *v;
     return {};
   });
@@ -178,7 +184,8 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
       kr.text("key", k.key);
       if (auto st = kr.read(*t); !st) return st;
       if (!t->contains("t") || !t->contains("key")) return run.err("key", "each entry needs t and key");
-      if (!isViewerKey(k.key)) return run.err("key", "'" + k.key + "' is not a viewer key (C, B, G, R, M, V, P)");
+      if (!isViewerKey(k.key))
+        return run.err("key", "'" + k.key + "' is not a viewer key (C, B, G, R, M, V, P)");
       if (k.tS < lastT) return run.err("key", "entries must be in time order");
       lastT = k.tS;
       c.keys.push_back(k);
@@ -237,23 +244,26 @@ std::string toToml(const ViewerConfig& c) {
      << "scans = " << q(c.scans) << "\n"
      << "volume = " << q(c.volume) << "\n"
      << "mode = " << q(c.mode) << "\n\n"
-     << "[cube]\ncentre_mm = [" << c.cube.centreMm[0] << ", " << c.cube.centreMm[1] << ", " << c.cube.centreMm[2]
-     << "]\nside_mm = " << c.cube.sideMm << "\n\n"
+     << "[cube]\ncentre_mm = [" << c.cube.centreMm[0] << ", " << c.cube.centreMm[1] << ", "
+     << c.cube.centreMm[2] << "]\nside_mm = " << c.cube.sideMm << "\n\n"
      << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
      << "[menu]\nmode = " << q(std::string(interaction::menuModeName(c.menu.mode))) << "\n\n"
      << "[overlays]\nmarkers = " << b(c.overlays.markers) << "\nstatus = " << b(c.overlays.status)
      << "\nvolume = " << b(c.overlays.volume) << "\n\n"
      << "[run]\nout = " << q(c.out) << "\nevents = " << q(c.events) << "\nframes = " << c.frames
      << "\nheadless = " << b(c.headless) << "\nlockstep = " << b(c.lockstep) << "\nloop = " << b(c.loop)
-     << "\npredict = " << b(c.predict) << "\nfps = " << c.fps << "\nwidth = " << c.width << "\nheight = " << c.height
-     << "\nscan_width = " << c.scanWidth << "\nscan_height = " << c.scanHeight << "\n";
+     << "\npredict = " << b(c.predict) << "\nfps = " << c.fps << "\nwidth = " << c.width
+     << "\nheight = " << c.height << "\nscan_width = " << c.scanWidth << "\nscan_height = " << c.scanHeight
+     << "\n";
   for (const ScriptedKey& k : c.keys) os << "\n[[run.key]]\nt = " << k.tS << "\nkey = " << q(k.key) << "\n";
   return os.str();
 }
 
 Status validate(const ViewerConfig& c) {
-  if (c.source.empty()) return makeError("SOURCE: no source given (on the command line or as source in the config)");
-  if (c.tools.empty()) return makeError("--tools: no tools file given (on the command line or as tools in the config)");
+  if (c.source.empty())
+    return makeError("SOURCE: no source given (on the command line or as source in the config)");
+  if (c.tools.empty())
+    return makeError("--tools: no tools file given (on the command line or as tools in the config)");
   if (c.calibration.empty() && c.source.rfind("sim:", 0) != 0)
     return makeError("--calibration: required for a source other than sim:");
   if (c.headless && c.out.empty()) return makeError("--out: a headless run needs an output folder");

@@ -8,16 +8,15 @@
 #include <ctime>
 #include <deque>
 #include <future>
+#include <glm/gtc/matrix_transform.hpp>
 #include <mutex>
 #include <thread>
 
-#include <glm/gtc/matrix_transform.hpp>
-
+#include "app/input/key_switch.hpp"
+#include "app/input/switch_spec.hpp"
 #include "app/render/engine_camera.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
-#include "app/input/key_switch.hpp"
-#include "app/input/switch_spec.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -41,18 +40,25 @@ using interaction::Event;
 
 // Timings and rates of the pipeline (docs/VIEWER.md).
 struct PipelineTiming {
-  double noSignalAfterMs = 500;     // no new frame for this long: "NO VIDEO SIGNAL"
-  double toolEventPeriodS = 0.1;    // `tool` events are decimated to 10 Hz
-  int takeTimeoutMs = 20;           // the display waits this long for a tracked frame before polling input
-  double reopenFirstMs = 500;       // a live source that fails is reopened after this, doubling up to
+  double noSignalAfterMs = 500;   // no new frame for this long: "NO VIDEO SIGNAL"
+  double toolEventPeriodS = 0.1;  // `tool` events are decimated to 10 Hz
+  int takeTimeoutMs = 20;         // the display waits this long for a tracked frame before polling input
+  double reopenFirstMs = 500;     // a live source that fails is reopened after this, doubling up to
   double reopenMaxMs = 8000;
 };
 constexpr PipelineTiming kTiming;
 
-const std::vector<std::string> kKeyHelp = {
-    "Esc  quit",          "?  this help",       "Space  switch button 1", "Backspace  switch button 2",
-    "C  contour mode",    "B  cube mode",       "G  gesture menu on/off",    "R  reset cube and contour",
-    "M  tool markers on/off", "V  volume on/off", "P  screenshot (PNG)"};
+const std::vector<std::string> kKeyHelp = {"Esc  quit",
+                                           "?  this help",
+                                           "Space  switch button 1",
+                                           "Backspace  switch button 2",
+                                           "C  contour mode",
+                                           "B  cube mode",
+                                           "G  gesture menu on/off",
+                                           "R  reset cube and contour",
+                                           "M  tool markers on/off",
+                                           "V  volume on/off",
+                                           "P  screenshot (PNG)"};
 
 glm::mat4 toGlm(const Eigen::Matrix4d& m) {
   glm::mat4 g(1.0f);
@@ -67,21 +73,30 @@ std::string switchKeyName(int key) {
   if (key == GLFW_KEY_BACKSPACE) return "Backspace";
   if (key == GLFW_KEY_ENTER) return "Enter";
   if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
-  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, static_cast<char>('A' + (key - GLFW_KEY_A)));
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z)
+    return std::string(1, static_cast<char>('A' + (key - GLFW_KEY_A)));
   return "";
 }
 
 // The scripted or typed key for a GLFW key code ("" for keys the viewer does not map).
 std::string keyName(int key) {
   switch (key) {
-    case GLFW_KEY_C: return "C";
-    case GLFW_KEY_B: return "B";
-    case GLFW_KEY_G: return "G";
-    case GLFW_KEY_R: return "R";
-    case GLFW_KEY_M: return "M";
-    case GLFW_KEY_V: return "V";
-    case GLFW_KEY_P: return "P";
-    default: return "";
+    case GLFW_KEY_C:
+      return "C";
+    case GLFW_KEY_B:
+      return "B";
+    case GLFW_KEY_G:
+      return "G";
+    case GLFW_KEY_R:
+      return "R";
+    case GLFW_KEY_M:
+      return "M";
+    case GLFW_KEY_V:
+      return "V";
+    case GLFW_KEY_P:
+      return "P";
+    default:
+      return "";
   }
 }
 
@@ -169,13 +184,15 @@ struct ViewerSession::Impl {
   Status runThreaded();
   Status show(const vision::TrackedFrame& frame, bool stale);
   Status drawScanView();
-  void logFrameEvents(double tS, const std::vector<vision::ToolState>& states, const interaction::SwitchState& sw);
+  void logFrameEvents(double tS, const std::vector<vision::ToolState>& states,
+                      const interaction::SwitchState& sw);
   void handleKeys(double tS);
   void applyKey(const std::string& key, double tS);
   void writeEvents(const interaction::EventList& list) {
     for (const Event& e : list) events.write(e);
   }
-  interaction::FrameInput frameInput(const vision::TrackedFrame& frame, double tS, const interaction::SwitchState& sw) const;
+  interaction::FrameInput frameInput(const vision::TrackedFrame& frame, double tS,
+                                     const interaction::SwitchState& sw) const;
   void post(const std::string& type, const std::string& message) {
     std::lock_guard lock(pendingMutex);
     pending.emplace_back(type, message);
@@ -196,7 +213,8 @@ struct ViewerSession::Impl {
   void pollWindow() {
     if (!windowed) return;
     glfwPollEvents();
-    if ((surgeonWindow && surgeonWindow->shouldClose()) || (scanWindow && scanWindow->shouldClose())) quit = true;
+    if ((surgeonWindow && surgeonWindow->shouldClose()) || (scanWindow && scanWindow->shouldClose()))
+      quit = true;
   }
 };
 
@@ -268,11 +286,12 @@ Status ViewerSession::Impl::setUp() {
     glfwSetKeyCallback(scanWindow->window(), onKey);
     if (gfx::monitorCount() > 1) scanWindow->moveToMonitor(1);
   } else {
-    auto st = gfx::OffscreenTarget::create(*ctx, vk::Extent2D(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)));
+    auto st = gfx::OffscreenTarget::create(
+        *ctx, vk::Extent2D(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)));
     if (!st) return st.error();
     surgeonTarget = std::move(*st);
     auto sc = gfx::OffscreenTarget::create(*ctx, vk::Extent2D(static_cast<std::uint32_t>(config.scanWidth),
-                                                             static_cast<std::uint32_t>(config.scanHeight)));
+                                                              static_cast<std::uint32_t>(config.scanHeight)));
     if (!sc) return sc.error();
     scanTarget = std::move(*sc);
   }
@@ -344,7 +363,8 @@ void ViewerSession::Impl::logFrameEvents(double tS, const std::vector<vision::To
     firstSwitch = false;
   }
   const bool periodic = tS + 1e-9 >= nextToolEventT;
-  if (periodic) nextToolEventT = (std::floor(tS / kTiming.toolEventPeriodS + 1e-9) + 1) * kTiming.toolEventPeriodS;
+  if (periodic)
+    nextToolEventT = (std::floor(tS / kTiming.toolEventPeriodS + 1e-9) + 1) * kTiming.toolEventPeriodS;
   for (std::size_t i = 0; i < states.size() && i < toolVisible.size(); ++i) {
     const vision::ToolState& s = states[i];
     const int vis = s.visible ? 1 : 0;
@@ -376,9 +396,12 @@ void ViewerSession::Impl::handleKeys(double tS) {
     keys.keys.pop_front();
     if (keySwitch) keySwitch->keyEvent(switchKeyName(key), pressed, frames::steadyNowMs());
     if (!pressed) continue;
-    if (key == GLFW_KEY_ESCAPE) quit = true;
-    else if (key == GLFW_KEY_SLASH) config.overlays.help = !config.overlays.help;  // '?' on US layouts
-    else if (const std::string name = keyName(key); !name.empty()) applyKey(name, tS);
+    if (key == GLFW_KEY_ESCAPE)
+      quit = true;
+    else if (key == GLFW_KEY_SLASH)
+      config.overlays.help = !config.overlays.help;  // '?' on US layouts
+    else if (const std::string name = keyName(key); !name.empty())
+      applyKey(name, tS);
   }
   while (nextScriptedKey < config.keys.size() && config.keys[nextScriptedKey].tS <= tS + 1e-9)
     applyKey(config.keys[nextScriptedKey++].key, tS);
@@ -389,8 +412,10 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
   k.fields["key"] = key;
   events.write(k);
   interaction::EventList out;
-  if (key == "C") layer->setMode(ToolMode::Contour, tS, out);
-  else if (key == "B") layer->setMode(ToolMode::Cube, tS, out);
+  if (key == "C")
+    layer->setMode(ToolMode::Contour, tS, out);
+  else if (key == "B")
+    layer->setMode(ToolMode::Cube, tS, out);
   else if (key == "G") {
     // Gesture mode and back to the configured ring (dwell when the configuration is gesture).
     const interaction::MenuMode ring =
@@ -401,10 +426,14 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
     Event e{tS, "menu_mode", {}};
     e.fields["mode"] = std::string(interaction::menuModeName(next));
     out.push_back(e);
-  } else if (key == "R") out = layer->reset(startCube, tS);
-  else if (key == "M") config.overlays.markers = !config.overlays.markers;
-  else if (key == "V") config.overlays.volume = !config.overlays.volume;
-  else if (key == "P") screenshot = true;
+  } else if (key == "R")
+    out = layer->reset(startCube, tS);
+  else if (key == "M")
+    config.overlays.markers = !config.overlays.markers;
+  else if (key == "V")
+    config.overlays.volume = !config.overlays.volume;
+  else if (key == "P")
+    screenshot = true;
   writeEvents(out);
 }
 
@@ -473,7 +502,8 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
     if (!cat) {
       post("warning", "scans unavailable: " + cat.message());
     } else {
-      for (const scans::LoadError& e : cat->errors) post("warning", "scan unavailable: " + e.file.string() + ": " + e.reason);
+      for (const scans::LoadError& e : cat->errors)
+        post("warning", "scan unavailable: " + e.file.string() + ": " + e.reason);
       library.setCatalogue(std::move(*cat));
     }
     drainPending(tS);
@@ -488,9 +518,10 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
       const glm::dvec3 ext = render::physicalExtent(*v);
       // The cube carries the scan: it takes the scan's proportions, its largest side kept.
       const double scale = layer->cube().sideMm() / std::max({ext.x, ext.y, ext.z});
-      writeEvents(layer->setCube(interaction::VirtualCube::boxOfExtent(layer->cube().centre(), layer->cube().rotation(),
-                                                                      Eigen::Vector3d(ext.x, ext.y, ext.z) * scale),
-                                 tS));
+      writeEvents(layer->setCube(
+          interaction::VirtualCube::boxOfExtent(layer->cube().centre(), layer->cube().rotation(),
+                                                Eigen::Vector3d(ext.x, ext.y, ext.z) * scale),
+          tS));
       gfx::VolumeDraw d;
       d.volume = *handle;
       d.mode = gfx::VolumeMode::Direct;
@@ -512,7 +543,8 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
   if (config.overlays.status) {
     StatusLine s;
     if (recentStamps.size() > 1)
-      s.streamFps = 1000.0 * static_cast<double>(recentStamps.size() - 1) / (recentStamps.back() - recentStamps.front());
+      s.streamFps = 1000.0 * static_cast<double>(recentStamps.size() - 1) /
+                    (recentStamps.back() - recentStamps.front());
     s.latencyMs = lockstep ? -1 : lastLatencyMs;
     for (std::size_t i = 0; i < frame.states.size(); ++i)
       s.toolStates.push_back(frame.states[i].tool + (frame.states[i].visible ? " ok" : " lost"));
@@ -571,8 +603,9 @@ Status ViewerSession::Impl::runLockstep() {
     if (!*more) break;
     ++stats.framesCaptured;
     if (f.bgr.cols != camera.width || f.bgr.rows != camera.height)
-      return makeError(config.source + ": frame " + std::to_string(f.index) + " is " + std::to_string(f.bgr.cols) + "x" +
-                       std::to_string(f.bgr.rows) + ", the calibration is " + std::to_string(camera.width) + "x" +
+      return makeError(config.source + ": frame " + std::to_string(f.index) + " is " +
+                       std::to_string(f.bgr.cols) + "x" + std::to_string(f.bgr.rows) +
+                       ", the calibration is " + std::to_string(camera.width) + "x" +
                        std::to_string(camera.height));
     tf.states = tracker.process(f.bgr, f.index, f.timeMs);
     tf.bgr = f.bgr;
@@ -617,7 +650,8 @@ Status ViewerSession::Impl::runThreaded() {
       }
       if (!live) {  // play a file or the simulator at its own rate
         if (firstMs < 0) firstMs = f.timeMs;
-        std::this_thread::sleep_until(start + std::chrono::microseconds(static_cast<std::int64_t>(1000.0 * (f.timeMs - firstMs))));
+        std::this_thread::sleep_until(
+            start + std::chrono::microseconds(static_cast<std::int64_t>(1000.0 * (f.timeMs - firstMs))));
         f.capturedAtMs = frames::steadyNowMs();
       }
       if (f.bgr.cols != camera.width || f.bgr.rows != camera.height) {
@@ -737,7 +771,8 @@ Result<SessionSummary> ViewerSession::Impl::run() {
   summary.stats = stats;
   summary.eventsByType = events.countsByType();
   if (surgeon->lateAllocations() > 0)
-    log::info("view: " + std::to_string(surgeon->lateAllocations()) + " GPU buffer growths after the first frames");
+    log::info("view: " + std::to_string(surgeon->lateAllocations()) +
+              " GPU buffer growths after the first frames");
   return summary;
 }
 

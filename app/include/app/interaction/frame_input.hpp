@@ -4,21 +4,20 @@
 // measured it on that frame, and the handle switch. The viewer fills it from
 // vision::ToolState and the switch source; tests fill it by hand. No Vulkan,
 // no tracker: the state machines are testable with a fake clock.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace ts::interaction {
 
 struct ToolSample {
-  std::string name;                 // tools.toml name
-  std::string role;                 // tools.toml role: "grasper", "scissors" or "other"
-  bool trusted = false;             // visible and confident on this frame; false: no grab, no dwell
-  Eigen::Vector2d tipPx{0, 0};      // tip in the (distorted) image, px
-  Eigen::Vector3d tipMm{0, 0, 0};   // tip in the camera frame, mm
-  Eigen::Vector2d shaftDirPx{0, 0}; // unit image direction from the tip towards the entry; zero when unknown
+  std::string name;                  // tools.toml name
+  std::string role;                  // tools.toml role: "grasper", "scissors" or "other"
+  bool trusted = false;              // visible and confident on this frame; false: no grab, no dwell
+  Eigen::Vector2d tipPx{0, 0};       // tip in the (distorted) image, px
+  Eigen::Vector3d tipMm{0, 0, 0};    // tip in the camera frame, mm
+  Eigen::Vector2d shaftDirPx{0, 0};  // unit image direction from the tip towards the entry; zero when unknown
 };
 
 struct SwitchState {
@@ -28,7 +27,7 @@ struct SwitchState {
 };
 
 struct FrameInput {
-  double tS = 0;                   // stream time of the frame, s
+  double tS = 0;  // stream time of the frame, s
   std::int64_t frameIndex = 0;
   std::vector<ToolSample> tools;
   SwitchState buttons;

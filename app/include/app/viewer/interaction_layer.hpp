@@ -4,10 +4,9 @@
 // they draw. Fed one FrameInput per frame on the display thread, with the
 // frame's stamp as the clock; drawn through gfx::Overlay. The scans the menus
 // open go to the scan view through ScanNavigator (scan_library.hpp).
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
-
-#include <Eigen/Core>
 
 #include "app/interaction/cube_grab.hpp"
 #include "app/interaction/frame_input.hpp"
@@ -24,8 +23,8 @@ enum class ToolMode { Cube, Contour };
 class InteractionLayer {
  public:
   InteractionLayer(const interaction::MenuConfig& menu, const interaction::FovCircle& fov,
-                   interaction::ScanNavigator& scans, const std::string& pointerTool, const gfx::Intrinsics& camera,
-                   const interaction::VirtualCube& cube);
+                   interaction::ScanNavigator& scans, const std::string& pointerTool,
+                   const gfx::Intrinsics& camera, const interaction::VirtualCube& cube);
 
   // One frame, in stream order: the events it caused.
   interaction::EventList update(const interaction::FrameInput& input);
@@ -38,7 +37,9 @@ class InteractionLayer {
   [[nodiscard]] interaction::MenuMode menuMode() const { return menuConfig_.mode; }
   // The box the volume is drawn in: the cube (it carries the scan).
   [[nodiscard]] const interaction::VirtualCube& cube() const { return cube_.cube(); }
-  interaction::EventList setCube(const interaction::VirtualCube& cube, double tS) { return cube_.setCube(cube, tS); }
+  interaction::EventList setCube(const interaction::VirtualCube& cube, double tS) {
+    return cube_.setCube(cube, tS);
+  }
   // Back to the start: the given cube, no seeds, no contour.
   interaction::EventList reset(const interaction::VirtualCube& cube, double tS);
   [[nodiscard]] const interaction::SeedContour& contour() const { return contour_; }

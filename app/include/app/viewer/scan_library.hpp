@@ -13,7 +13,8 @@ namespace ts::viewer {
 class ScanLibrary final : public interaction::ScanNavigator {
  public:
   // `changed` is called whenever the scan view's content changes (it must be redrawn).
-  ScanLibrary(scanview::ScanView& view, std::function<void()> changed) : view_(view), changed_(std::move(changed)) {}
+  ScanLibrary(scanview::ScanView& view, std::function<void()> changed)
+      : view_(view), changed_(std::move(changed)) {}
   void setCatalogue(scans::Catalogue catalogue) { catalogue_ = std::move(catalogue); }
   [[nodiscard]] const std::optional<scans::Catalogue>& catalogue() const { return catalogue_; }
 

@@ -17,10 +17,10 @@ struct Percentiles {
 Percentiles percentiles(std::vector<double> samples);
 
 struct StageStats {
-  std::vector<double> latencyMs;   // capture stamp -> composite done
-  std::vector<double> trackMs;     // the tracker's time per frame
-  std::vector<double> composeMs;   // state machines + overlay building
-  std::vector<double> renderMs;    // submit -> fence signalled (headless: readback included)
+  std::vector<double> latencyMs;  // capture stamp -> composite done
+  std::vector<double> trackMs;    // the tracker's time per frame
+  std::vector<double> composeMs;  // state machines + overlay building
+  std::vector<double> renderMs;   // submit -> fence signalled (headless: readback included)
   std::int64_t framesCaptured = 0;
   std::int64_t framesShown = 0;
   std::int64_t droppedAtTracker = 0;  // replaced at the tracker's input before it got to them

@@ -13,11 +13,11 @@
 namespace ts::viewer {
 
 struct StatusLine {
-  double streamFps = 0;          // from the frame stamps
-  double latencyMs = -1;         // added latency of the last frame; < 0: not shown (lock-step)
+  double streamFps = 0;                 // from the frame stamps
+  double latencyMs = -1;                // added latency of the last frame; < 0: not shown (lock-step)
   std::vector<std::string> toolStates;  // e.g. "grasper ok", "scissors lost"
   bool button1 = false, button2 = false, switchLinkOk = true;
-  std::string mode;              // "menu: dwell", "contour", "cube"
+  std::string mode;  // "menu: dwell", "contour", "cube"
   std::vector<std::string> warnings;
 };
 

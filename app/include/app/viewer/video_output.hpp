@@ -4,10 +4,9 @@
 // last frame as DIR/NAME.png. Everything is written under temporary names and
 // renamed by finish(); a session that fails leaves nothing under the real names.
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
+#include <string>
 
 #include "core/result.hpp"
 

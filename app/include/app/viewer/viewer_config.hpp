@@ -34,29 +34,30 @@ struct CubeStart {
 };
 
 struct ViewerConfig {
-  std::string source;          // SOURCE: cam:N, /dev/videoN, a video file, an image directory, gst:..., sim:SCRIPT.toml
-  std::string calibration;     // camera YAML; optional with sim: (the simulator's own camera)
-  std::string tools;           // tools.toml
+  std::string
+      source;  // SOURCE: cam:N, /dev/videoN, a video file, an image directory, gst:..., sim:SCRIPT.toml
+  std::string calibration;  // camera YAML; optional with sim: (the simulator's own camera)
+  std::string tools;        // tools.toml
   // auto (sim: its scripted presses, else the keyboard), serial:/dev/ttyUSB0[,BAUD], keyboard[:K1,K2], none
   std::string switchSource = "auto";
-  std::string pointerTool;     // the tool that points (menus, grabs); empty: the tool whose role is grasper
+  std::string pointerTool;  // the tool that points (menus, grabs); empty: the tool whose role is grasper
   interaction::MenuConfig menu = interaction::MenuConfig::defaults();  // the [menu] table (docs/MENUS.md)
-  std::string scans;           // scans folder (catalogue) for the scan view; empty: none
-  std::string volume;          // volume drawn in the cube's box: phantom:ct, phantom:mr or a series folder
+  std::string scans;   // scans folder (catalogue) for the scan view; empty: none
+  std::string volume;  // volume drawn in the cube's box: phantom:ct, phantom:mr or a series folder
   OverlayToggles overlays;
-  std::string mode = "cube";   // the tool mode at the start: "cube" or "contour"
+  std::string mode = "cube";  // the tool mode at the start: "cube" or "contour"
   CubeStart cube;
   std::vector<ScriptedKey> keys;  // [[run.key]]: scripted key presses, in time order
   // Running
-  std::string out;             // headless output folder
-  std::string events;          // JSON-lines event log
-  std::int64_t frames = 0;     // stop after this many frames (0: the source's length)
+  std::string out;          // headless output folder
+  std::string events;       // JSON-lines event log
+  std::int64_t frames = 0;  // stop after this many frames (0: the source's length)
   bool headless = false;
-  bool lockstep = false;       // capture, track and render every frame in order
-  bool loop = false;           // files: start again at the end
-  bool predict = false;        // draw overlays extrapolated to the newest frame (Kalman velocity)
-  double fps = 30;             // image directories: frame rate; cameras: requested rate
-  int width = 0, height = 0;   // cameras: requested size
+  bool lockstep = false;                  // capture, track and render every frame in order
+  bool loop = false;                      // files: start again at the end
+  bool predict = false;                   // draw overlays extrapolated to the newest frame (Kalman velocity)
+  double fps = 30;                        // image directories: frame rate; cameras: requested rate
+  int width = 0, height = 0;              // cameras: requested size
   int scanWidth = 640, scanHeight = 480;  // the scan view's size
 };
 
@@ -68,8 +69,8 @@ bool isViewerKey(const std::string& key);
 
 // Reads toolsight.toml into `config` (keys absent from the file keep their value).
 Status loadViewerConfig(const std::filesystem::path& path, ViewerConfig& config);
-Status parseViewerConfig(std::string_view text, const std::string& sourceName, const std::filesystem::path& baseDir,
-                         ViewerConfig& config);
+Status parseViewerConfig(std::string_view text, const std::string& sourceName,
+                         const std::filesystem::path& baseDir, ViewerConfig& config);
 // The effective configuration as TOML, in the file's own layout (--print-config).
 std::string toToml(const ViewerConfig& config);
 // Checks what the command line and the file cannot check alone (a source given, headless needs out, ...).

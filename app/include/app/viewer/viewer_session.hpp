@@ -16,12 +16,12 @@
 namespace ts::viewer {
 
 struct SessionSummary {
-  std::int64_t frames = 0;        // frames shown
-  double streamSeconds = 0;       // stream time of the last frame shown
+  std::int64_t frames = 0;   // frames shown
+  double streamSeconds = 0;  // stream time of the last frame shown
   StageStats stats;
   std::map<std::string, int> eventsByType;
-  std::vector<std::string> outputs;  // files written (headless)
-  bool deviceLost = false;           // the GPU was lost: the CLI exits with status 4
+  std::vector<std::string> outputs;      // files written (headless)
+  bool deviceLost = false;               // the GPU was lost: the CLI exits with status 4
   std::uint32_t validationMessages = 0;  // Vulkan validation messages (tests fail on any)
 };
 

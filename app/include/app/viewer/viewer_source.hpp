@@ -11,15 +11,17 @@
 
 #include "app/frames/frame_source.hpp"
 #include "app/interaction/frame_input.hpp"
-#include "app/vision/camera_intrinsics.hpp"
 #include "app/viewer/viewer_config.hpp"
+#include "app/vision/camera_intrinsics.hpp"
 
 namespace ts::viewer {
 
 struct ViewerSource {
-  std::shared_ptr<void> owner;  // keeps whatever the source needs alive (the simulator and its GPU context); destroyed last
+  std::shared_ptr<void>
+      owner;  // keeps whatever the source needs alive (the simulator and its GPU context); destroyed last
   std::unique_ptr<frames::FrameSource> frames;
-  std::optional<vision::CameraIntrinsics> camera;  // the source's own camera (sim:), used without --calibration
+  std::optional<vision::CameraIntrinsics>
+      camera;  // the source's own camera (sim:), used without --calibration
   // The source's own switch stream at a stream time (s); empty: none.
   std::function<interaction::SwitchState(double tS)> switchAt;
 };
