@@ -15,6 +15,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Dependencies)
 
+add_subdirectory(core)
 add_subdirectory(engine)
 add_subdirectory(scans)
 add_subdirectory(app)

@@ -1,7 +1,6 @@
 # engine/: the Vulkan renderer. Knows nothing of surgery: it composites a
 # video texture, lit meshes, vector overlays and text onto an off-screen or a
 # window target.
-add_subdirectory(core)
 include(Shaders)
 
 add_library(toolsight_engine STATIC
