@@ -1,32 +1,44 @@
 # app/: the surgical domain (vision, simulation, interaction, viewer) on top of
-# engine/ and scans/. One static library, toolsight_app, whose sources each
-# module folder adds with target_sources(); one binary, toolsight.
+# engine/ and scans/. One static library per module, toolsight_<module>, built
+# from app/src/<module>/ with headers under app/include/app/<module>/; each
+# links only the modules and packages it uses (PUBLIC for what its headers
+# expose), so a module that calls code it does not link fails to link.
+# toolsight_app is their aggregate (INTERFACE): it links every module.
+# One binary, toolsight.
 configure_file(include/app/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.hpp @ONLY)
 
-add_library(toolsight_app STATIC)
-target_include_directories(toolsight_app PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(toolsight_app
-  PUBLIC toolsight_core toolsight_opencv Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json PkgConfig::TOMLPP
-  PRIVATE toolsight_warnings)
-if(TARGET toolsight_engine)
-  target_link_libraries(toolsight_app PUBLIC toolsight_engine)
-endif()
-if(TARGET toolsight_scans)
-  target_link_libraries(toolsight_app PUBLIC toolsight_scans)
-endif()
+# toolsight_app_module(NAME name SOURCES ... [PUBLIC ...] [PRIVATE ...]):
+# the static library toolsight_<name> with the app include directory.
+function(toolsight_app_module)
+  cmake_parse_arguments(M "" "NAME" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(toolsight_${M_NAME} STATIC ${M_SOURCES})
+  target_include_directories(toolsight_${M_NAME} PUBLIC ${PROJECT_SOURCE_DIR}/app/include)
+  target_link_libraries(toolsight_${M_NAME} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE} toolsight_warnings)
+endfunction()
 
+# Shared by several modules: TOML documents whose errors name FILE:LINE (vision, sim).
+toolsight_app_module(NAME toml SOURCES src/toml_document.cpp PUBLIC toolsight_core PkgConfig::TOMLPP)
+
+# The aggregate also exposes the packages the one library used to, so that
+# whatever links toolsight_app builds as before.
+add_library(toolsight_app INTERFACE)
+target_link_libraries(toolsight_app INTERFACE toolsight_core toolsight_engine toolsight_scans toolsight_opencv
+  Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 add_executable(toolsight src/main.cpp src/cli/commands.cpp)
+target_include_directories(toolsight PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(toolsight PRIVATE toolsight_app CLI11::CLI11 toolsight_warnings)
 
-# Module folders: each owns its CMakeLists.txt, which adds its sources to
-# toolsight_app (library code) and to toolsight (its src/cli/<name>.cpp).
-foreach(module scene calib render vision sim interaction viewer report scanview)
+# Module folders, in dependency order (a module links only those before it).
+# Each owns its CMakeLists.txt, which defines toolsight_<name> and adds its
+# src/cli/<name>.cpp to toolsight.
+set(TOOLSIGHT_APP_MODULES calib vision scene render scanview sim report input interaction frames viewer)
+foreach(module ${TOOLSIGHT_APP_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()
 endforeach()
-
-# An empty library is not allowed; keep one always-present source.
-target_sources(toolsight_app PRIVATE src/app.cpp)
-# Helpers shared by several modules (TOML syntax errors for vision and sim).
-target_sources(toolsight_app PRIVATE src/toml_document.cpp)
+foreach(module toml ${TOOLSIGHT_APP_MODULES})
+  if(TARGET toolsight_${module})
+    target_link_libraries(toolsight_app INTERFACE toolsight_${module})
+  endif()
+endforeach()

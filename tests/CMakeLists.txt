@@ -20,6 +20,9 @@ function(toolsight_test)
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
+# Test-support library (tests/support): linked by the suites that need it.
+add_subdirectory(support)
+
 foreach(suite core engine render window scene calib scans scanview vision sim interaction viewer bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})

@@ -6,6 +6,6 @@ endif()
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(toolsight-bench ${bench_sources})
-target_link_libraries(toolsight-bench PRIVATE toolsight_app toolsight_scans toolsight_gdcm
+target_link_libraries(toolsight-bench PRIVATE toolsight_app toolsight_testsupport toolsight_scans toolsight_gdcm
   benchmark::benchmark benchmark::benchmark_main toolsight_warnings)
 target_compile_definitions(toolsight-bench PRIVATE TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

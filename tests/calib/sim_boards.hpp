@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/calib/board.hpp"
-#include "app/calib/board_renderer.hpp"
+#include "board_renderer.hpp"
 #include "app/calib/camera_model.hpp"
 #include "app/sim/motion_script.hpp"
 #include "app/vision/camera_intrinsics.hpp"

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/calib/board.hpp"
-#include "app/calib/board_renderer.hpp"
+#include "board_renderer.hpp"
 #include "app/calib/camera_model.hpp"
 
 namespace ts::calib::testing {

@@ -1,24 +1,24 @@
-toolsight_test(NAME test_sim_script SOURCES test_motion_script.cpp LIBS toolsight_app LABELS unit)
-toolsight_test(NAME test_sim_render SOURCES test_sim_render.cpp LIBS toolsight_app LABELS render)
-toolsight_test(NAME test_sim_tracking SOURCES test_sim_tracking.cpp LIBS toolsight_app LABELS render)
+toolsight_test(NAME test_sim_script SOURCES test_motion_script.cpp LIBS toolsight_sim toolsight_toml LABELS unit)
+toolsight_test(NAME test_sim_render SOURCES test_sim_render.cpp LIBS toolsight_sim LABELS render)
+toolsight_test(NAME test_sim_tracking SOURCES test_sim_tracking.cpp LIBS toolsight_report LABELS render)
 target_include_directories(test_sim_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_include_directories(test_sim_tracking PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # The `toolsight sim` command line: output files, truth rows, errors.
-toolsight_test(NAME test_sim_cli SOURCES test_sim_cli.cpp LIBS toolsight_app LABELS render)
+toolsight_test(NAME test_sim_cli SOURCES test_sim_cli.cpp LIBS toolsight_opencv LABELS render)
 target_compile_definitions(test_sim_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_sim_cli toolsight)
 
 # The tracking report (app/report): structure and numbers against independent computations.
-toolsight_test(NAME test_report SOURCES test_report.cpp LIBS toolsight_app LABELS render)
+toolsight_test(NAME test_report SOURCES test_report.cpp LIBS toolsight_report LABELS render)
 target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 toolsight_test(NAME test_report_cli SOURCES test_report_cli.cpp LABELS render)
 target_compile_definitions(test_report_cli PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_report_cli toolsight)
 
 # Tracking robustness on simulated frames: crossing, occlusion, flash, FOV exit, tissue.
-toolsight_test(NAME test_sim_robustness SOURCES test_sim_robustness.cpp LIBS toolsight_app LABELS render)
+toolsight_test(NAME test_sim_robustness SOURCES test_sim_robustness.cpp LIBS toolsight_report LABELS render)
 target_include_directories(test_sim_robustness PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_include_directories(test_report_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-toolsight_test(NAME test_sim_tissue SOURCES test_sim_tissue.cpp LIBS toolsight_app LABELS render)
+toolsight_test(NAME test_sim_tissue SOURCES test_sim_tissue.cpp LIBS toolsight_sim LABELS render)
 target_include_directories(test_sim_tissue PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

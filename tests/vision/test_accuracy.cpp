@@ -10,7 +10,7 @@
 
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
-#include "app/vision/testing/analytic_endoscope.hpp"
+#include "analytic_endoscope.hpp"
 
 namespace tv = ts::vision;
 

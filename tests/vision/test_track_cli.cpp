@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/vision/testing/analytic_endoscope.hpp"
+#include "analytic_endoscope.hpp"
 
 namespace fs = std::filesystem;
 namespace tt = ts::vision::testing;

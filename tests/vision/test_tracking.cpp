@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/vision/testing/analytic_endoscope.hpp"
+#include "analytic_endoscope.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
 

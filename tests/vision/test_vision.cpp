@@ -7,7 +7,7 @@
 
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/camera_intrinsics.hpp"
-#include "app/vision/testing/analytic_endoscope.hpp"
+#include "analytic_endoscope.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace tv = ts::vision;

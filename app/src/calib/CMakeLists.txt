@@ -1,16 +1,14 @@
 # calib: the camera model every --calibration reads, board detection and
-# calibration (OpenCV's and the thesis's §2.2), the FOV circle, and a CPU board
-# renderer for tests and the simulator.
-target_sources(toolsight_app PRIVATE
-  atomic_file.cpp
-  board.cpp
-  board_renderer.cpp
-  calibration.cpp
-  camera_model.cpp
-  fov_circle.cpp
-  frame_source.cpp
-  thesis_calibration.cpp)
+# calibration (OpenCV's and the thesis's §2.2), the FOV circle. (The CPU board
+# renderer the tests use is in tests/support.)
+toolsight_app_module(NAME calib
+  SOURCES
+    atomic_file.cpp
+    board.cpp
+    calibration.cpp
+    camera_model.cpp
+    fov_circle.cpp
+    frame_source.cpp
+    thesis_calibration.cpp
+  PUBLIC toolsight_core toolsight_opencv)
 target_sources(toolsight PRIVATE ../cli/calibrate.cpp)
-# The board renderer generates the test suites' images (millions of samples per
-# frame); unoptimised it makes the Debug test run several times slower.
-set_source_files_properties(board_renderer.cpp TARGET_DIRECTORY toolsight_app PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")

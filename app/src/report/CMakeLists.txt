@@ -1,6 +1,9 @@
 # app/report: the thesis's experiments reproduced in the simulator (issue 3 §4).
-target_sources(toolsight_app PRIVATE
-  protocol_poses.cpp
-  tracking_protocol.cpp
-  tracking_report.cpp)
+toolsight_app_module(NAME report
+  SOURCES
+    protocol_poses.cpp
+    tracking_protocol.cpp
+    tracking_report.cpp
+  PUBLIC toolsight_sim toolsight_vision toolsight_engine toolsight_core Eigen3::Eigen
+  PRIVATE toolsight_calib)
 target_sources(toolsight PRIVATE ../cli/report.cpp)

@@ -1,6 +1,9 @@
 # app/sim: the simulated endoscope (issue 3 §3, docs/SIM.md).
-target_sources(toolsight_app PRIVATE
-  motion_script.cpp
-  scene_meshes.cpp
-  simulator.cpp)
+toolsight_app_module(NAME sim
+  SOURCES
+    motion_script.cpp
+    scene_meshes.cpp
+    simulator.cpp
+  PUBLIC toolsight_vision toolsight_calib toolsight_engine toolsight_core toolsight_opencv Eigen3::Eigen glm::glm
+  PRIVATE toolsight_toml)
 target_sources(toolsight PRIVATE ../cli/sim.cpp)

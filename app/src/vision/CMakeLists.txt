@@ -1,14 +1,16 @@
 # app/vision: tool tracking from the endoscope image (issue 3 §2, docs/TRACKING.md).
-target_sources(toolsight_app PRIVATE
-  camera_intrinsics.cpp
-  tool_spec.cpp
-  colour_classifier.cpp
-  blob.cpp
-  blob_detector.cpp
-  marker_measurement.cpp
-  silhouette_edges.cpp
-  shaft_direction.cpp
-  tool_tracker.cpp
-  tracking_thread.cpp
-  testing/analytic_endoscope.cpp)
+toolsight_app_module(NAME vision
+  SOURCES
+    camera_intrinsics.cpp
+    tool_spec.cpp
+    colour_classifier.cpp
+    blob.cpp
+    blob_detector.cpp
+    marker_measurement.cpp
+    silhouette_edges.cpp
+    shaft_direction.cpp
+    tool_tracker.cpp
+    tracking_thread.cpp
+  PUBLIC toolsight_core toolsight_opencv Eigen3::Eigen
+  PRIVATE toolsight_toml)
 target_sources(toolsight PRIVATE ../cli/track.cpp)

@@ -1,4 +1,4 @@
-#include "app/calib/board_renderer.hpp"
+#include "board_renderer.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #pragma once
-// CPU renderer of calibration boards seen through a CameraModel, for tests and
-// the simulator: inverse mapping, so distortion is exact. For every output
+// CPU renderer of calibration boards seen through a CameraModel, for the tests
+// (test-support library): inverse mapping, so distortion is exact. For every output
 // sample the distorted pixel is undistorted (Newton iteration on the model's
 // own distortion function, converged to 1e-12), the ray meets the board plane
 // and the pattern is shaded; n x n samples per pixel (a sheared grid, box

@@ -1,4 +1,4 @@
-#include "app/vision/testing/analytic_endoscope.hpp"
+#include "analytic_endoscope.hpp"
 
 #include <algorithm>
 #include <cmath>
