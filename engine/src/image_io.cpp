@@ -3,7 +3,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <opencv2/imgproc.hpp>
-#include <system_error>
+
+#include "core/atomic_file.hpp"
 
 namespace ts::gfx {
 
@@ -42,27 +43,19 @@ Status writeImage(const std::filesystem::path& file, const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) return makeError(file.string() + ": expected a BGR8 image to write");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  const std::filesystem::path tmp = file.string() + ".part" + file.extension().string();
+  StagedFile staged(file);
   {
     auto out = OIIO::ImageOutput::create(file.string());
     if (!out) return makeError(file.string() + ": no writer for this format (" + OIIO::geterror() + ")");
     OIIO::ImageSpec spec(rgb.cols, rgb.rows, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(tmp.string(), spec)) return makeError(file.string() + ": cannot write (" + out->geterror() + ")");
+    if (!out->open(staged.tmp().string(), spec)) {
+      return makeError(file.string() + ": cannot write (" + out->geterror() + ")");
+    }
     const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgb.data, 3, static_cast<OIIO::stride_t>(rgb.step));
     out->close();
-    if (!ok) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      return makeError(file.string() + ": write failed");
-    }
+    if (!ok) return makeError(file.string() + ": write failed");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return makeError(file.string() + ": cannot move the finished image into place");
-  }
-  return {};
+  return staged.commit();
 }
 
 }  // namespace ts::gfx

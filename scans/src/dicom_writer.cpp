@@ -12,8 +12,8 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
-#include <system_error>
 
+#include "core/atomic_file.hpp"
 #include "gdcm_support.hpp"
 
 namespace ts::scans {
@@ -236,25 +236,16 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
   pd.SetByteValue(pixels.data(), static_cast<std::uint32_t>(pixels.size()));
   d.Replace(pd);
 
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  writer.SetFileName(tmp.string().c_str());
+  StagedFile staged(path);
+  writer.SetFileName(staged.tmp().string().c_str());
   bool ok = false;
   try {
     ok = writer.Write();
   } catch (const std::exception&) {
     ok = false;
   }
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(tmp, ec);
-    return makeError(name + ": GDCM could not write the file");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return makeError(name + ": cannot rename the temporary file: " + ec.message());
-  }
-  return {};
+  if (!ok) return makeError(name + ": GDCM could not write the file");
+  return staged.commit();
 }
 
 }  // namespace ts::scans

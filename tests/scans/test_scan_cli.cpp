@@ -143,7 +143,7 @@ TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
       renderGrey(v.voxels.data() + 10 * per, 256, 256, Window{300, 1500}, false, v.padding.data() + 10 * per);
   EXPECT_EQ(std::vector<std::uint8_t>(png.data, png.data + per), expected.pixels);
   EXPECT_EQ(std::vector<std::uint8_t>(png2.data, png2.data + per), expected2.pixels);
-  EXPECT_FALSE(fs::exists(dir / "s10.png.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "s10.part.png"));
   // Out of range: exit 2, no file.
   EXPECT_EQ(
       tool("scan export " + q(test::phantomDir() / "CT") + " --slice 96 --out " + q(dir / "no.png"), out), 2);

@@ -84,7 +84,7 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
   EXPECT_EQ(rows, 4);      // one per decodable frame and tool
   EXPECT_EQ(visible, 3);   // visible from the second frame (hysteresis)
   EXPECT_NE(slurp(err).find("f1b.png"), std::string::npos) << "corrupt frame not reported";
-  EXPECT_FALSE(fs::exists(out.string() + ".part"));
+  EXPECT_FALSE(fs::exists(d.root / "track.part.csv"));
 
   // Unreadable input: one error line naming it, exit 2, no output.
   const fs::path out2 = d.root / "none.csv";

@@ -3,7 +3,6 @@
 # renderer the tests use is in tests/support.)
 toolsight_app_module(NAME calib
   SOURCES
-    atomic_file.cpp
     board.cpp
     calibration.cpp
     camera_model.cpp

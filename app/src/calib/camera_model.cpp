@@ -6,7 +6,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "app/calib/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace ts::calib {
 namespace {

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "app/cli.hpp"
+#include "core/atomic_file.hpp"
 #include "scans/catalogue.hpp"
 #include "scans/display.hpp"
 #include "scans/phantom.hpp"
@@ -265,24 +266,7 @@ Status writePng(const sc::Image8& img, const fs::path& out) {
   }
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", bgr, bytes)) return makeError(out.string() + ": PNG encoding failed");
-  const fs::path tmp = out.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return makeError(out.string() + ": cannot write (" + tmp.string() + ")");
-    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      return makeError(out.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return makeError(out.string() + ": cannot rename the temporary file: " + ec.message());
-  }
-  return {};
+  return writeFileAtomically(out, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Result<sc::Window> parseWindow(const std::string& text) {

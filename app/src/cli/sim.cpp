@@ -5,10 +5,12 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <vector>
 
 #include "app/cli.hpp"
 #include "app/sim/camera_conversion.hpp"
 #include "app/sim/simulator.hpp"
+#include "core/atomic_file.hpp"
 #include "core/log.hpp"
 
 namespace ts::cli {
@@ -29,26 +31,13 @@ std::string fmt(double v, int prec) {
   return buf;
 }
 
-// Files written under a temporary name and renamed once complete.
-struct Staged {
-  fs::path tmp, final;
-};
-
-Status commit(const std::vector<Staged>& files) {
-  for (const Staged& s : files) {
-    std::error_code ec;
-    if (fs::is_directory(s.final, ec)) fs::remove_all(s.final, ec);
-    fs::rename(s.tmp, s.final, ec);
-    if (ec) return makeError(s.final.string() + ": " + ec.message());
+// The outputs, written under temporary names and renamed only once all are
+// complete; on any early return the temporaries are removed.
+Status commit(std::vector<StagedFile>& files) {
+  for (StagedFile& s : files) {
+    if (auto st = s.commit(); !st) return st;
   }
   return {};
-}
-
-void discard(const std::vector<Staged>& files) {
-  for (const Staged& s : files) {
-    std::error_code ec;
-    fs::remove_all(s.tmp, ec);
-  }
 }
 
 int runSim(const SimArgs& a) {
@@ -84,24 +73,24 @@ int runSim(const SimArgs& a) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return fail(a.out + ": " + ec.message());
-  std::vector<Staged> staged{{dir / "truth.csv.part", dir / "truth.csv"},
-                             {dir / "switches.csv.part", dir / "switches.csv"}};
-  std::ofstream truth(staged[0].tmp, std::ios::binary | std::ios::trunc),
-      switches(staged[1].tmp, std::ios::binary | std::ios::trunc);
+  std::vector<StagedFile> staged;
+  staged.emplace_back(dir / "truth.csv");
+  staged.emplace_back(dir / "switches.csv");
+  std::ofstream truth(staged[0].tmp(), std::ios::binary | std::ios::trunc),
+      switches(staged[1].tmp(), std::ios::binary | std::ios::trunc);
   if (!truth || !switches) return fail(a.out + ": cannot be written");
   truth << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm\n";
   switches << "frame,t_ms,tool,switch1,switch2,jaw_deg\n";
 
-  staged.push_back({dir / "camera.part.yml", dir / "camera.yml"});
+  staged.emplace_back(dir / "camera.yml");
   // The camera the frames are rendered with, as --calibration reads it: track runs on the output as is.
-  if (auto st = calib::saveCameraModel(sim::toCameraModel(s.camera()), staged.back().tmp); !st) {
-    discard(staged);
+  if (auto st = calib::saveCameraModel(sim::toCameraModel(s.camera()), staged.back().tmp()); !st) {
     return fail(st.message());
   }
 
   bool frames = a.frames;
   cv::VideoWriter video;
-  const fs::path videoTmp = dir / "video.part.mp4", framesTmp = dir / "frames.part";
+  const fs::path videoTmp = stagingPath(dir / "video.mp4"), framesTmp = stagingPath(dir / "frames");
   if (!frames) {
     video.open(videoTmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), script->fps,
                cv::Size(script->width, script->height), true);
@@ -110,29 +99,24 @@ int runSim(const SimArgs& a) {
                 << (dir / "frames").string() << " instead\n";
       frames = true;
     } else {
-      staged.push_back({videoTmp, dir / "video.mp4"});
+      staged.emplace_back(dir / "video.mp4");
     }
   }
   if (frames) {
     fs::remove_all(framesTmp, ec);
     fs::create_directories(framesTmp, ec);
     if (ec) return fail(framesTmp.string() + ": " + ec.message());
-    staged.push_back({framesTmp, dir / "frames"});
+    staged.emplace_back(dir / "frames");
   }
 
   const int n = s.frameCount();
   for (int i = 0; i < n; ++i) {
     auto f = s.frame(i);
-    if (!f) {
-      video.release();
-      discard(staged);
-      return fail(f.message());
-    }
+    if (!f) return fail(f.message());
     if (frames) {
       char name[32];
       std::snprintf(name, sizeof name, "%06d.png", i);
       if (!cv::imwrite((framesTmp / name).string(), f->image)) {
-        discard(staged);
         return fail((framesTmp / name).string() + ": cannot be written");
       }
     } else {
@@ -155,10 +139,7 @@ int runSim(const SimArgs& a) {
   video.release();
   truth.close();
   switches.close();
-  if (!truth || !switches) {
-    discard(staged);
-    return fail(a.out + ": write failed");
-  }
+  if (!truth || !switches) return fail(a.out + ": write failed");
   if (auto st = commit(staged); !st) return fail(st.message());
   std::cout << "sim: " << n << " frames -> "
             << (frames ? (dir / "frames").string() : (dir / "video.mp4").string()) << ", "

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +13,7 @@
 
 #include "app/cli.hpp"
 #include "app/vision/tool_tracker.hpp"
+#include "core/atomic_file.hpp"
 #include "core/log.hpp"
 
 namespace ts::cli {
@@ -129,8 +131,9 @@ int runTrack(const TrackArgs& a) {
   if (!src) return fail(src.message());
   tv::ToolTracker tracker(*cam, *tools);
 
-  const fs::path outPath = a.out;
-  const fs::path tmpPath = a.out.empty() ? fs::path() : fs::path(a.out + ".part");
+  std::optional<StagedFile> staged;  // removes its temporary on every early return
+  if (!a.out.empty()) staged.emplace(a.out);
+  const fs::path tmpPath = staged ? staged->tmp() : fs::path();
   std::ofstream file;
   if (!a.out.empty()) {
     file.open(tmpPath, std::ios::binary | std::ios::trunc);
@@ -173,9 +176,7 @@ int runTrack(const TrackArgs& a) {
   if (!a.out.empty()) {
     file.close();
     if (!file) return fail(a.out + ": write failed");
-    std::error_code ec;
-    fs::rename(tmpPath, outPath, ec);
-    if (ec) return fail(a.out + ": " + ec.message());
+    if (auto st = staged->commit(); !st) return fail(st.message());
   }
   log::info("track: " + std::to_string(processed) + " frames");
   return 0;

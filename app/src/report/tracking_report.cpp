@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "app/calib/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace ts::report {
 
@@ -117,7 +117,7 @@ Status writeTrackingCsv(const TrackingReport& report, const std::filesystem::pat
   }
   for (const auto& [file, text] : {std::pair{"tracking_summary.csv", &summary}, std::pair{"tracking_poses.csv", &poses},
                                    std::pair{"pixel_scale.csv", &scale}}) {
-    if (auto st = calib::writeFileAtomically(dir / file, *text); !st) return st;
+    if (auto st = writeFileAtomically(dir / file, *text); !st) return st;
   }
   return {};
 }
