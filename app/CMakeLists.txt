@@ -16,8 +16,10 @@ function(toolsight_app_module)
   target_link_libraries(toolsight_${M_NAME} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE} toolsight_warnings)
 endfunction()
 
-# Shared by several modules: TOML documents whose errors name FILE:LINE (vision, sim).
-toolsight_app_module(NAME toml SOURCES src/toml_document.cpp PUBLIC toolsight_core PkgConfig::TOMLPP)
+# Shared by several modules (vision, sim): TOML documents whose syntax errors
+# name FILE:LINE, and the field reader with one wording for every field error.
+toolsight_app_module(NAME toml SOURCES src/toml_document.cpp src/toml_fields.cpp
+  PUBLIC toolsight_core PkgConfig::TOMLPP)
 
 # The aggregate also exposes the packages the one library used to, so that
 # whatever links toolsight_app builds as before.

@@ -64,6 +64,25 @@ TEST(ToolsToml, ParsesIssueExample) {
   EXPECT_TRUE((*r)[0].acceptsColour(230, 90, 20));   // blue, ~215 deg
 }
 
+// The whole message, as docs/TRACKING.md gives it: numbers as written in the file.
+TEST(ToolsToml, ErrorMessagesAreExact) {
+  auto message = [](const std::string& text) { return tv::parseToolSpecs(text, "tools.toml").message(); };
+  EXPECT_EQ(message(replace(kGood, "min_saturation = 0.5", "min_saturation = 1.6")),
+            "tools.toml: tool 'grasper': min_saturation: value 1.6 out of range [0, 1]");
+  EXPECT_EQ(message(replace(kGood, "diameter_mm = 5.0", "diameter_mm = 0.25")),
+            "tools.toml: tool 'grasper': diameter_mm: value 0.25 out of range [0.5, 50]");
+  EXPECT_EQ(message(replace(kGood, "hue = [200, 250]", "hue = [200, 400.5]")),
+            "tools.toml: tool 'grasper': hue: value 400.5 out of range [0, 360]");
+  EXPECT_EQ(message(replace(kGood, "min_value = 0.12", "min_value = \"dim\"")),
+            "tools.toml: tool 'grasper': min_value: expected a number");
+  EXPECT_EQ(message(replace(kGood, "marker_width_mm = 2.0\n", "")),
+            "tools.toml: tool 'grasper': marker_width_mm: missing");
+  EXPECT_EQ(message(replace(kGood, "min_value = 0.12", "min_value = 0.12\ncolour = 3")),
+            "tools.toml: tool 'grasper': colour: unknown key");
+  EXPECT_EQ(message(replace(kGood, "name = \"grasper\"", "name = \"\"")),
+            "tools.toml: tool '#1': name: expected a non-empty string");
+}
+
 TEST(ToolsToml, ErrorsNameFileToolAndKey) {
   expectError(replace(kGood, "min_value = 0.12", "min_value = 0.12\ncolour = 3"), {"tools.toml", "grasper", "colour", "unknown"});
   expectError(replace(kGood, "diameter_mm = 5.0\n", ""), {"tools.toml", "grasper", "diameter_mm", "missing"});

@@ -1,7 +1,7 @@
 #pragma once
 // Parsing of the project's TOML inputs (tools.toml, motion scripts): one place
 // that turns toml++'s syntax errors into "FILE:LINE: description". Shared by
-// app/vision and app/sim (both in toolsight_app, which links toml++).
+// app/vision and app/sim (target toolsight_toml; fields: app/toml_fields.hpp).
 #include <toml++/toml.h>
 
 #include <string>

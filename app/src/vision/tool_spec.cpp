@@ -5,6 +5,7 @@
 #include <set>
 
 #include "app/toml_document.hpp"
+#include "app/toml_fields.hpp"
 
 namespace ts::vision {
 
@@ -34,29 +35,6 @@ std::string_view roleName(ToolRole role) {
   return "other";
 }
 
-namespace {
-
-struct Ctx {
-  const std::string& source;
-  std::string tool;
-  Error err(const std::string& key, const std::string& why) const {
-    return makeError(source + ": tool '" + tool + "': " + key + ": " + why);
-  }
-};
-
-Result<double> number(const toml::table& t, const Ctx& c, const std::string& key, double lo, double hi) {
-  const toml::node* n = t.get(key);
-  if (!n) return c.err(key, "missing");
-  std::optional<double> v = n->value<double>();
-  if (!n->is_number() || !v) return c.err(key, "expected a number");
-  if (!(*v >= lo && *v <= hi))
-    return c.err(key, "value " + std::to_string(*v) + " out of range [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "]");
-  return *v;
-}
-
-}  // namespace
-
 Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::string& sourceName) {
   auto parsed = parseTomlDocument(text, sourceName);
   if (!parsed) return parsed.error();
@@ -74,50 +52,44 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
   for (const toml::node& node : *tools) {
     ++index;
     const toml::table* t = node.as_table();
-    Ctx c{sourceName, "#" + std::to_string(index)};
     if (!t) return makeError(sourceName + ": tool #" + std::to_string(index) + ": expected a table");
     ToolSpec s;
-    const toml::node* nameNode = t->get("name");
-    if (!nameNode) return c.err("name", "missing");
-    if (!nameNode->is_string() || nameNode->value<std::string>()->empty())
-      return c.err("name", "expected a non-empty string");
-    s.name = *nameNode->value<std::string>();
-    c.tool = s.name;
-    for (auto&& [k, v] : *t) {
-      (void)v;
-      if (!known.count(std::string(k.str()))) return c.err(std::string(k.str()), "unknown key");
-    }
+    auto name = TomlFields(*t, sourceName + ": tool '#" + std::to_string(index) + "': ").name("name");
+    if (!name) return name.error();
+    s.name = *name;
+    const TomlFields c(*t, sourceName + ": tool '" + s.name + "': ");
+    if (auto st = c.onlyKnownKeys(known); !st) return st.error();
     for (const ToolSpec& prev : out) {
-      if (prev.name == s.name) return c.err("name", "duplicate tool name");
+      if (prev.name == s.name) return c.error("name", "duplicate tool name");
     }
     const toml::node* roleNode = t->get("role");
-    if (!roleNode) return c.err("role", "missing");
+    if (!roleNode) return c.error("role", "missing");
     const std::optional<std::string> role = roleNode->value<std::string>();
-    if (!roleNode->is_string()) return c.err("role", "expected a string (grasper | scissors | other)");
+    if (!roleNode->is_string()) return c.error("role", "expected a string (grasper | scissors | other)");
     if (*role == "grasper") s.role = ToolRole::Grasper;
     else if (*role == "scissors") s.role = ToolRole::Scissors;
     else if (*role == "other") s.role = ToolRole::Other;
-    else return c.err("role", "'" + *role + "' is not one of grasper | scissors | other");
+    else return c.error("role", "'" + *role + "' is not one of grasper | scissors | other");
     const toml::node* hueNode = t->get("hue");
-    if (!hueNode) return c.err("hue", "missing");
+    if (!hueNode) return c.error("hue", "missing");
     const toml::array* hue = hueNode->as_array();
     if (!hue || hue->size() != 2 || !(*hue)[0].is_number() || !(*hue)[1].is_number())
-      return c.err("hue", "expected [lo, hi] in degrees");
+      return c.error("hue", "expected [lo, hi] in degrees");
     s.hueLoDeg = *(*hue)[0].value<double>();
     s.hueHiDeg = *(*hue)[1].value<double>();
     for (double h : {s.hueLoDeg, s.hueHiDeg}) {
-      if (!(h >= 0 && h <= 360)) return c.err("hue", "value " + std::to_string(h) + " out of range [0, 360]");
+      if (!(h >= 0 && h <= 360)) return c.error("hue", "value " + tomlNumberText(h) + " out of range [0, 360]");
     }
-    auto sat = number(*t, c, "min_saturation", 0, 1);
+    auto sat = c.number("min_saturation", 0, 1);
     if (!sat) return sat.error();
     s.minSaturation = *sat;
-    auto val = number(*t, c, "min_value", 0, 1);
+    auto val = c.number("min_value", 0, 1);
     if (!val) return val.error();
     s.minValue = *val;
-    auto dia = number(*t, c, "diameter_mm", 0.5, 50);
+    auto dia = c.number("diameter_mm", 0.5, 50);
     if (!dia) return dia.error();
     s.diameterMm = *dia;
-    auto width = number(*t, c, "marker_width_mm", 0.2, 50);
+    auto width = c.number("marker_width_mm", 0.2, 50);
     if (!width) return width.error();
     s.markerWidthMm = *width;
     out.push_back(s);

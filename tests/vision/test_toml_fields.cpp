@@ -1,0 +1,50 @@
+// The TOML field reader shared by tools.toml and motion scripts: every
+// message exact, since both documents promise them in their docs.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+
+#include "app/toml_fields.hpp"
+
+namespace {
+
+toml::table parse(const char* text) { return toml::parse(text); }
+
+TEST(TomlFields, NumbersInRangeOrOneExactMessage) {
+  const toml::table t = parse("a = 0.25\nb = 3\nc = \"x\"\nd = 1e7\n");
+  const ts::TomlFields f(t, "f.toml: thing 'x': ");
+  EXPECT_DOUBLE_EQ(*f.number("a", 0, 1), 0.25);
+  EXPECT_DOUBLE_EQ(*f.number("b", 0, 5), 3.0);  // an integer is a number
+  EXPECT_EQ(f.number("a", 0.5, 50).message(), "f.toml: thing 'x': a: value 0.25 out of range [0.5, 50]");
+  EXPECT_EQ(f.number("d", 0, 1e6).message(), "f.toml: thing 'x': d: value 1e+07 out of range [0, 1e+06]");
+  EXPECT_EQ(f.number("c", 0, 1).message(), "f.toml: thing 'x': c: expected a number");
+  EXPECT_EQ(f.number("missing", 0, 1).message(), "f.toml: thing 'x': missing: missing");
+  EXPECT_DOUBLE_EQ(*f.number("missing", 0, 1, 0.5), 0.5);
+}
+
+TEST(TomlFields, IntegersBooleansNames) {
+  const toml::table t = parse("n = 180\nx = 1.5\nb = true\ns = \"\"\nname = \"grasper\"\n");
+  const ts::TomlFields f(t, "m.toml: ");
+  EXPECT_EQ(*f.integer("n", 0, 200), 180);
+  EXPECT_EQ(f.integer("n", 0, 179).message(), "m.toml: n: value 180 out of range [0, 179]");
+  EXPECT_EQ(f.integer("x", 0, 10).message(), "m.toml: x: expected an integer");
+  EXPECT_EQ(f.integer("absent", 0, 10).message(), "m.toml: absent: missing");
+  EXPECT_EQ(*f.integer("absent", 0, 10, 7), 7);
+  EXPECT_TRUE(*f.boolean("b", false));
+  EXPECT_FALSE(*f.boolean("absent", false));
+  EXPECT_EQ(f.boolean("n", false).message(), "m.toml: n: expected true or false");
+  EXPECT_EQ(*f.name("name"), "grasper");
+  EXPECT_EQ(f.name("s").message(), "m.toml: s: expected a non-empty string");
+  EXPECT_EQ(f.name("n").message(), "m.toml: n: expected a non-empty string");
+  EXPECT_EQ(f.name("absent").message(), "m.toml: absent: missing");
+}
+
+TEST(TomlFields, FirstUnknownKeyIsNamed) {
+  const toml::table t = parse("a = 1\nb = 2\n");
+  const ts::TomlFields f(t, "f.toml: ");
+  EXPECT_TRUE(f.onlyKnownKeys({"a", "b"}).ok());
+  EXPECT_EQ(f.onlyKnownKeys({"a"}).message(), "f.toml: b: unknown key");
+}
+
+}  // namespace
