@@ -4,7 +4,7 @@
 # compiler alone would accept a wrong-way header-only include; this test does not.
 set(deps_file ${CMAKE_CURRENT_BINARY_DIR}/module_links.cmake)
 file(WRITE ${deps_file} "# Generated: each app module and the app modules its target links directly.\n")
-foreach(module calib vision scene render scanview sim report input interaction frames viewer)
+foreach(module IN LISTS TOOLSIGHT_APP_MODULES)  # set by app/CMakeLists.txt
   if(NOT TARGET toolsight_${module})
     continue()
   endif()
