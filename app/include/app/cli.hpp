@@ -23,6 +23,8 @@ void registerTrack(CLI::App& app, Outcome& outcome);
 void registerSim(CLI::App& app, Outcome& outcome);
 void registerReport(CLI::App& app, Outcome& outcome);
 void registerView(CLI::App& app, Outcome& outcome);
+// Registers the viewer's "sim:" source scheme (app/src/cli/view_sim_source.cpp).
+void registerSimSourceForViewer();
 void registerContour(CLI::App& app, Outcome& outcome);
 void registerSwitch(CLI::App& app, Outcome& outcome);  // `switch SOURCE`: the handle switch's changes as JSON lines
 // Further subsystems (calibrate, track, sim, scan, report) register here.

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "app/cli.hpp"
-#include "app/cli/view_sim_source.hpp"
 #include "app/viewer/viewer_session.hpp"
 
 namespace ts::cli {

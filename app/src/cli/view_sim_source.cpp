@@ -1,7 +1,8 @@
 // The viewer's "sim:SCRIPT.toml" source: the simulated endoscope with its own
 // camera and its scripted handle switch, registered with the viewer by the
 // binary (the viewer library does not link the simulator).
-#include "app/cli/view_sim_source.hpp"
+#include "app/cli.hpp"
+#include "app/viewer/viewer_source.hpp"
 
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_spec.hpp"

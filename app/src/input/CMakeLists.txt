@@ -15,5 +15,4 @@ target_include_directories(toolsight_input PUBLIC ${PROJECT_SOURCE_DIR}/app/incl
 target_link_libraries(toolsight_input
   PUBLIC toolsight_core toolsight_interaction
   PRIVATE toolsight_warnings)
-target_link_libraries(toolsight_app PUBLIC toolsight_input)
 target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/switch.cpp)

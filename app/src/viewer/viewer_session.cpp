@@ -14,9 +14,9 @@
 
 #include "app/input/key_switch.hpp"
 #include "app/input/switch_spec.hpp"
-#include "app/render/engine_camera.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
+#include "app/viewer/engine_camera.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -241,7 +241,7 @@ Status ViewerSession::Impl::setUp() {
   } else {
     return makeError("--calibration: required for " + config.source);
   }
-  engineCamera = render::toEngineCamera(camera);
+  engineCamera = toEngineCamera(camera);
   auto specs = vision::loadToolSpecs(config.tools);
   if (!specs) return specs.error();
   tools = *specs;

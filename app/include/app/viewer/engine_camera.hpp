@@ -4,7 +4,7 @@
 #include "app/vision/camera_intrinsics.hpp"
 #include "engine/camera.hpp"
 
-namespace ts::render {
+namespace ts::viewer {
 
 inline gfx::Intrinsics toEngineCamera(const vision::CameraIntrinsics& c) {
   gfx::Intrinsics k;
@@ -18,4 +18,4 @@ inline gfx::Intrinsics toEngineCamera(const vision::CameraIntrinsics& c) {
   return k;
 }
 
-}  // namespace ts::render
+}  // namespace ts::viewer
