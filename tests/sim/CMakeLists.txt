@@ -22,3 +22,6 @@ target_include_directories(test_sim_robustness PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_include_directories(test_report_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 toolsight_test(NAME test_sim_tissue SOURCES test_sim_tissue.cpp LIBS toolsight_app LABELS render)
 target_include_directories(test_sim_tissue PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Trust (issue 14 §1): a trusted pose is right; partly hidden markers are not trusted.
+toolsight_test(NAME test_sim_trust SOURCES test_sim_trust.cpp LIBS toolsight_app LABELS render)
+target_include_directories(test_sim_trust PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -113,10 +113,9 @@ TEST(Tracking, SpecularFlashDoesNotMoveEstimate) {
   }
 }
 
-// A wrong but well-formed measurement for one frame (the marker 12 mm off,
-// as a reflection of it would give) exercises the innovation gate itself; the
-// flash above splits the strip's blob so that no measurement is made at all.
-TEST(Tracking, SingleFrameOutlierIsGatedOut) {
+// A confident measurement far outside the innovation gate is a fast move, not a reason to lose
+// the tool: the track restarts there at once (flag Restarted) and follows it back.
+TEST(Tracking, ConfidentJumpRestartsTheTrackAtOnce) {
   const tv::CameraIntrinsics cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   Eigen::Vector3d before{0, 0, 0};
@@ -132,13 +131,14 @@ TEST(Tracking, SingleFrameOutlierIsGatedOut) {
       before = st[0].positionMm;
     }
     if (f == 5) {
-      EXPECT_TRUE(st[0].visible);
-      EXPECT_FALSE(st[0].measured) << "the outlier was accepted";
-      EXPECT_LT((st[0].positionMm - before).norm(), 0.5);
+      EXPECT_TRUE(st[0].trusted());
+      EXPECT_TRUE(st[0].has(tv::TrackFlag::Restarted));
+      EXPECT_GT(st[0].confidence, 0.8);
+      EXPECT_LT((st[0].positionMm - Eigen::Vector3d(15.0, 1.0, 65.0)).norm(), 1.0);
+      EXPECT_GT((st[0].positionMm - before).norm(), 10.0);
     }
     if (f >= 6) {
-      EXPECT_TRUE(st[0].visible);
-      EXPECT_TRUE(st[0].measured);
+      EXPECT_TRUE(st[0].trusted());
       EXPECT_LT((st[0].positionMm - Eigen::Vector3d(3.0, 1.0, 65.0)).norm(), 1.0);
     }
   }

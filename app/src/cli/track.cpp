@@ -20,6 +20,7 @@ struct TrackArgs {
   std::string input, calibration, tools, out;
   double fps = 30;
   std::int64_t maxFrames = -1;
+  bool stills = false;
 };
 
 std::string fmt(double v, int prec) {
@@ -38,7 +39,9 @@ int runTrack(const TrackArgs& a) {
   auto opened = frames::openFrameSource(a.input, options);
   if (!opened) return fail(opened.message());
   frames::FrameSource& src = **opened;
-  tv::ToolTracker tracker(*cam, *tools);
+  tv::TrackerConfig config;
+  config.stills = a.stills;
+  tv::ToolTracker tracker(*cam, *tools, config);
 
   const fs::path outPath = a.out;
   const fs::path tmpPath = a.out.empty() ? fs::path() : fs::path(a.out + ".part");
@@ -48,7 +51,7 @@ int runTrack(const TrackArgs& a) {
     if (!file) return fail(a.out + ": cannot be written");
   }
   std::ostream& os = a.out.empty() ? std::cout : static_cast<std::ostream&>(file);
-  os << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm\n";
+  os << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm,confidence,flags\n";
   frames::Frame f;
   std::int64_t processed = 0;
   while (a.maxFrames < 0 || processed < a.maxFrames) {
@@ -74,14 +77,15 @@ int runTrack(const TrackArgs& a) {
                   std::to_string(cam->height));
     }
     for (const tv::ToolState& s : tracker.process(frame, index, t)) {
-      os << index << ',' << fmt(t, 3) << ',' << s.tool << ',' << (s.visible ? 1 : 0) << ',';
+      // visible: a trusted measurement; a coasting prediction has its fields with the flag `predicted`.
+      os << index << ',' << fmt(t, 3) << ',' << s.tool << ',' << (s.trusted() ? 1 : 0) << ',';
       if (s.visible) {
         os << fmt(s.pixel.x(), 3) << ',' << fmt(s.pixel.y(), 3) << ',' << fmt(s.breadthPx, 3) << ','
            << fmt(s.positionMm.x(), 3) << ',' << fmt(s.positionMm.y(), 3) << ',' << fmt(s.positionMm.z(), 3);
       } else {
         os << ",,,,,";
       }
-      os << '\n';
+      os << ',' << fmt(s.confidence, 3) << ',' << tv::flagNames(s.flags) << '\n';
     }
     ++processed;
   }
@@ -116,6 +120,7 @@ void registerTrack(CLI::App& app, Outcome& outcome) {
   sub->add_option("--out", args->out, "CSV output (default: stdout)");
   sub->add_option("--fps", args->fps, "frame rate for image directories (t_ms)")->default_val(30.0);
   sub->add_option("--max-frames", args->maxFrames, "stop after this many frames (cameras)");
+  sub->add_flag("--stills", args->stills, "measure every frame on its own (no filter, no hysteresis): still-image protocols");
   sub->callback([&outcome, args] { outcome.status = runTrack(*args); });
 }
 

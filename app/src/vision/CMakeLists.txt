@@ -6,8 +6,10 @@ target_sources(toolsight_app PRIVATE
   blob.cpp
   blob_detector.cpp
   marker_measurement.cpp
+  marker_model_fit.cpp
   silhouette_edges.cpp
   shaft_direction.cpp
+  tool_state.cpp
   tool_tracker.cpp
   tracking_thread.cpp
   testing/analytic_endoscope.cpp)

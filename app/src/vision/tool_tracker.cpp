@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "app/vision/marker_measurement.hpp"
+#include "app/vision/marker_model_fit.hpp"
 
 namespace ts::vision {
 
@@ -58,6 +59,27 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
 }
 
 }  // namespace
+
+bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& other, const ToolSpec& otherSpec,
+                         const CameraIntrinsics& camera, const TrackerConfig& config) {
+  if (blob.pixels.empty() || other.axis.squaredNorm() < 0.5 || !(other.positionMm.z() > 0)) return false;
+  const Eigen::Vector3d a = other.axis.normalized();
+  const double r = 0.5 * otherSpec.diameterMm;
+  const cv::Rect near(blob.bbox.x - 1, blob.bbox.y - 1, blob.bbox.width + 2, blob.bbox.height + 2);
+  for (double s = -config.occluderTipMm; s <= config.occluderLengthMm; s += config.occluderStepMm) {
+    const Eigen::Vector3d p = other.positionMm + s * a;
+    if (!(p.z() > 1.0) || p.z() >= depthMm) continue;  // behind the camera, or not in front of the marker
+    const Eigen::Vector2d q = camera.project(p);
+    const double reach = camera.fx * r / p.z() + config.occluderMarginPx;
+    if (q.x() + reach < near.x || q.x() - reach > near.br().x || q.y() + reach < near.y || q.y() - reach > near.br().y) {
+      continue;
+    }
+    for (const cv::Point& b : blob.pixels) {
+      if (std::hypot(b.x - q.x(), b.y - q.y()) <= reach) return true;
+    }
+  }
+  return false;
+}
 
 int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
   if (blob.pixels.empty()) return 0;
@@ -122,8 +144,17 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     }
     tr.timeMs = captureTimeMs;
 
-    // Search: the window around the prediction, then the full frame.
+    // Squared Mahalanobis distance of a measured position from the prediction.
+    auto innovation = [&](const Eigen::Vector3d& z) {
+      const Eigen::Vector3d nu = z - tr.x.head<3>();
+      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + measurementNoise(z, spec, camera_.fx);
+      return nu.dot(S.ldlt().solve(nu));
+    };
+    // Search: the window around the prediction, then the full frame. Each candidate's
+    // measurement is judged by the strip model projected at its pose (fitMarkerModel).
     std::optional<MarkerMeasurement> meas;
+    MarkerModelFit measFit;
+    std::uint32_t doubt = 0;  // why candidates were refused: Glare, Partial, Occluded
     auto search = [&](cv::Rect window) {
       tr.window = window & frame;
       detector_.detect(bgr, tr.window, bit, blobs_);
@@ -144,12 +175,37 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       });
       for (std::size_t k = 0; k < cands.size() && k < 3; ++k) {
         const int reach = 2 + static_cast<int>(config_.glareReach * cands[k]->breadth);
-        if (countGlareNear(bgr, *cands[k], config_.glareLevel, reach) >= config_.glareMinPx) continue;
-        MarkerMeasurement m = measureMarker(bgr, *cands[k], spec, camera_);
-        if (m.ok && m.confidence >= config_.minConfidence && m.positionMm.z() > 0) {
-          meas = m;
-          return;
+        if (countGlareNear(bgr, *cands[k], config_.glareLevel, reach) >= config_.glareMinPx) {
+          doubt |= flagBit(TrackFlag::Glare);
+          continue;
         }
+        MarkerMeasurement m = measureMarker(bgr, *cands[k], spec, camera_);
+        if (!m.ok || m.confidence < config_.minConfidence || !(m.positionMm.z() > 0)) continue;
+        const MarkerModelFit fit = fitMarkerModel(*cands[k], m.positionMm, m.axis, spec, camera_);
+        if (!fit.tipInBlob || fit.explained < config_.minExplained) {
+          doubt |= flagBit(TrackFlag::Occluded);
+          continue;
+        }
+        if (fit.coverage < config_.minCoverage) {
+          doubt |= flagBit(TrackFlag::Partial);
+          continue;
+        }
+        // A nearer tool's shaft touching the blob may have cut it (its silhouettes then are not the
+        // shaft's, and a cut strip looks like a whole one further away): such a measurement is taken
+        // only where it agrees with the live track's prediction.
+        bool touched = false;
+        for (std::size_t j = 0; j < tools_.size() && !touched; ++j) {
+          if (j != i && tracks_[j].initialised) {
+            touched = touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
+          }
+        }
+        if (touched && !(active && !config_.stills && innovation(m.positionMm) <= config_.gateChi2)) {
+          doubt |= flagBit(TrackFlag::Occluded);
+          continue;
+        }
+        meas = m;
+        measFit = fit;
+        return;
       }
     };
     if (active && tr.x(2) > 0) {
@@ -165,39 +221,36 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     }
     if (!meas) search(frame);
 
-    // Update with gating.
-    bool accepted = false;
+    // Update with gating. A measurement far outside the gate restarts the track at once
+    // when the model explains it well (a fast move or a jump is not a reason to lose the tool).
+    bool accepted = false, restarted = false;
+    auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+      tr.x.head<3>() = z;
+      tr.x.tail<3>().setZero();
+      tr.P = Mat6::Zero();
+      tr.P.block<3, 3>(0, 0) = R;
+      tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
+      tr.initialised = true;
+      tr.rejects = 0;
+    };
     if (meas) {
       const Eigen::Vector3d z = meas->positionMm;
       const Eigen::Matrix3d R = measurementNoise(z, spec, camera_.fx);
-      if (!tr.initialised) {
-        tr.x.head<3>() = z;
-        tr.x.tail<3>().setZero();
-        tr.P = Mat6::Zero();
-        tr.P.block<3, 3>(0, 0) = R;
-        tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
-        tr.initialised = true;
-        tr.rejects = 0;
+      if (!tr.initialised || config_.stills) {
+        restartAt(z, R);
         accepted = true;
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
         const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
-        const double d2 = nu.dot(S.ldlt().solve(nu));
-        if (d2 <= config_.gateChi2) {
+        if (innovation(z) <= config_.gateChi2) {
           const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
           tr.x += K * nu;
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
           tr.rejects = 0;
           accepted = true;
-        } else if (++tr.rejects >= config_.rejectsToReset) {
-          // Consistently elsewhere: the tool really moved; restart there.
-          tr.x.head<3>() = z;
-          tr.x.tail<3>().setZero();
-          tr.P = Mat6::Zero();
-          tr.P.block<3, 3>(0, 0) = R;
-          tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
-          tr.rejects = 0;
-          accepted = true;
+        } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
+          restartAt(z, R);
+          accepted = restarted = true;
         }
       }
     }
@@ -210,27 +263,33 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       ++tr.misses;
       tr.hits = 0;
     }
-    if (!tr.visible && tr.hits >= config_.hitsToAcquire) tr.visible = true;
-    if (tr.visible && tr.misses >= config_.missesToLose) tr.visible = false;
+    if (config_.stills) {
+      tr.visible = accepted;
+    } else {
+      if (!tr.visible && tr.hits >= config_.hitsToAcquire) tr.visible = true;
+      if (tr.visible && tr.misses >= config_.missesToLose) tr.visible = false;
+    }
     if (!tr.visible && tr.misses >= config_.missesToLose) {
       tr.initialised = false;  // re-acquire from scratch, full frame
       tr.rejects = 0;
     }
+    if (config_.stills && !accepted) tr.initialised = false;
 
     ToolState& st = states_[i];
     st.visible = tr.visible;
     st.measured = accepted;
     st.frameIndex = frameIndex;
     st.captureTimeMs = captureTimeMs;
+    st.flags = accepted ? 0u : doubt;
+    if (restarted) st.flags |= flagBit(TrackFlag::Restarted);
+    st.confidence = accepted ? measFit.score() : 0.0;
     if (tr.initialised) {
+      if (!accepted) st.flags |= flagBit(TrackFlag::Predicted);
       st.positionMm = tr.x.head<3>();
       st.velocityMmPerS = tr.x.tail<3>();
       st.pixel = accepted ? meas->pixel : camera_.project(st.positionMm);
       st.breadthPx = tr.breadthPx;
       st.axis = tr.axis;
-      st.confidence = accepted ? meas->confidence : st.confidence * 0.5;
-    } else {
-      st.confidence = 0;
     }
   }
   return states_;

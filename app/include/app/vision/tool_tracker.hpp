@@ -36,7 +36,27 @@ struct TrackerConfig {
   int glareLevel = 230;
   int glareMinPx = 3;
   double glareReach = 0.25;
+  // Analysis by synthesis (fitMarkerModel): a measurement is accepted only when the strip
+  // projected at its pose fills the blob (explained) and the blob fills it (coverage).
+  double minExplained = 0.8;     // below: the pose contradicts its own blob (depth, tilt, tip outside)
+  double minCoverage = 0.7;      // below: the blob is cut (an occluder, the jaws): flagged Partial
+  // A measurement outside the innovation gate restarts the track at once when its model score
+  // (coverage x explained) reaches this; below, it takes rejectsToReset such frames.
+  double restartScore = 0.8;
+  // Occlusion by another tracked tool: its shaft (a cylinder from occluderTipMm before its strip,
+  // for the jaws, to occluderLengthMm behind it, sampled every occluderStepMm) nearer than the
+  // measured marker and within occluderMarginPx of the blob refuses the measurement (Occluded).
+  double occluderTipMm = 12;
+  double occluderLengthMm = 150;
+  double occluderStepMm = 2;
+  double occluderMarginPx = 3;
+  // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
+  bool stills = false;
 };
+
+// Whether `other`'s shaft, where it is nearer than depthMm, comes within config.occluderMarginPx of the blob.
+bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& other, const ToolSpec& otherSpec,
+                         const CameraIntrinsics& camera, const TrackerConfig& config);
 
 // Near-white pixels (all channels >= level) within `reach` px (Chebyshev) of the blob's pixels.
 int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach);

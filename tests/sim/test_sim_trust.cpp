@@ -1,0 +1,85 @@
+// A tracked pose is either right or reported lost (issue 14 §1): a two-tool
+// script where the scissors' shaft sweeps across the grasper's marker. Every
+// tool-frame reported trusted must be within 3 mm in z and 1 mm in x, y of the
+// truth; untrusted states are not scored, but the tools must still be tracked
+// most of the time (no passing by reporting everything lost).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "app/sim/simulator.hpp"
+#include "app/vision/tool_tracker.hpp"
+#include "robustness_scripts.hpp"
+#include "vulkan_fixture.hpp"
+
+namespace ts::sim {
+namespace {
+
+// The issue's "Seen" script: 3 s at 30 fps, 640x480, breathing 2 mm, jaws and tissue on.
+MotionScript seenScript() {
+  MotionScript s;
+  s.source = "trust-seen";
+  s.durationS = 3;
+  s.fps = 30;
+  s.scene.breathingMm = 2;
+  auto kf = [](double t, Eigen::Vector3d tip, Eigen::Vector3d entry, double jaw) {
+    Keyframe k;
+    k.t = t;
+    k.tip = tip;
+    k.entry = entry;
+    k.jawDeg = jaw;
+    return k;
+  };
+  const Eigen::Vector3d gEntry{-80, -50, 0}, sEntry{90, 60, 0};
+  s.tools.push_back(track("grasper", {kf(0, {-15, -10, 40}, gEntry, 0), kf(1.5, {5, 5, 70}, gEntry, 40),
+                                      kf(3, {15, 10, 95}, gEntry, 0)}));
+  s.tools.push_back(track("scissors", {kf(0, {20, 15, 80}, sEntry, 10), kf(3, {-10, 0, 50}, sEntry, 10)}));
+  return s;
+}
+
+class SimTrust : public ts::testing::VulkanTest {};
+
+TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
+  const MotionScript s = seenScript();
+  auto sim = Simulator::create(ctx(), s, specs(), defaultCamera(640, 480));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  tv::ToolTracker tracker((*sim)->camera(), specs());
+  const bool debug = std::getenv("TS_DEBUG") != nullptr;
+  int trusted = 0, wrong = 0, truthVisible = 0;
+  for (int i = 0; i < (*sim)->frameCount(); ++i) {
+    auto f = (*sim)->frame(i);
+    ASSERT_TRUE(f.ok()) << f.message();
+    const std::vector<tv::ToolState>& states = tracker.process(f->image, f->index, f->timeMs);
+    for (const tv::ToolState& st : states) {
+      const ToolTruth* truth = nullptr;
+      for (const ToolTruth& t : f->truth)
+        if (t.tool == st.tool) truth = &t;
+      ASSERT_NE(truth, nullptr);
+      truthVisible += truth->visible ? 1 : 0;
+      const Eigen::Vector3d e = st.positionMm - truth->positionMm;
+      if (debug) {
+        std::printf(
+            "%2d %-8s vis %d meas %d trusted %d flags %02x conf %.2f  err %6.2f %6.2f %6.2f  breadth %.1f "
+            "(%.1f)\n",
+            i, st.tool.c_str(), st.visible, st.measured, st.trusted(), static_cast<unsigned>(st.flags),
+            st.confidence, e.x(), e.y(), e.z(), st.breadthPx, truth->breadthPx);
+      }
+      if (!st.trusted()) continue;
+      ++trusted;
+      const bool bad = std::abs(e.z()) > 3.0 || std::abs(e.x()) > 1.0 || std::abs(e.y()) > 1.0;
+      wrong += bad ? 1 : 0;
+      EXPECT_FALSE(bad) << "frame " << i << " " << st.tool << ": trusted but off by (" << e.x() << ", "
+                        << e.y() << ", " << e.z() << ") mm";
+    }
+  }
+  std::printf(
+      "seen case: %d trusted tool-frames of %d with the tip in view, %d off by > 3 mm z / 1 mm x, y\n",
+      trusted, truthVisible, wrong);
+  EXPECT_EQ(wrong, 0);
+  // The grasper's marker is hidden or cut by the scissors' shaft in frames 43-76; the rest is tracked.
+  EXPECT_GE(trusted, 125);  // measured: 133 of 180
+}
+
+}  // namespace
+}  // namespace ts::sim
