@@ -25,3 +25,4 @@ target_include_directories(test_sim_tissue PRIVATE ${PROJECT_SOURCE_DIR}/tests/s
 # Trust (issue 14 §1): a trusted pose is right; partly hidden markers are not trusted.
 toolsight_test(NAME test_sim_trust SOURCES test_sim_trust.cpp LIBS toolsight_app LABELS render)
 target_include_directories(test_sim_trust PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+toolsight_test(NAME test_sim_visibility SOURCES test_marker_visibility.cpp LIBS toolsight_app LABELS unit)

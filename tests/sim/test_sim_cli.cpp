@@ -94,7 +94,7 @@ TEST_F(SimCli, WritesFramesTruthAndSwitches) {
   EXPECT_FALSE(fs::exists(out / "frames" / "000002.png"));
   const auto truth = lines(slurp(out / "truth.csv"));
   ASSERT_EQ(truth.size(), 3u);
-  EXPECT_EQ(truth[0], "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm");
+  EXPECT_EQ(truth[0], "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm,visible_fraction");
   // fx = 125 at 160 px: the tip at (0, 0, 60) is the image centre; frame 1 is the second keyframe.
   EXPECT_EQ(truth[1].rfind("0,0.000,grasper,1,79.500,59.500,", 0), 0u) << truth[1];
   EXPECT_EQ(truth[2].rfind("1,50.000,grasper,1,89.917,59.500,", 0), 0u) << truth[2];

@@ -38,6 +38,8 @@ MotionScript seenScript() {
   return s;
 }
 
+constexpr double kMostlySeen = 0.7;  // the "marker >= 70 % visible"
+
 class SimTrust : public ts::testing::VulkanTest {};
 
 TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
@@ -46,7 +48,7 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
   ASSERT_TRUE(sim.ok()) << sim.message();
   tv::ToolTracker tracker((*sim)->camera(), specs());
   const bool debug = std::getenv("TS_DEBUG") != nullptr;
-  int trusted = 0, wrong = 0, truthVisible = 0;
+  int trusted = 0, wrong = 0, truthVisible = 0, mostlySeen = 0, mostlySeenTrusted = 0;
   for (int i = 0; i < (*sim)->frameCount(); ++i) {
     auto f = (*sim)->frame(i);
     ASSERT_TRUE(f.ok()) << f.message();
@@ -57,13 +59,15 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
         if (t.tool == st.tool) truth = &t;
       ASSERT_NE(truth, nullptr);
       truthVisible += truth->visible ? 1 : 0;
+      const bool mostly = truth->visible && truth->visibleFraction >= kMostlySeen;
+      mostlySeen += mostly ? 1 : 0;
+      mostlySeenTrusted += mostly && st.trusted() ? 1 : 0;
       const Eigen::Vector3d e = st.positionMm - truth->positionMm;
       if (debug) {
         std::printf(
-            "%2d %-8s vis %d meas %d trusted %d flags %02x conf %.2f  err %6.2f %6.2f %6.2f  breadth %.1f "
-            "(%.1f)\n",
-            i, st.tool.c_str(), st.visible, st.measured, st.trusted(), static_cast<unsigned>(st.flags),
-            st.confidence, e.x(), e.y(), e.z(), st.breadthPx, truth->breadthPx);
+            "%2d %-8s vis %d meas %d trusted %d flags %-20s conf %.2f err %6.2f %6.2f %6.2f seen %.2f\n", i,
+            st.tool.c_str(), st.visible, st.measured, st.trusted(), tv::flagNames(st.flags).c_str(),
+            st.confidence, e.x(), e.y(), e.z(), truth->visibleFraction);
       }
       if (!st.trusted()) continue;
       ++trusted;

@@ -72,7 +72,7 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm");
+  EXPECT_EQ(line, "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm,confidence,flags");
   int rows = 0, visible = 0;
   while (std::getline(lines, line)) {
     ++rows;
@@ -85,6 +85,18 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
   EXPECT_EQ(visible, 3);   // visible from the second frame (hysteresis)
   EXPECT_NE(slurp(err).find("f1b.png"), std::string::npos) << "corrupt frame not reported";
   EXPECT_FALSE(fs::exists(out.string() + ".part"));
+
+  // --stills: every frame measured on its own, so the first one is visible too.
+  ASSERT_EQ(run("track " + (d.root / "frames").string() + " --calibration " + (d.root / "cam.yml").string() +
+                    " --tools " + (d.root / "tools.toml").string() + " --stills --out " + out.string(),
+                err),
+            0)
+      << slurp(err);
+  std::istringstream stills(slurp(out));
+  std::getline(stills, line);
+  int stillVisible = 0;
+  while (std::getline(stills, line)) stillVisible += line.find(",grasper,1,") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(stillVisible, 4);
 
   // Unreadable input: one error line naming it, exit 2, no output.
   const fs::path out2 = d.root / "none.csv";

@@ -85,7 +85,7 @@ int runSim(const SimArgs& a) {
   std::ofstream truth(staged[0].tmp, std::ios::binary | std::ios::trunc),
       switches(staged[1].tmp, std::ios::binary | std::ios::trunc);
   if (!truth || !switches) return fail(a.out + ": cannot be written");
-  truth << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm\n";
+  truth << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm,visible_fraction\n";
   switches << "frame,t_ms,tool,switch1,switch2,jaw_deg\n";
 
   staged.push_back({dir / "camera.part.yml", dir / "camera.yml"});
@@ -143,7 +143,7 @@ int runSim(const SimArgs& a) {
       } else {
         truth << ",,,,,";
       }
-      truth << '\n';
+      truth << ',' << fmt(t.visibleFraction, 3) << '\n';
       switches << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.switches[0] ? 1 : 0) << ','
                << (t.switches[1] ? 1 : 0) << ',' << fmt(t.jawDeg, 2) << '\n';
     }

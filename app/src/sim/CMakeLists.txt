@@ -2,5 +2,6 @@
 target_sources(toolsight_app PRIVATE
   motion_script.cpp
   scene_meshes.cpp
+  marker_visibility.cpp
   simulator.cpp)
 target_sources(toolsight PRIVATE ../cli/sim.cpp)

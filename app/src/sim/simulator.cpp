@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/sim/marker_visibility.hpp"
 #include "app/sim/scene_meshes.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
@@ -267,8 +268,12 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
 
 std::vector<ToolTruth> Simulator::truthAt(double tS) const {
   std::vector<ToolTruth> out;
-  for (std::size_t i = 0; i < script_.tools.size(); ++i)
-    out.push_back(computeTruth(camera_, specs_[i], poseAt(script_.tools[i], tS)));
+  std::vector<Keyframe> poses;
+  for (const ToolTrack& t : script_.tools) poses.push_back(poseAt(t, tS));
+  for (std::size_t i = 0; i < script_.tools.size(); ++i) {
+    out.push_back(computeTruth(camera_, specs_[i], poses[i]));
+    out.back().visibleFraction = markerVisibleFraction(camera_, specs_, poses, i, script_.scene.jaws);
+  }
   return out;
 }
 

@@ -29,6 +29,7 @@ struct ToolTruth {
   double breadthPx = 0;              // distance between the two silhouette lines at the tip (undistorted, x fx)
   double jawDeg = 0;
   std::array<bool, 2> switches{false, false};
+  double visibleFraction = 0;        // of the strip's image area, seen by the camera (markerVisibleFraction)
 };
 
 struct SimFrame {
