@@ -78,8 +78,9 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
     }
   }
   std::printf(
-      "seen case: %d trusted tool-frames of %d with the tip in view, %d off by > 3 mm z / 1 mm x, y\n",
-      trusted, truthVisible, wrong);
+      "seen case: %d trusted tool-frames of %d with the tip in view, %d off by > 3 mm z / 1 mm x, y; "
+      "%d of %d with >= 70 %% of the marker visible trusted\n",
+      trusted, truthVisible, wrong, mostlySeenTrusted, mostlySeen);
   EXPECT_EQ(wrong, 0);
   // The grasper's marker is hidden or cut by the scissors' shaft in frames 43-76; the rest is tracked.
   EXPECT_GE(trusted, 125);  // measured: 133 of 180
