@@ -120,7 +120,8 @@ void registerTrack(CLI::App& app, Outcome& outcome) {
   sub->add_option("--out", args->out, "CSV output (default: stdout)");
   sub->add_option("--fps", args->fps, "frame rate for image directories (t_ms)")->default_val(30.0);
   sub->add_option("--max-frames", args->maxFrames, "stop after this many frames (cameras)");
-  sub->add_flag("--stills", args->stills, "measure every frame on its own (no filter, no hysteresis): still-image protocols");
+  sub->add_flag("--stills", args->stills,
+                "measure every frame on its own (no filter, no hysteresis): still-image protocols");
   sub->callback([&outcome, args] { outcome.status = runTrack(*args); });
 }
 

@@ -71,9 +71,9 @@ bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& othe
     if (!(p.z() > 1.0) || p.z() >= depthMm) continue;  // behind the camera, or not in front of the marker
     const Eigen::Vector2d q = camera.project(p);
     const double reach = camera.fx * r / p.z() + config.occluderMarginPx;
-    if (q.x() + reach < near.x || q.x() - reach > near.br().x || q.y() + reach < near.y || q.y() - reach > near.br().y) {
-      continue;
-    }
+    const bool apart = q.x() + reach < near.x || q.x() - reach > near.br().x || q.y() + reach < near.y ||
+                       q.y() - reach > near.br().y;
+    if (apart) continue;
     for (const cv::Point& b : blob.pixels) {
       if (std::hypot(b.x - q.x(), b.y - q.y()) <= reach) return true;
     }
@@ -192,7 +192,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         }
         // A nearer tool's shaft touching the blob may have cut it (its silhouettes then are not the
         // shaft's, and a cut strip looks like a whole one further away): such a measurement is taken
-        // only where it agrees with the live track's prediction.
+        // only where it agrees with the live track's prediction. Tools before this one are seen
+        // in this frame's states, those after it in the last frame's.
         bool touched = false;
         for (std::size_t j = 0; j < tools_.size() && !touched; ++j) {
           if (j != i && tracks_[j].initialised) {
