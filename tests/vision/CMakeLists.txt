@@ -4,3 +4,4 @@ toolsight_test(NAME test_vision_tracking SOURCES test_tracking.cpp LIBS toolsigh
 toolsight_test(NAME test_vision_track_cli SOURCES test_track_cli.cpp LIBS toolsight_app LABELS unit)
 add_dependencies(test_vision_track_cli toolsight)
 toolsight_test(NAME test_vision_model_fit SOURCES test_marker_model_fit.cpp LIBS toolsight_app LABELS unit)
+toolsight_test(NAME test_vision_stills SOURCES test_still_sequence.cpp LIBS toolsight_app LABELS unit)
