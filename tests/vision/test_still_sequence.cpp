@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/report/tracking_protocol.hpp"
 #include "app/vision/testing/analytic_endoscope.hpp"
 #include "app/vision/tool_tracker.hpp"
 
@@ -42,14 +43,6 @@ std::vector<Still> gridStills() {
   return out;
 }
 
-tv::ToolSpec blueTool() {
-  tv::ToolSpec s;
-  s.name = "grasper";
-  s.hueLoDeg = 200;
-  s.hueHiDeg = 250;
-  return s;
-}
-
 struct Tally {
   int trusted = 0, gross = 0;
   double worstZ = 0, worstXy = 0;
@@ -60,7 +53,7 @@ Tally track(const std::vector<Still>& stills, bool stillsMode) {
   cam.fov = tv::FovCircle{319.5, 239.5, 236};
   tv::TrackerConfig config;
   config.stills = stillsMode;
-  tv::ToolTracker tracker(cam, {blueTool()}, config);
+  tv::ToolTracker tracker(cam, {ts::report::protocolTool()}, config);
   Tally t;
   for (std::size_t i = 0; i < stills.size(); ++i) {
     const tv::ToolState& st =
