@@ -3,6 +3,7 @@ toolsight_app_module(NAME sim
   SOURCES
     motion_script.cpp
     scene_meshes.cpp
+    marker_visibility.cpp
     simulator.cpp
   PUBLIC toolsight_vision toolsight_calib toolsight_frames toolsight_engine toolsight_core toolsight_opencv Eigen3::Eigen glm::glm
   PRIVATE toolsight_toml)

@@ -22,7 +22,7 @@ std::string fixed(double v, int decimals) {
 
 void drawToolMarkers(gfx::Overlay& overlay, const std::vector<vision::ToolState>& states) {
   for (const vision::ToolState& s : states) {
-    if (!s.visible) continue;
+    if (!s.trusted()) continue;  // an untrusted pose is not shown
     const glm::dvec2 at(s.pixel.x(), s.pixel.y());
     const double r = std::max(6.0, 0.6 * s.breadthPx);
     overlay.arc(at, r, 0.0, 360.0, kMarkerLineWidthPx, kMarkerColour);

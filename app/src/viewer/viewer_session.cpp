@@ -367,19 +367,19 @@ void ViewerSession::Impl::logFrameEvents(double tS, const std::vector<vision::To
     nextToolEventT = (std::floor(tS / kTiming.toolEventPeriodS + 1e-9) + 1) * kTiming.toolEventPeriodS;
   for (std::size_t i = 0; i < states.size() && i < toolVisible.size(); ++i) {
     const vision::ToolState& s = states[i];
-    const int vis = s.visible ? 1 : 0;
+    const int vis = s.trusted() ? 1 : 0;
     const bool changed = vis != toolVisible[i];
     if (changed && toolVisible[i] != -1) {
       Event w{tS, "warning", {}};
-      w.fields["message"] = s.tool + (s.visible ? " found" : " lost");
+      w.fields["message"] = s.tool + (vis ? " found" : " lost");
       events.write(w);
     }
     toolVisible[i] = vis;
     if (!periodic && !changed) continue;
     Event e{tS, "tool", {}};
     e.fields["tool"] = s.tool;
-    e.fields["visible"] = s.visible;
-    if (s.visible) {
+    e.fields["visible"] = vis == 1;
+    if (vis) {
       e.fields["u"] = round3(s.pixel.x());
       e.fields["v"] = round3(s.pixel.y());
       e.fields["x_mm"] = round3(s.positionMm.x());
@@ -448,10 +448,10 @@ interaction::FrameInput ViewerSession::Impl::frameInput(const vision::TrackedFra
     t.name = s.tool;
     if (s.toolIndex >= 0 && static_cast<std::size_t>(s.toolIndex) < tools.size())
       t.role = std::string(vision::roleName(tools[static_cast<std::size_t>(s.toolIndex)].role));
-    t.trusted = s.visible;
+    t.trusted = s.trusted();
     t.tipPx = s.pixel;
     t.tipMm = s.positionMm;
-    if (s.visible && s.axis.squaredNorm() > 0.5) {  // the shaft's image direction, tip towards the entry
+    if (t.trusted && s.axis.squaredNorm() > 0.5) {  // the shaft's image direction, tip towards the entry
       const Eigen::Vector2d d = camera.project(s.positionMm + 20.0 * s.axis) - s.pixel;
       if (d.norm() > 1e-6) t.shaftDirPx = d.normalized();
     }
@@ -547,7 +547,7 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
                     (recentStamps.back() - recentStamps.front());
     s.latencyMs = lockstep ? -1 : lastLatencyMs;
     for (std::size_t i = 0; i < frame.states.size(); ++i)
-      s.toolStates.push_back(frame.states[i].tool + (frame.states[i].visible ? " ok" : " lost"));
+      s.toolStates.push_back(frame.states[i].tool + (frame.states[i].trusted() ? " ok" : " lost"));
     s.button1 = lastSwitch.button1;
     s.button2 = lastSwitch.button2;
     s.switchLinkOk = lastSwitch.linkOk;

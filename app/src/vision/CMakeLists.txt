@@ -7,8 +7,10 @@ toolsight_app_module(NAME vision
     blob.cpp
     blob_detector.cpp
     marker_measurement.cpp
+    marker_model_fit.cpp
     silhouette_edges.cpp
     shaft_direction.cpp
+    tool_state.cpp
     tool_tracker.cpp
     tracking_thread.cpp
   PUBLIC toolsight_core toolsight_opencv Eigen3::Eigen

@@ -21,7 +21,7 @@ struct StatusLine {
   std::vector<std::string> warnings;
 };
 
-// A ring and a label "name 63.2 mm" at each visible tool's marker; nothing for a lost one.
+// A ring and a label "name 63.2 mm" at each trusted tool's marker; nothing for a lost or untrusted one.
 void drawToolMarkers(gfx::Overlay& overlay, const std::vector<vision::ToolState>& states);
 // One discreet line along the bottom edge.
 void drawStatusLine(gfx::Overlay& overlay, const StatusLine& status, int width, int height);
