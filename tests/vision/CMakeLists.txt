@@ -5,4 +5,4 @@ toolsight_test(NAME test_vision_track_cli SOURCES test_track_cli.cpp LIBS toolsi
 add_dependencies(test_vision_track_cli toolsight)
 toolsight_test(NAME test_toml_fields SOURCES test_toml_fields.cpp LIBS toolsight_toml)
 toolsight_test(NAME test_vision_model_fit SOURCES test_marker_model_fit.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_vision_stills SOURCES test_still_sequence.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
+toolsight_test(NAME test_vision_stills SOURCES test_still_sequence.cpp LIBS toolsight_report toolsight_testsupport LABELS unit)

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <string_view>
 
-#include "app/calib/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "app/cli.hpp"
 #include "app/interaction/contour_job.hpp"
 
@@ -30,7 +30,7 @@ int runContour(const ContourArgs& a) {
     const auto png = interaction::encodeMaskPng(r->mask);
     if (!png) return fail(a.maskOut + ": " + png.message());
     const std::string_view bytes(reinterpret_cast<const char*>(png->data()), png->size());
-    if (auto st = calib::writeFileAtomically(a.maskOut, bytes); !st) return fail(st.message());
+    if (auto st = writeFileAtomically(a.maskOut, bytes); !st) return fail(st.message());
   }
   if (a.json)
     std::cout << interaction::contourJson(*r).dump() << '\n';

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "app/cli.hpp"
-#include "app/calib/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "app/interaction/contour_experiment.hpp"
 #include "app/report/tracking_report.hpp"
 
@@ -32,7 +32,7 @@ int runContourReport(const ReportArgs& a) {
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) return fail(a.out + ": " + ec.message());
-  if (auto st = calib::writeFileAtomically(fs::path(a.out) / "contour_report.txt", text); !st) return fail(st.message());
+  if (auto st = writeFileAtomically(fs::path(a.out) / "contour_report.txt", text); !st) return fail(st.message());
   std::cout << "\nreport: " << (fs::path(a.out) / "contour_report.txt").string() << '\n';
   return 0;
 }
