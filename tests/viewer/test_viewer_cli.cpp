@@ -70,6 +70,28 @@ TEST_F(ViewCli, ACameraThatDoesNotExistIsOneLineAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+// OpenCV's and FFmpeg's own messages are silenced: a bad video is the one line of ToolSight's.
+TEST_F(ViewCli, UsageErrorsAndUnreadableVideosAreOneLine) {
+  const CliResult bogus = runCli(TOOLSIGHT_EXE, {"bogus"}, dir_);
+  EXPECT_EQ(bogus.status, 2);
+  EXPECT_EQ(bogus.err, "error: bogus: unknown subcommand (toolsight --help lists them)\n");
+  const CliResult missing = runCli(TOOLSIGHT_EXE, {"track"}, dir_);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "error: INPUT is required\n");
+  {
+    std::ofstream junk(dir_ / "junk.mp4", std::ios::binary);
+    for (int i = 0; i < 5000; ++i) junk.put(static_cast<char>((i * 7919 + 13) % 251));
+  }
+  std::ofstream(dir_ / "empty.mp4").flush();
+  for (const char* name : {"junk.mp4", "empty.mp4"}) {
+    const std::string video = (dir_ / name).string();
+    const CliResult r = view({video, "--calibration", (dir_ / "none.yml").string(), "--tools",
+                              (dir_ / "tools.toml").string(), "--headless", "--out", (dir_ / "out").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "error: " + video + ": cannot be opened as a video\n");
+  }
+}
+
 TEST_F(ViewCli, BadFlagsAndConfigurationsAreOneLineExitTwo) {
   std::ofstream(dir_ / "bad.toml") << "source = \"sim:s.toml\"\n[overlays]\ncolour = true\n";
   struct Case {
