@@ -12,6 +12,7 @@
 #include "app/sim/simulator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
+#include "core/progress.hpp"
 
 namespace ts::cli {
 
@@ -106,7 +107,9 @@ int runSim(const SimArgs& a) {
   }
 
   const int n = s.frameCount();
+  Progress progress("sim", n);
   for (int i = 0; i < n; ++i) {
+    progress.update(i);
     auto f = s.frame(i);
     if (!f) return fail(f.message());
     if (frames) {

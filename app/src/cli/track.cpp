@@ -10,6 +10,7 @@
 #include "app/vision/tool_tracker.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
+#include "core/progress.hpp"
 
 namespace ts::cli {
 
@@ -57,6 +58,7 @@ int runTrack(const TrackArgs& a) {
   os << "frame,t_ms,tool,visible,u,v,breadth_px,x_mm,y_mm,z_mm,confidence,flags\n";
   frames::Frame f;
   std::int64_t processed = 0;
+  Progress progress("track", a.maxFrames > 0 ? a.maxFrames : src.frameCount());
   while (a.maxFrames < 0 || processed < a.maxFrames) {
     auto more = src.next(f);
     if (!more) {
@@ -91,6 +93,7 @@ int runTrack(const TrackArgs& a) {
       os << ',' << fmt(s.confidence, 3) << ',' << tv::flagNames(s.flags) << '\n';
     }
     ++processed;
+    progress.update(processed);
   }
   if (processed == 0) {
     if (!a.out.empty()) {

@@ -26,6 +26,7 @@
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
 #include "core/log.hpp"
+#include "core/progress.hpp"
 #include "engine/image_io.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
@@ -197,6 +198,7 @@ struct ViewerSession::Impl {
     std::lock_guard lock(pendingMutex);
     pending.emplace_back(type, message);
   }
+  [[nodiscard]] std::int64_t expectedFrames() const;
   void drainPending(double tS) {
     std::vector<std::pair<std::string, std::string>> mine;
     {
@@ -588,8 +590,13 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
   return drawScanView();
 }
 
+std::int64_t ViewerSession::Impl::expectedFrames() const {
+  return config.frames > 0 ? config.frames : source.frames->frameCount();
+}
+
 Status ViewerSession::Impl::runLockstep() {
   vision::ToolTracker tracker(camera, tools);
+  Progress progress("view", expectedFrames());
   vision::TrackedFrame tf;
   frames::Frame f;
   for (;;) {
@@ -614,6 +621,7 @@ Status ViewerSession::Impl::runLockstep() {
     tf.capturedAtMs = f.capturedAtMs;
     tf.trackedAtMs = frames::steadyNowMs();
     if (auto st = show(tf, false); !st) return st;
+    progress.update(stats.framesShown);
     lastFrame = tf;
   }
   return {};
