@@ -61,7 +61,8 @@ std::string dsList(std::initializer_list<double> values) {
 }
 
 // A sequence of the given items as data element `tag` of `ds`.
-void putSequence(gdcm::DataSet& ds, std::uint16_t g, std::uint16_t e, const std::vector<gdcm::DataSet>& items) {
+void putSequence(gdcm::DataSet& ds, std::uint16_t g, std::uint16_t e,
+                 const std::vector<gdcm::DataSet>& items) {
   gdcm::SmartPointer<gdcm::SequenceOfItems> sq = new gdcm::SequenceOfItems();
   sq->SetLengthToUndefined();
   for (const gdcm::DataSet& nested : items) {
@@ -241,8 +242,8 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
     if (g.hasSpacing) put(measures, 0x0028, 0x0030, gdcm::VR::DS, dsList({g.spacingY, g.spacingX}));
     if (g.sliceThickness > 0.0) put(measures, 0x0018, 0x0050, gdcm::VR::DS, ds(g.sliceThickness));
     put(orientation, 0x0020, 0x0037, gdcm::VR::DS,
-        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0], g.columnDirection[1],
-                g.columnDirection[2]}));
+        dsList({g.rowDirection[0], g.rowDirection[1], g.rowDirection[2], g.columnDirection[0],
+                g.columnDirection[1], g.columnDirection[2]}));
     gdcm::DataSet shared;
     putSequence(shared, 0x0028, 0x9110, {measures});
     putSequence(shared, 0x0020, 0x9116, {orientation});
@@ -251,8 +252,10 @@ Status writeScanImage(const ScanImage& image, const std::filesystem::path& path,
       gdcm::DataSet position, transform;
       const auto& p = h.framePositions[f];
       put(position, 0x0020, 0x0032, gdcm::VR::DS, dsList({p[0], p[1], p[2]}));
-      put(transform, 0x0028, 0x1052, gdcm::VR::DS, ds(perFrameRescale ? h.frameRescale[f][1] : h.rescaleIntercept));
-      put(transform, 0x0028, 0x1053, gdcm::VR::DS, ds(perFrameRescale ? h.frameRescale[f][0] : h.rescaleSlope));
+      put(transform, 0x0028, 0x1052, gdcm::VR::DS,
+          ds(perFrameRescale ? h.frameRescale[f][1] : h.rescaleIntercept));
+      put(transform, 0x0028, 0x1053, gdcm::VR::DS,
+          ds(perFrameRescale ? h.frameRescale[f][0] : h.rescaleSlope));
       put(transform, 0x0028, 0x1054, gdcm::VR::LO, h.modality == "CT" ? "HU" : "US");
       gdcm::DataSet item = wrapped(0x0020, 0x9113, position);
       putSequence(item, 0x0028, 0x9145, {transform});

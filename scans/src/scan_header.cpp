@@ -72,7 +72,6 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-
 // Per-frame Functional Groups (5200,9230) of an enhanced multi-frame image:
 // Plane Position (0020,9113) and Pixel Value Transformation (0028,9145) of
 // every frame; a group absent from a frame's item comes from the Shared

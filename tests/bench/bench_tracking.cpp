@@ -1,16 +1,16 @@
 // Issue 3 §5: fused colour test + sparse labelling vs the plain OpenCV
 // pipeline, single thread, on analytic-renderer frames (one blue tool).
-#include <map>
-#include <string>
-
 #include <benchmark/benchmark.h>
+
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
+#include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
 #include "app/vision/tool_tracker.hpp"
-#include "analytic_endoscope.hpp"
 
 namespace tv = ts::vision;
 
@@ -71,7 +71,8 @@ void BM_TrackROI(benchmark::State& state, int w, int h) {
   // The tracker's window (TrackerConfig::roiScale marker breadths around the
   // prediction; a tool at rest adds no motion margin).
   const int half = static_cast<int>(tv::TrackerConfig{}.roiScale * f.cam.fx * 5.0 / 60.0);
-  const cv::Rect roi(static_cast<int>(f.centroid.x) - half, static_cast<int>(f.centroid.y) - half, 2 * half, 2 * half);
+  const cv::Rect roi(static_cast<int>(f.centroid.x) - half, static_cast<int>(f.centroid.y) - half, 2 * half,
+                     2 * half);
   for (auto _ : state) {
     det.detect(f.frame, roi, 1, blobs);
     benchmark::DoNotOptimize(blobs.data());
@@ -131,4 +132,3 @@ const bool kRegistered = [] {
 }();
 
 }  // namespace
-

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "app/calib/board.hpp"
-#include "board_renderer.hpp"
 #include "app/calib/camera_model.hpp"
 #include "app/sim/motion_script.hpp"
 #include "app/vision/camera_intrinsics.hpp"
+#include "board_renderer.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
 

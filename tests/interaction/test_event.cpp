@@ -18,7 +18,8 @@ TEST(Event, FloatingFieldsAreRoundedToFourDecimalsAtEveryDepth) {
   e.fields["x"] = 5.6000000000000005;
   e.fields["centre_mm"] = {8.008000000000001, -5.02749, 75.0};
   e.fields["seeds"] = 3;
-  EXPECT_EQ(e.toJsonLine(), R"({"t":1.0,"type":"seed_added","x":5.6,"centre_mm":[8.008,-5.0275,75.0],"seeds":3})");
+  EXPECT_EQ(e.toJsonLine(),
+            R"({"t":1.0,"type":"seed_added","x":5.6,"centre_mm":[8.008,-5.0275,75.0],"seeds":3})");
 }
 
 }  // namespace ts::interaction

@@ -121,7 +121,8 @@ TEST(ScanCli, ViewRendersTheScanViewOffscreen) {
   const fs::path dir = test::tempDir("cli-view");
   std::string out;
   const fs::path png = dir / "view.png";
-  ASSERT_EQ(tool("scan view " + q(test::phantomDir() / "CT") + " --size 512x384 --out " + q(png), out), 0) << out;
+  ASSERT_EQ(tool("scan view " + q(test::phantomDir() / "CT") + " --size 512x384 --out " + q(png), out), 0)
+      << out;
   const cv::Mat img = cv::imread(png.string());
   ASSERT_EQ(img.cols, 512);
   ASSERT_EQ(img.rows, 384);

@@ -1,9 +1,9 @@
 // `toolsight report` bad arguments: exit 2, exactly one "error: ..." line, nothing written.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "cli_run.hpp"
 
@@ -19,7 +19,9 @@ class ReportCli : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  ts::testing::CliResult run(const std::vector<std::string>& args) { return ts::testing::runCli(TOOLSIGHT_EXE, args, dir_); }
+  ts::testing::CliResult run(const std::vector<std::string>& args) {
+    return ts::testing::runCli(TOOLSIGHT_EXE, args, dir_);
+  }
   fs::path dir_;
 };
 
@@ -67,7 +69,8 @@ TEST_F(ReportCli, OutputThatIsAFileIsOneLineAndUntouched) {
   EXPECT_EQ(r.err, "error: " + file.string() + ": exists and is not a directory\n");
   EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_EQ(ts::testing::readWholeFile(file), "keep");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 3);  // taken, stdout, stderr
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()),
+            3);  // taken, stdout, stderr
 }
 
 }  // namespace

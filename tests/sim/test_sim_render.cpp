@@ -1,13 +1,13 @@
 // Rendered frames of the simulated endoscope (engine, lavapipe): the marker
 // lands on its true pixel, the FOV outside is black, the noise is seeded.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <vector>
-
-#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "app/sim/simulator.hpp"
 #include "vulkan_fixture.hpp"
@@ -116,7 +116,8 @@ TEST_F(SimRender, StripMaskMatchesARayCast) {
       for (int x = 0; x < 640; ++x) {
         const Eigen::Vector3d d((x - cam.cx) / cam.fx, (y - cam.cy) / cam.fy, 1.0);
         const Eigen::Vector3d dp = d - d.dot(axis) * axis, op = -tip + tip.dot(axis) * axis;
-        const double qa = dp.dot(dp), qb = 2 * dp.dot(op), qc = op.dot(op) - r * r, disc = qb * qb - 4 * qa * qc;
+        const double qa = dp.dot(dp), qb = 2 * dp.dot(op), qc = op.dot(op) - r * r,
+                     disc = qb * qb - 4 * qa * qc;
         if (disc < 0) continue;
         const double t = (-qb - std::sqrt(disc)) / (2 * qa);
         if (std::abs((t * d - tip).dot(axis)) <= 1.0) sx += x, sy += y, ++cast;
@@ -147,7 +148,8 @@ TEST_F(SimRender, DistortionMovesTheMarkerByTheLensModel) {
   auto fd = (*distorted)->frame(0), fp = (*pinhole)->frame(0);
   ASSERT_TRUE(fd.ok() && fp.ok());
   int nd = 0, np = 0;
-  const cv::Point2d cd = markerCentroid(fd->image, blueTool(), &nd), cp = markerCentroid(fp->image, blueTool(), &np);
+  const cv::Point2d cd = markerCentroid(fd->image, blueTool(), &nd),
+                    cp = markerCentroid(fp->image, blueTool(), &np);
   ASSERT_GT(nd, 20);
   ASSERT_GT(np, 20);
   const Eigen::Vector2d moved =
@@ -293,7 +295,8 @@ TEST_F(SimRender, NoiseIsSeededAndHasItsSigma) {
   ASSERT_TRUE(sim.ok()) << sim.message();
   auto radiance = (*sim)->renderRadiance(0.0);
   ASSERT_TRUE(radiance.ok()) << radiance.message();
-  const cv::Mat a = (*sim)->expose(*radiance, 0), b = (*sim)->expose(*radiance, 0), c = (*sim)->expose(*radiance, 1);
+  const cv::Mat a = (*sim)->expose(*radiance, 0), b = (*sim)->expose(*radiance, 0),
+                c = (*sim)->expose(*radiance, 1);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0.0);
   auto again = (*sim)->frame(0);  // the whole path is deterministic too

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/core.hpp>
 
 namespace ts::vision::testing {
@@ -198,7 +197,8 @@ cv::Mat renderAnalytic(const AnalyticScene& sc) {
       }
       cv::Vec3b& out = img.at<cv::Vec3b>(y, x);
       for (int ch = 0; ch < 3; ++ch) {
-        const double v = c[ch] + (centre.surface >= 0 && sc.noiseSigma > 0 ? rng.gaussian(sc.noiseSigma) : 0.0);
+        const double v =
+            c[ch] + (centre.surface >= 0 && sc.noiseSigma > 0 ? rng.gaussian(sc.noiseSigma) : 0.0);
         out[ch] = cv::saturate_cast<std::uint8_t>(v);
       }
     }

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <string>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 namespace ts::calib {
 namespace {
@@ -43,7 +42,8 @@ Distorted distortWithJacobian(const std::vector<double>& d, cv::Point2d in) {
 
 // Inverts distortNormalized by Newton's method from `start`; exact to 1e-13
 // (normalised units, ~1e-10 px) or false where the model folds over.
-bool undistortNewton(const std::vector<double>& dist, cv::Point2d target, cv::Point2d start, cv::Point2d& out) {
+bool undistortNewton(const std::vector<double>& dist, cv::Point2d target, cv::Point2d start,
+                     cv::Point2d& out) {
   cv::Point2d p = start;
   for (int iter = 0; iter < 50; ++iter) {
     const Distorted f = distortWithJacobian(dist, p);
@@ -139,7 +139,8 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
   const int w = model.image_width;
   const int h = model.image_height;
   const int ss = supersample;
-  r.rays_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(ss * ss));
+  r.rays_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
+                 static_cast<std::size_t>(ss * ss));
   const float nan = std::numeric_limits<float>::quiet_NaN();
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
     for (int v = range.start; v < range.end; ++v) {
@@ -147,7 +148,8 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
       cv::Point2d last_target{(-0.5 - model.cx) / model.fx, (v - model.cy) / model.fy};
       cv::Point2d last = last_target;
       for (int u = 0; u < w; ++u) {
-        cv::Vec2f* out = &r.rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u)) *
+        cv::Vec2f* out = &r.rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
+                                   static_cast<std::size_t>(u)) *
                                   static_cast<std::size_t>(ss * ss)];
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {
@@ -172,7 +174,8 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
   return r;
 }
 
-cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, const BoardRenderOptions& o) const {
+cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
+                              const BoardRenderOptions& o) const {
   const int w = model_.image_width;
   const int h = model_.image_height;
   const int ss = supersample_;
@@ -192,8 +195,9 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose, con
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
     for (int v = range.start; v < range.end; ++v) {
       for (int u = 0; u < w; ++u) {
-        const cv::Vec2f* rays = &rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
-                                        static_cast<std::size_t>(u)) * static_cast<std::size_t>(n)];
+        const cv::Vec2f* rays =
+            &rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u)) *
+                   static_cast<std::size_t>(n)];
         double sum = 0.0;
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {

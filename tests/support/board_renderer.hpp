@@ -7,10 +7,9 @@
 // filter) anti-alias.
 // Pixel (0,0) is the centre of the top-left pixel.
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "app/calib/board.hpp"
 #include "app/calib/camera_model.hpp"
@@ -28,18 +27,18 @@ struct BoardPose {
 BoardPose poseFromRodrigues(const cv::Vec3d& rvec, const cv::Vec3d& tvec);
 
 struct BoardRenderOptions {
-  double black = 30.0;        // grey level of squares / dots
-  double white = 220.0;       // grey level of the sheet (the whole z = 0 plane)
-  double background = 0.0;    // grey level where a ray misses the plane
+  double black = 30.0;      // grey level of squares / dots
+  double white = 220.0;     // grey level of the sheet (the whole z = 0 plane)
+  double background = 0.0;  // grey level where a ray misses the plane
   // Dark outside this circle (the scope's field of view); edge anti-aliased.
   std::optional<FovCircle> fov;
-  double fov_outside = 8.0;   // grey level outside the field of view
+  double fov_outside = 8.0;  // grey level outside the field of view
   // Radial fall-off: gain 1 - vignetting * (r / r_ref)^2, r from the FOV centre
   // (or the principal point), r_ref the FOV radius (or half the image diagonal).
   double vignetting = 0.0;
-  double noise_sigma = 0.0;   // Gaussian sensor noise, grey levels
+  double noise_sigma = 0.0;  // Gaussian sensor noise, grey levels
   std::uint32_t seed = 1;
-  bool bgr = false;           // CV_8UC3 (grey replicated) instead of CV_8UC1
+  bool bgr = false;  // CV_8UC3 (grey replicated) instead of CV_8UC1
 };
 
 class BoardRenderer {
@@ -48,7 +47,8 @@ class BoardRenderer {
   // must have one); fails for a distortion model it cannot invert.
   static Result<BoardRenderer> create(const CameraModel& model, int supersample = 4);
 
-  [[nodiscard]] cv::Mat render(const BoardSpec& board, const BoardPose& pose, const BoardRenderOptions& options) const;
+  [[nodiscard]] cv::Mat render(const BoardSpec& board, const BoardPose& pose,
+                               const BoardRenderOptions& options) const;
   // A uniformly lit white plane facing the camera (the thesis's image-centre shot).
   [[nodiscard]] cv::Mat renderWhite(const BoardRenderOptions& options) const;
 

@@ -85,8 +85,9 @@ TEST_F(ViewCli, UsageErrorsAndUnreadableVideosAreOneLine) {
   std::ofstream(dir_ / "empty.mp4").flush();
   for (const char* name : {"junk.mp4", "empty.mp4"}) {
     const std::string video = (dir_ / name).string();
-    const CliResult r = view({video, "--calibration", (dir_ / "none.yml").string(), "--tools",
-                              (dir_ / "tools.toml").string(), "--headless", "--out", (dir_ / "out").string()});
+    const CliResult r =
+        view({video, "--calibration", (dir_ / "none.yml").string(), "--tools", (dir_ / "tools.toml").string(),
+              "--headless", "--out", (dir_ / "out").string()});
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err, "error: " + video + ": cannot be opened as a video\n");
   }

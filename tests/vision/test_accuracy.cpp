@@ -1,16 +1,16 @@
 // Table 2.1 protocol on the analytic renderer (issue 3 §4): marker at 9 grid
 // points per depth 30..100 mm, 640x480, fx = fy = 500, noise on.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
-#include "analytic_endoscope.hpp"
 
 namespace tv = ts::vision;
 
@@ -89,7 +89,9 @@ std::vector<DepthRow> runTable(const tv::CameraIntrinsics& cam, const std::vecto
         sc.tools.push_back(t);
         const cv::Mat img = tv::testing::renderAnalytic(sc);
         if (std::getenv("TS_DUMP"))
-          cv::imwrite("/tmp/acc_" + std::to_string(depth) + "_" + std::to_string(gx) + "_" + std::to_string(gy) + ".png", img);
+          cv::imwrite("/tmp/acc_" + std::to_string(depth) + "_" + std::to_string(gx) + "_" +
+                          std::to_string(gy) + ".png",
+                      img);
         std::vector<tv::Blob> blobs;
         det.detect(img, cv::Rect(0, 0, img.cols, img.rows), 1, blobs);
         if (blobs.empty()) {
@@ -97,7 +99,8 @@ std::vector<DepthRow> runTable(const tv::CameraIntrinsics& cam, const std::vecto
           continue;
         }
         const tv::Blob* best = &blobs[0];
-        for (const auto& b : blobs) if (b.area > best->area) best = &b;
+        for (const auto& b : blobs)
+          if (b.area > best->area) best = &b;
         const tv::MarkerMeasurement m = tv::measureMarker(img, *best, spec, cam);
         if (!m.ok) {
           ++e.failed;
@@ -197,7 +200,8 @@ RandomResult runRandom(const tv::CameraIntrinsics& cam, int count, std::uint32_t
     tv::testing::AnalyticTool t;
     t.tip = ray * (depth / ray.z());
     const double theta = rng.uniform(50.0, 90.0) * CV_PI / 180.0, az = rng.uniform(0.0, 2 * CV_PI);
-    const Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d(0, 1, 0)).normalized(), e2 = ray.cross(e1).normalized();
+    const Eigen::Vector3d e1 = ray.cross(Eigen::Vector3d(0, 1, 0)).normalized(),
+                          e2 = ray.cross(e1).normalized();
     t.towardsEntry = -std::cos(theta) * ray + std::sin(theta) * (std::cos(az) * e1 + std::sin(az) * e2);
     tv::testing::AnalyticScene sc;
     sc.camera = cam;
@@ -217,8 +221,8 @@ RandomResult runRandom(const tv::CameraIntrinsics& cam, int count, std::uint32_t
     }
     const Eigen::Vector3d d = m.positionMm - t.tip;
     if (std::getenv("TS_DEBUG"))
-      std::printf("  random %2d px %.0f %.0f z %.1f theta %.0f err %.3f %.3f %.3f\n", i, px.x(), px.y(), depth,
-                  theta * 180 / CV_PI, d.x(), d.y(), d.z());
+      std::printf("  random %2d px %.0f %.0f z %.1f theta %.0f err %.3f %.3f %.3f\n", i, px.x(), px.y(),
+                  depth, theta * 180 / CV_PI, d.x(), d.y(), d.z());
     sx += d.x() * d.x();
     sy += d.y() * d.y();
     sz += d.z() * d.z();
@@ -233,8 +237,8 @@ RandomResult runRandom(const tv::CameraIntrinsics& cam, int count, std::uint32_t
   }
   if (nn) out.rmsZNear = std::sqrt(szn / nn);
   if (nf) out.rmsZFar = std::sqrt(szf / nf);
-  std::printf("random poses: n %d failed %d  RMS x %.3f y %.3f z %.3f (z 30-65 mm %.3f, 65-100 mm %.3f)\n", out.n,
-              out.failed, out.rmsX, out.rmsY, out.rmsZ, out.rmsZNear, out.rmsZFar);
+  std::printf("random poses: n %d failed %d  RMS x %.3f y %.3f z %.3f (z 30-65 mm %.3f, 65-100 mm %.3f)\n",
+              out.n, out.failed, out.rmsX, out.rmsY, out.rmsZ, out.rmsZNear, out.rmsZFar);
   return out;
 }
 

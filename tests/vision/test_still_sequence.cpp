@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/report/tracking_protocol.hpp"
 #include "analytic_endoscope.hpp"
+#include "app/report/tracking_protocol.hpp"
 #include "app/vision/tool_tracker.hpp"
 
 namespace tv = ts::vision;

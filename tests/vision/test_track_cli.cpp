@@ -1,14 +1,13 @@
 // `toolsight track` end to end: image directory in, CSV out; error lines.
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "analytic_endoscope.hpp"
 
@@ -45,14 +44,16 @@ struct Dir {
 
 TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
   Dir d;
-  std::ofstream(d.root / "tools.toml") << "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\n"
-                                          "min_saturation = 0.5\nmin_value = 0.12\ndiameter_mm = 5.0\n"
-                                          "marker_width_mm = 2.0\n";
-  std::ofstream(d.root / "cam.yml") << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
-                                       "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
-                                       "   data: [ 500., 0., 319.5, 0., 500., 239.5, 0., 0., 1. ]\n"
-                                       "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
-                                       "   data: [ 0., 0., 0., 0., 0. ]\nfov_center: [ 319.5, 239.5 ]\nfov_radius: 236.\n";
+  std::ofstream(d.root / "tools.toml")
+      << "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\n"
+         "min_saturation = 0.5\nmin_value = 0.12\ndiameter_mm = 5.0\n"
+         "marker_width_mm = 2.0\n";
+  std::ofstream(d.root / "cam.yml")
+      << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+         "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+         "   data: [ 500., 0., 319.5, 0., 500., 239.5, 0., 0., 1. ]\n"
+         "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
+         "   data: [ 0., 0., 0., 0., 0. ]\nfov_center: [ 319.5, 239.5 ]\nfov_radius: 236.\n";
   tt::AnalyticScene sc;
   sc.camera.fov = ts::vision::FovCircle{319.5, 239.5, 236};
   tt::AnalyticTool t;
@@ -60,7 +61,8 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
   t.towardsEntry = {-1, -0.6, -0.5};
   sc.tools = {t};
   const cv::Mat img = tt::renderAnalytic(sc);
-  for (int i = 0; i < 4; ++i) cv::imwrite((d.root / "frames" / ("f" + std::to_string(i) + ".png")).string(), img);
+  for (int i = 0; i < 4; ++i)
+    cv::imwrite((d.root / "frames" / ("f" + std::to_string(i) + ".png")).string(), img);
   std::ofstream(d.root / "frames" / "f1b.png") << "not a png";  // sorts between f1 and f2
   const fs::path out = d.root / "track.csv", err = d.root / "err.txt";
   ASSERT_EQ(run("track " + (d.root / "frames").string() + " --calibration " + (d.root / "cam.yml").string() +
@@ -81,8 +83,8 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
       EXPECT_NE(line.find(",0,,,,,"), std::string::npos) << line;
     }
   }
-  EXPECT_EQ(rows, 4);      // one per decodable frame and tool
-  EXPECT_EQ(visible, 3);   // visible from the second frame (hysteresis)
+  EXPECT_EQ(rows, 4);     // one per decodable frame and tool
+  EXPECT_EQ(visible, 3);  // visible from the second frame (hysteresis)
   EXPECT_NE(slurp(err).find("f1b.png"), std::string::npos) << "corrupt frame not reported";
   EXPECT_FALSE(fs::exists(d.root / "track.part.csv"));
 
@@ -100,10 +102,11 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
 
   // Unreadable input: one error line naming it, exit 2, no output.
   const fs::path out2 = d.root / "none.csv";
-  EXPECT_EQ(run("track " + (d.root / "missing.mp4").string() + " --calibration " + (d.root / "cam.yml").string() +
-                    " --tools " + (d.root / "tools.toml").string() + " --out " + out2.string(),
-                err),
-            2);
+  EXPECT_EQ(
+      run("track " + (d.root / "missing.mp4").string() + " --calibration " + (d.root / "cam.yml").string() +
+              " --tools " + (d.root / "tools.toml").string() + " --out " + out2.string(),
+          err),
+      2);
   EXPECT_NE(slurp(err).find("error: " + (d.root / "missing.mp4").string()), std::string::npos) << slurp(err);
   EXPECT_FALSE(fs::exists(out2));
   // A bad tools file names the file and the key.

@@ -1,9 +1,9 @@
 // Tracking over time on the analytic renderer (issue 3 §4 robustness).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <gtest/gtest.h>
 
 #include "analytic_endoscope.hpp"
 #include "app/vision/tool_tracker.hpp"

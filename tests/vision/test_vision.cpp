@@ -1,13 +1,13 @@
 // tools.toml parsing, blob features on known shapes, the fused detector
 // against the plain OpenCV pipeline.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/camera_intrinsics.hpp"
-#include "analytic_endoscope.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace tv = ts::vision;
@@ -84,9 +84,11 @@ TEST(ToolsToml, ErrorMessagesAreExact) {
 }
 
 TEST(ToolsToml, ErrorsNameFileToolAndKey) {
-  expectError(replace(kGood, "min_value = 0.12", "min_value = 0.12\ncolour = 3"), {"tools.toml", "grasper", "colour", "unknown"});
+  expectError(replace(kGood, "min_value = 0.12", "min_value = 0.12\ncolour = 3"),
+              {"tools.toml", "grasper", "colour", "unknown"});
   expectError(replace(kGood, "diameter_mm = 5.0\n", ""), {"tools.toml", "grasper", "diameter_mm", "missing"});
-  expectError(replace(kGood, "min_saturation = 0.6", "min_saturation = 1.6"), {"tools.toml", "scissors", "min_saturation", "range"});
+  expectError(replace(kGood, "min_saturation = 0.6", "min_saturation = 1.6"),
+              {"tools.toml", "scissors", "min_saturation", "range"});
   expectError(replace(kGood, "hue = [200, 250]", "hue = [200, 400]"), {"grasper", "hue", "range"});
   expectError(replace(kGood, "hue = [200, 250]", "hue = 200"), {"grasper", "hue"});
   expectError(replace(kGood, "role = \"scissors\"", "role = \"knife\""), {"scissors", "role"});
@@ -156,14 +158,17 @@ std::vector<cv::Point2d> opencvCentroids(const cv::Mat& bgr, const tv::ToolSpec&
   cv::Mat hsv, mask;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV_FULL);
   const double k = 255.0 / 360.0;
-  cv::inRange(hsv, cv::Scalar(std::ceil(s.hueLoDeg * k), std::ceil(s.minSaturation * 255), std::ceil(s.minValue * 255)),
-              cv::Scalar(std::floor(s.hueHiDeg * k), 255, 255), mask);
+  cv::inRange(
+      hsv,
+      cv::Scalar(std::ceil(s.hueLoDeg * k), std::ceil(s.minSaturation * 255), std::ceil(s.minValue * 255)),
+      cv::Scalar(std::floor(s.hueHiDeg * k), 255, 255), mask);
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, cents;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8);
   std::vector<cv::Point2d> out;
   for (int i = 1; i < n; ++i)
-    if (stats.at<int>(i, cv::CC_STAT_AREA) >= minArea) out.emplace_back(cents.at<double>(i, 0), cents.at<double>(i, 1));
+    if (stats.at<int>(i, cv::CC_STAT_AREA) >= minArea)
+      out.emplace_back(cents.at<double>(i, 0), cents.at<double>(i, 1));
   return out;
 }
 
@@ -183,7 +188,8 @@ TEST(BlobDetector, SameBlobsAsOpenCvPipeline) {
   cv::RNG rng(5);
   for (int i = 0; i < 200000; ++i) {
     const int b = rng.uniform(0, 256), g = rng.uniform(0, 256), r = rng.uniform(0, 256);
-    ASSERT_EQ(cls.classify(static_cast<std::uint8_t>(b), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(r)),
+    ASSERT_EQ(cls.classify(static_cast<std::uint8_t>(b), static_cast<std::uint8_t>(g),
+                           static_cast<std::uint8_t>(r)),
               cls.exact(b, g, r));
   }
   for (int frame = 0; frame < 3; ++frame) {
@@ -207,7 +213,8 @@ TEST(BlobDetector, SameBlobsAsOpenCvPipeline) {
     ASSERT_GE(blobs.size(), 1u);
     for (const auto& c : ref) {
       double best = 1e9;
-      for (const auto& bl : blobs) best = std::min(best, std::hypot(bl.centroid.x - c.x, bl.centroid.y - c.y));
+      for (const auto& bl : blobs)
+        best = std::min(best, std::hypot(bl.centroid.x - c.x, bl.centroid.y - c.y));
       EXPECT_LT(best, 0.5);
     }
   }

@@ -26,7 +26,8 @@ void registerView(CLI::App& app, Outcome& outcome);
 // Registers the viewer's "sim:" source scheme (app/src/cli/view_sim_source.cpp).
 void registerSimSourceForViewer();
 void registerContour(CLI::App& app, Outcome& outcome);
-void registerSwitch(CLI::App& app, Outcome& outcome);  // `switch SOURCE`: the handle switch's changes as JSON lines
+void registerSwitch(CLI::App& app,
+                    Outcome& outcome);  // `switch SOURCE`: the handle switch's changes as JSON lines
 // Further subsystems (calibrate, track, sim, scan, report) register here.
 void registerAll(CLI::App& app, Outcome& outcome);
 

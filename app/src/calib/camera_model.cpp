@@ -1,17 +1,18 @@
 #include "app/calib/camera_model.hpp"
 
 #include <fstream>
+#include <opencv2/calib3d.hpp>
 #include <string>
 #include <system_error>
-
-#include <opencv2/calib3d.hpp>
 
 #include "core/atomic_file.hpp"
 
 namespace ts::calib {
 namespace {
 
-bool validDistortionCount(std::size_t n) { return n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14; }
+bool validDistortionCount(std::size_t n) {
+  return n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
+}
 
 std::string sizeText(const cv::Mat& m) { return std::to_string(m.rows) + "x" + std::to_string(m.cols); }
 
@@ -55,7 +56,8 @@ cv::Mat CameraModel::distortionCoefficients() const {
   return cv::Mat(distortion, true).reshape(1, 1);
 }
 
-Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const cv::Mat& dist, cv::Size image_size) {
+Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const cv::Mat& dist,
+                                            cv::Size image_size) {
   if (camera_matrix.rows != 3 || camera_matrix.cols != 3)
     return makeError("camera_matrix: expected a 3x3 matrix, got " + sizeText(camera_matrix));
   cv::Mat k;
@@ -66,11 +68,12 @@ Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const 
   model.cx = k.at<double>(0, 2);
   model.cy = k.at<double>(1, 2);
   if (!(model.fx > 0.0) || !(model.fy > 0.0))
-    return makeError("camera_matrix: focal lengths must be positive, got fx " + std::to_string(model.fx) + ", fy " +
-                     std::to_string(model.fy));
+    return makeError("camera_matrix: focal lengths must be positive, got fx " + std::to_string(model.fx) +
+                     ", fy " + std::to_string(model.fy));
   if (k.at<double>(0, 1) != 0.0)
     return makeError("camera_matrix: skew is not supported (element (0,1) must be 0)");
-  if (k.at<double>(1, 0) != 0.0 || k.at<double>(2, 0) != 0.0 || k.at<double>(2, 1) != 0.0 || k.at<double>(2, 2) != 1.0)
+  if (k.at<double>(1, 0) != 0.0 || k.at<double>(2, 0) != 0.0 || k.at<double>(2, 1) != 0.0 ||
+      k.at<double>(2, 2) != 1.0)
     return makeError("camera_matrix: expected [fx 0 cx; 0 fy cy; 0 0 1]");
   if (!dist.empty()) {
     if (dist.rows != 1 && dist.cols != 1)
@@ -93,7 +96,8 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) return makeError(file + ": no such file");
   cv::FileStorage fs;
   try {
-    if (!fs.open(file, cv::FileStorage::READ)) return makeError(file + ": cannot open as an OpenCV FileStorage file");
+    if (!fs.open(file, cv::FileStorage::READ))
+      return makeError(file + ": cannot open as an OpenCV FileStorage file");
   } catch (const cv::Exception& e) {
     return makeError(file + ": not a valid OpenCV FileStorage file (" + e.err + ")");
   }
@@ -117,8 +121,10 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
     return makeError(file + ": " + (w_node.empty() ? "image_width" : "image_height") +
                      ": missing (image_width and image_height go together)");
   if (!w_node.empty()) {
-    if (!w_node.isInt() || static_cast<int>(w_node) <= 0) return makeError(file + ": image_width: expected a positive integer");
-    if (!h_node.isInt() || static_cast<int>(h_node) <= 0) return makeError(file + ": image_height: expected a positive integer");
+    if (!w_node.isInt() || static_cast<int>(w_node) <= 0)
+      return makeError(file + ": image_width: expected a positive integer");
+    if (!h_node.isInt() || static_cast<int>(h_node) <= 0)
+      return makeError(file + ": image_height: expected a positive integer");
     size = cv::Size(static_cast<int>(w_node), static_cast<int>(h_node));
   }
 
@@ -137,7 +143,8 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
   for (const char* key : {"views", "nr_of_frames", "nframes"}) {
     const cv::FileNode n = root[key];
     if (n.empty()) continue;
-    if (!n.isInt() || static_cast<int>(n) < 0) return makeError(file + ": " + key + ": expected a non-negative integer");
+    if (!n.isInt() || static_cast<int>(n) < 0)
+      return makeError(file + ": " + key + ": expected a non-negative integer");
     model->views = static_cast<int>(n);
     break;
   }
@@ -150,7 +157,8 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
   if (!c_node.empty()) {
     auto c = readMatrix(c_node, file + ": fov_center");
     if (!c) return c.error();
-    if (c->total() != 2) return makeError(file + ": fov_center: expected 2 values, got " + std::to_string(c->total()));
+    if (c->total() != 2)
+      return makeError(file + ": fov_center: expected 2 values, got " + std::to_string(c->total()));
     auto r = readNumber(r_node, file + ": fov_radius");
     if (!r) return r.error();
     if (!(*r > 0.0)) return makeError(file + ": fov_radius: expected a positive number");
@@ -163,7 +171,8 @@ Status saveCameraModel(const CameraModel& model, const std::filesystem::path& pa
                        const std::function<void(cv::FileStorage&)>& extra) {
   std::string text;
   try {
-    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(".yml",
+                       cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (model.image_width > 0 && model.image_height > 0) {
       fs << "image_width" << model.image_width;
       fs << "image_height" << model.image_height;
@@ -195,7 +204,8 @@ std::vector<cv::Point2d> projectPoints(const CameraModel& model, const std::vect
 std::vector<cv::Point2d> undistortPoints(const CameraModel& model, const std::vector<cv::Point2d>& pixels) {
   std::vector<cv::Point2d> out;
   if (pixels.empty()) return out;
-  cv::undistortPoints(pixels, out, model.cameraMatrix(), model.distortionCoefficients(), cv::noArray(), cv::noArray(),
+  cv::undistortPoints(pixels, out, model.cameraMatrix(), model.distortionCoefficients(), cv::noArray(),
+                      cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   return out;
 }

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <system_error>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <system_error>
 
 #include "app/frames/frame_source.hpp"
 
@@ -61,7 +60,8 @@ Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every
     if (std::filesystem::is_directory(p, ec)) {
       std::vector<std::string> files;
       for (const auto& entry : std::filesystem::directory_iterator(p, ec)) {
-        if (entry.is_regular_file() && frames::isImagePath(entry.path().string())) files.push_back(entry.path().string());
+        if (entry.is_regular_file() && frames::isImagePath(entry.path().string()))
+          files.push_back(entry.path().string());
       }
       if (ec) return makeError(input + ": cannot list the directory (" + ec.message() + ")");
       if (files.empty()) return makeError(input + ": the directory holds no image files");

@@ -1,6 +1,6 @@
-#include "app/cli.hpp"
-
 #include <iostream>
+
+#include "app/cli.hpp"
 
 namespace ts::cli {
 

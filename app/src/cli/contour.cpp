@@ -3,9 +3,9 @@
 #include <iostream>
 #include <string_view>
 
-#include "core/atomic_file.hpp"
 #include "app/cli.hpp"
 #include "app/interaction/contour_job.hpp"
+#include "core/atomic_file.hpp"
 
 namespace ts::cli {
 

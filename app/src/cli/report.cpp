@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "app/cli.hpp"
-#include "core/atomic_file.hpp"
 #include "app/interaction/contour_experiment.hpp"
 #include "app/report/tracking_report.hpp"
+#include "core/atomic_file.hpp"
 
 namespace ts::cli {
 
@@ -32,7 +32,8 @@ int runContourReport(const ReportArgs& a) {
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) return fail(a.out + ": " + ec.message());
-  if (auto st = writeFileAtomically(fs::path(a.out) / "contour_report.txt", text); !st) return fail(st.message());
+  if (auto st = writeFileAtomically(fs::path(a.out) / "contour_report.txt", text); !st)
+    return fail(st.message());
   std::cout << "\nreport: " << (fs::path(a.out) / "contour_report.txt").string() << '\n';
   return 0;
 }
@@ -47,7 +48,8 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
                 " is not 1, 2, 4 or 8");
   if (!a.out.empty()) {
     std::error_code ec;
-    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return fail(a.out + ": exists and is not a directory");
+    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
+      return fail(a.out + ": exists and is not a directory");
   }
   if (a.name == "contour") return runContourReport(a);
   auto ctx = gfx::Context::create({});
@@ -65,7 +67,8 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
     fs::create_directories(a.out, ec);
     if (ec) return fail(a.out + ": " + ec.message());
     if (auto st = report::writeTrackingCsv(*r, a.out); !st) return fail(st.message());
-    std::cout << "\nreport: " << (fs::path(a.out) / "tracking_summary.csv").string() << ", tracking_poses.csv, pixel_scale.csv\n";
+    std::cout << "\nreport: " << (fs::path(a.out) / "tracking_summary.csv").string()
+              << ", tracking_poses.csv, pixel_scale.csv\n";
   }
   return 0;
 }
@@ -74,8 +77,10 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
 
 void registerReport(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<ReportArgs>();
-  auto* sub = app.add_subcommand("report", "Reproduce the thesis's experiments in the simulator and print the tables");
-  sub->add_option("NAME", args->name, "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3)");
+  auto* sub = app.add_subcommand("report",
+                                 "Reproduce the thesis's experiments in the simulator and print the tables");
+  sub->add_option("NAME", args->name,
+                  "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3)");
   sub->add_option("--out", args->out, "also write CSV files into this directory");
   sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
   sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");

@@ -267,7 +267,8 @@ Status writePng(const sc::Image8& img, const fs::path& out) {
   }
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", bgr, bytes)) return makeError(out.string() + ": PNG encoding failed");
-  return writeFileAtomically(out, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  return writeFileAtomically(out,
+                             std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Result<sc::Window> parseWindow(const std::string& text) {

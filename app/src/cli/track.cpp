@@ -115,10 +115,13 @@ int runTrack(const TrackArgs& a) {
 
 void registerTrack(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<TrackArgs>();
-  auto* sub = app.add_subcommand("track", "Track the colour-marked tools in a video, image directory or camera");
-  sub->add_option("INPUT", args->input, "video file, directory of images (sorted by name), cam:N or /dev/videoN")
+  auto* sub =
+      app.add_subcommand("track", "Track the colour-marked tools in a video, image directory or camera");
+  sub->add_option("INPUT", args->input,
+                  "video file, directory of images (sorted by name), cam:N or /dev/videoN")
       ->required();
-  sub->add_option("--calibration", args->calibration, "OpenCV FileStorage YAML (camera_matrix, distortion_coefficients)")
+  sub->add_option("--calibration", args->calibration,
+                  "OpenCV FileStorage YAML (camera_matrix, distortion_coefficients)")
       ->required();
   sub->add_option("--tools", args->tools, "tools.toml")->required();
   sub->add_option("--out", args->out, "CSV output (default: stdout)");

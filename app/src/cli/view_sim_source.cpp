@@ -2,9 +2,8 @@
 // camera and its scripted handle switch, registered with the viewer by the
 // binary (the viewer library does not link the simulator).
 #include "app/cli.hpp"
-#include "app/viewer/viewer_source.hpp"
-
 #include "app/sim/simulator.hpp"
+#include "app/viewer/viewer_source.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "engine/context.hpp"
 

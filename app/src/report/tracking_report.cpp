@@ -44,20 +44,24 @@ std::string formatTrackingReport(const TrackingReport& report) {
   const ProtocolOptions& o = report.options;
   std::string s;
   s += "Tracking accuracy: thesis table 2.1 protocol (section 2.5) in the simulated endoscope\n";
-  s += fmt("640x480, fx = fy = 500 px, noise sigma %.1f, tool %.0f mm shaft with a %.0f mm strip, %s%s\n", o.noiseSigma,
-           report.tool.diameterMm, report.tool.markerWidthMm, o.jaws ? "with jaws" : "without jaws",
-           o.quick ? ", quick" : "");
+  s += fmt("640x480, fx = fy = 500 px, noise sigma %.1f, tool %.0f mm shaft with a %.0f mm strip, %s%s\n",
+           o.noiseSigma, report.tool.diameterMm, report.tool.markerWidthMm,
+           o.jaws ? "with jaws" : "without jaws", o.quick ? ", quick" : "");
   const int ss = sim::SceneOptions{}.supersample;  // the protocol keeps the simulator's supersample
   s += fmt("render: %dx%d supersample x %d rotated-grid passes per frame\n", ss, ss, o.subpixelPasses);
-  s += fmt("estimate: ToolTracker state after %d exposures of each pose; error = estimate - truth, mm\n", o.exposures);
-  s += fmt("issue 3 targets: RMS z <= %.2f mm, RMS x, y <= %.2f mm; thesis columns: table 2.1 (calculated z, errors)\n",
-           kTargetRmsZ, kTargetRmsXY);
+  s += fmt("estimate: ToolTracker state after %d exposures of each pose; error = estimate - truth, mm\n",
+           o.exposures);
+  s +=
+      fmt("issue 3 targets: RMS z <= %.2f mm, RMS x, y <= %.2f mm; thesis columns: table 2.1 (calculated z, "
+          "errors)\n",
+          kTargetRmsZ, kTargetRmsXY);
   for (const SetReport& set : report.sets) {
     s += fmt("\n[%s] %s\n", std::string(poseSetName(set.set)).c_str(), set.title.c_str());
-    s += "depth  n lost  mean_x  mean_y  mean_z   rms_x  rms_y  rms_z | thesis calc_z err_z err_x err_y | targets\n";
+    s += "depth  n lost  mean_x  mean_y  mean_z   rms_x  rms_y  rms_z | thesis calc_z err_z err_x err_y | "
+         "targets\n";
     for (const DepthRow& r : set.rows) {
-      s += fmt("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f |", r.depth, r.n, r.lost, r.mean.x(), r.mean.y(),
-               r.mean.z(), r.rms.x(), r.rms.y(), r.rms.z());
+      s += fmt("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f |", r.depth, r.n, r.lost, r.mean.x(),
+               r.mean.y(), r.mean.z(), r.rms.x(), r.rms.y(), r.rms.z());
       if (const auto t = thesisAt(r.depth)) {
         s += fmt("        %5.0f %5.0f %5.1f %5.1f | ", t->calculatedZ, t->errorZ, t->errorX, t->errorY);
       } else {
@@ -69,9 +73,10 @@ std::string formatTrackingReport(const TrackingReport& report) {
   s += "\nPixel -> mm factor against depth (thesis figs 2.12/2.13), grid set\n";
   s += "depth  n  measured_px/mm  truth_px/mm  theory_f/Z  measured_mm/px  measured-truth\n";
   for (const PixelScaleRow& r : report.pixelScale) {
-    const double rel = r.truthPxPerMm > 0 ? 100.0 * (r.measuredPxPerMm - r.truthPxPerMm) / r.truthPxPerMm : 0.0;
-    s += fmt("%5d %2d %15.4f %12.4f %11.4f %15.5f %+13.3f%%\n", r.depth, r.n, r.measuredPxPerMm, r.truthPxPerMm,
-             r.theoryPxPerMm, r.measuredPxPerMm > 0 ? 1.0 / r.measuredPxPerMm : 0.0, rel);
+    const double rel =
+        r.truthPxPerMm > 0 ? 100.0 * (r.measuredPxPerMm - r.truthPxPerMm) / r.truthPxPerMm : 0.0;
+    s += fmt("%5d %2d %15.4f %12.4f %11.4f %15.5f %+13.3f%%\n", r.depth, r.n, r.measuredPxPerMm,
+             r.truthPxPerMm, r.theoryPxPerMm, r.measuredPxPerMm > 0 ? 1.0 / r.measuredPxPerMm : 0.0, rel);
   }
   return s;
 }
@@ -86,8 +91,8 @@ Status writeTrackingCsv(const TrackingReport& report, const std::filesystem::pat
   for (const SetReport& set : report.sets) {
     const std::string name(poseSetName(set.set));
     for (const DepthRow& r : set.rows) {
-      summary += fmt("%s,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,", name.c_str(), r.depth, r.n, r.lost, r.mean.x(),
-                     r.mean.y(), r.mean.z(), r.rms.x(), r.rms.y(), r.rms.z());
+      summary += fmt("%s,%d,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,", name.c_str(), r.depth, r.n, r.lost,
+                     r.mean.x(), r.mean.y(), r.mean.z(), r.rms.x(), r.rms.y(), r.rms.z());
       if (const auto t = thesisAt(r.depth)) {
         summary += fmt("%g,%g,%g,%g,", t->calculatedZ, t->errorZ, t->errorX, t->errorY);
       } else {
@@ -98,9 +103,9 @@ Status writeTrackingCsv(const TrackingReport& report, const std::filesystem::pat
     for (std::size_t i = 0; i < set.poses.size(); ++i) {
       const PoseResult& p = set.poses[i];
       const sim::ToolTruth& t = p.truth;
-      poses += fmt("%s,%zu,%d,%d,%d,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,", name.c_str(), i, p.pose.depthBin, p.pose.rod,
-                   p.tracked ? 1 : 0, t.positionMm.x(), t.positionMm.y(), t.positionMm.z(), t.pixel.x(), t.pixel.y(),
-                   t.breadthPx);
+      poses += fmt("%s,%zu,%d,%d,%d,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,", name.c_str(), i, p.pose.depthBin,
+                   p.pose.rod, p.tracked ? 1 : 0, t.positionMm.x(), t.positionMm.y(), t.positionMm.z(),
+                   t.pixel.x(), t.pixel.y(), t.breadthPx);
       if (p.tracked) {
         const Eigen::Vector3d e = p.error();
         poses += fmt("%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f\n", p.estimateMm.x(), p.estimateMm.y(),
@@ -115,8 +120,9 @@ Status writeTrackingCsv(const TrackingReport& report, const std::filesystem::pat
     scale += fmt("%d,%d,%.6f,%.6f,%.6f,", r.depth, r.n, r.measuredPxPerMm, r.truthPxPerMm, r.theoryPxPerMm);
     scale += r.measuredPxPerMm > 0 ? fmt("%.6f\n", 1.0 / r.measuredPxPerMm) : std::string("\n");
   }
-  for (const auto& [file, text] : {std::pair{"tracking_summary.csv", &summary}, std::pair{"tracking_poses.csv", &poses},
-                                   std::pair{"pixel_scale.csv", &scale}}) {
+  for (const auto& [file, text] :
+       {std::pair{"tracking_summary.csv", &summary}, std::pair{"tracking_poses.csv", &poses},
+        std::pair{"pixel_scale.csv", &scale}}) {
     if (auto st = writeFileAtomically(dir / file, *text); !st) return st;
   }
   return {};

@@ -1,6 +1,6 @@
-#include "core/text_file.hpp"
 #include "app/sim/motion_script.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -8,10 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include <Eigen/Geometry>
-
 #include "app/toml_document.hpp"
 #include "app/toml_fields.hpp"
+#include "core/text_file.hpp"
 
 namespace ts::sim {
 
@@ -22,7 +21,8 @@ Keyframe poseAt(const ToolTrack& track, double t) {
   if (k.empty()) return {};
   if (t <= k.front().t) return k.front();
   if (t >= k.back().t) return k.back();
-  const auto hi = std::upper_bound(k.begin(), k.end(), t, [](double x, const Keyframe& f) { return x < f.t; });
+  const auto hi =
+      std::upper_bound(k.begin(), k.end(), t, [](double x, const Keyframe& f) { return x < f.t; });
   const Keyframe& b = *hi;
   const Keyframe& a = *(hi - 1);
   const double s = (t - a.t) / (b.t - a.t);
@@ -146,7 +146,8 @@ Result<Keyframe> parseKeyframe(const TomlFields& w) {
   const toml::array* a = s->as_array();
   if (!a || a->size() != 2) return w.error("switch", "expected an array of 2 booleans");
   for (std::size_t i = 0; i < 2; ++i) {
-    if (!a->get(i)->is_boolean()) return w.error("switch", "element " + std::to_string(i) + " is not a boolean");
+    if (!a->get(i)->is_boolean())
+      return w.error("switch", "element " + std::to_string(i) + " is not a boolean");
     k.switches[i] = *a->get(i)->value<bool>();
   }
   return k;
@@ -167,8 +168,8 @@ Result<std::vector<const toml::table*>> tableArray(const TomlFields& w, const st
   return out;
 }
 
-Result<Eigen::Vector3d> direction(const TomlFields& w, const std::string& key, const Eigen::Vector3d& fallback,
-                                  bool zeroAllowed) {
+Result<Eigen::Vector3d> direction(const TomlFields& w, const std::string& key,
+                                  const Eigen::Vector3d& fallback, bool zeroAllowed) {
   if (!w.table().get(key)) return fallback;
   auto v = vec3(w, key);
   if (!v) return v.error();
@@ -211,9 +212,9 @@ Result<Prop> parseProp(const TomlFields& w) {
                                                  : size->x() > 0 && size->z() > 0;
   if (!ok || size->minCoeff() < 0)
     return w.error("size", p.shape == Prop::Shape::Box ? "box: x, y must be > 0 and z >= 0 (mm)"
-                         : p.shape == Prop::Shape::Disc
-                             ? "disc: the diameter (first element) must be > 0 (mm)"
-                             : "cylinder: diameter and length (first, third) must be > 0 (mm)");
+                           : p.shape == Prop::Shape::Disc
+                               ? "disc: the diameter (first element) must be > 0 (mm)"
+                               : "cylinder: diameter and length (first, third) must be > 0 (mm)");
   p.size = *size;
   if (t.get("rgb")) {
     auto rgb = vec3(w, "rgb");

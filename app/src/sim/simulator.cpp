@@ -1,9 +1,8 @@
 #include "app/sim/simulator.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Geometry>
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -24,7 +23,7 @@ struct Simulator::Gpu {
   std::vector<gfx::MeshHandle> shafts;   // per tool (diameters differ)
   std::vector<gfx::MeshHandle> housings;
   std::vector<gfx::MeshHandle> jaws;
-  std::vector<gfx::MeshHandle> props;    // one per script prop
+  std::vector<gfx::MeshHandle> props;  // one per script prop
   ToolGeometry geometry;
   int canvasW = 0, canvasH = 0, supersample = 1;
   gfx::Intrinsics hi;                       // the supersampled pinhole camera
@@ -64,7 +63,8 @@ std::vector<glm::dvec2> subpixelPattern(int n) {
 vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height) {
   if (camera.width == width && camera.height == height) return camera;
   vision::CameraIntrinsics c = camera;
-  const double sx = static_cast<double>(width) / camera.width, sy = static_cast<double>(height) / camera.height;
+  const double sx = static_cast<double>(width) / camera.width,
+               sy = static_cast<double>(height) / camera.height;
   c.fx *= sx;
   c.fy *= sy;
   c.cx = (camera.cx + 0.5) * sx - 0.5;
@@ -79,7 +79,8 @@ vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera,
   return c;
 }
 
-ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool, const Keyframe& pose) {
+ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool,
+                       const Keyframe& pose) {
   ToolTruth t;
   t.tool = tool.name;
   t.positionMm = pose.tip;
@@ -90,9 +91,8 @@ ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::Too
   if (c.z() <= 1.0) return t;  // behind the near plane: not visible, no pixel
   t.pixel = camera.project(c);
   const tv::FovCircle fov = camera.fovOrFrame();
-  t.visible = std::hypot(t.pixel.x() - fov.cx, t.pixel.y() - fov.cy) <= fov.radius &&
-              t.pixel.x() >= -0.5 && t.pixel.y() >= -0.5 && t.pixel.x() <= camera.width - 0.5 &&
-              t.pixel.y() <= camera.height - 0.5;
+  t.visible = std::hypot(t.pixel.x() - fov.cx, t.pixel.y() - fov.cy) <= fov.radius && t.pixel.x() >= -0.5 &&
+              t.pixel.y() >= -0.5 && t.pixel.x() <= camera.width - 0.5 && t.pixel.y() <= camera.height - 0.5;
   // Silhouette: the two planes through the lens tangent to the shaft cylinder.
   const double r = 0.5 * tool.diameterMm;
   const Eigen::Vector3d p0 = c - c.dot(t.axis) * t.axis;  // lens -> nearest point of the axis line
@@ -131,22 +131,23 @@ glm::mat4 along(float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(0, 0
 }  // namespace
 
 Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, MotionScript script,
-                                                      std::vector<vision::ToolSpec> tools,
-                                                      vision::CameraIntrinsics camera) {
+                                                     std::vector<vision::ToolSpec> tools,
+                                                     vision::CameraIntrinsics camera) {
   if (camera.width != script.width || camera.height != script.height) {
     return makeError(script.source + ": width/height " + std::to_string(script.width) + "x" +
-                     std::to_string(script.height) + " differ from the camera's " + std::to_string(camera.width) +
-                     "x" + std::to_string(camera.height));
+                     std::to_string(script.height) + " differ from the camera's " +
+                     std::to_string(camera.width) + "x" + std::to_string(camera.height));
   }
   std::unique_ptr<Simulator> sim(new Simulator());
   const SceneOptions& o = script.scene;
   for (const ToolTrack& track : script.tools) {
-    const auto it = std::find_if(tools.begin(), tools.end(), [&](const tv::ToolSpec& s) { return s.name == track.name; });
+    const auto it =
+        std::find_if(tools.begin(), tools.end(), [&](const tv::ToolSpec& s) { return s.name == track.name; });
     if (it == tools.end()) {
       std::string known;
       for (const auto& s : tools) known += (known.empty() ? "" : ", ") + s.name;
-      return makeError(script.source + ": tool '" + track.name + "': name: not in the tools file (it has: " + known +
-                       ")");
+      return makeError(script.source + ": tool '" + track.name +
+                       "': name: not in the tools file (it has: " + known + ")");
     }
     sim->specs_.push_back(*it);
   }
@@ -241,10 +242,10 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
     auto marker = r.addMesh(gfx::makeCylinder(rad, wid, glm::vec4(markerColour(spec), 1.0f), 128));
     auto shaft = r.addMesh(gfx::makeCylinder(rad, static_cast<float>(g.shaftLengthMm), steel, 128));
     auto housing = r.addMesh(gfx::makeCylinder(rad, static_cast<float>(g.housingMm), steel, 128));
-    auto jaw = r.addMesh(gfx::makeBox(
-        {d * static_cast<float>(g.jawWidthFrac), d * static_cast<float>(g.jawThicknessFrac),
-         static_cast<float>(g.jawLengthMm)},
-        darkSteel));
+    auto jaw = r.addMesh(
+        gfx::makeBox({d * static_cast<float>(g.jawWidthFrac), d * static_cast<float>(g.jawThicknessFrac),
+                      static_cast<float>(g.jawLengthMm)},
+                     darkSteel));
     if (!marker || !shaft || !housing || !jaw) return makeError("sim: cannot upload the tool meshes");
     gpu->markers.push_back(*marker);
     gpu->shafts.push_back(*shaft);
@@ -252,12 +253,14 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
     gpu->jaws.push_back(*jaw);
   }
   for (const Prop& p : script.props) {
-    const glm::vec4 rgb(static_cast<float>(p.rgb.x()), static_cast<float>(p.rgb.y()), static_cast<float>(p.rgb.z()),
-                        1.0f);
-    const glm::vec3 size(static_cast<float>(p.size.x()), static_cast<float>(p.size.y()), static_cast<float>(p.size.z()));
-    auto mesh = p.shape == Prop::Shape::Cylinder ? r.addMesh(gfx::makeCylinder(0.5f * size.x, size.z, rgb, 128))
-                : p.shape == Prop::Shape::Disc     ? r.addMesh(makeDisc(0.5f * size.x, rgb))
-                                                   : r.addMesh(gfx::makeBox(size, rgb));
+    const glm::vec4 rgb(static_cast<float>(p.rgb.x()), static_cast<float>(p.rgb.y()),
+                        static_cast<float>(p.rgb.z()), 1.0f);
+    const glm::vec3 size(static_cast<float>(p.size.x()), static_cast<float>(p.size.y()),
+                         static_cast<float>(p.size.z()));
+    auto mesh = p.shape == Prop::Shape::Cylinder
+                    ? r.addMesh(gfx::makeCylinder(0.5f * size.x, size.z, rgb, 128))
+                : p.shape == Prop::Shape::Disc ? r.addMesh(makeDisc(0.5f * size.x, rgb))
+                                               : r.addMesh(gfx::makeBox(size, rgb));
     if (!mesh) return makeError("sim: cannot upload a prop mesh: " + mesh.message());
     gpu->props.push_back(*mesh);
   }
@@ -289,7 +292,8 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
     if (k.tip.z() > 5.0) nearest = std::min(nearest, k.tip.z());
   }
   // Automatic light control: unit intensity at the nearest tool tip (else the fixed reference).
-  const double reference = o.autoExposure && nearest < 1e8 ? std::clamp(nearest, 15.0, 400.0) : o.lightReferenceMm;
+  const double reference =
+      o.autoExposure && nearest < 1e8 ? std::clamp(nearest, 15.0, 400.0) : o.lightReferenceMm;
   const double tissueGain =
       o.tissueExposureMm > reference ? std::min(8.0, std::pow(o.tissueExposureMm / reference, 2.0)) : 1.0;
   const glm::vec4 tissueTint(glm::vec3(static_cast<float>(tissueGain)), 1.0f);
@@ -314,8 +318,10 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
     const Keyframe k = poseAt(script_.tools[i], tS);
     const tv::ToolSpec& spec = specs_[i];
     const glm::mat4 tool = toGlm(toolFrame(k.tip, k.entry), k.tip);
-    const float w = static_cast<float>(spec.markerWidthMm), housing = static_cast<float>(g.geometry.housingMm);
-    const float shaft = static_cast<float>(g.geometry.shaftLengthMm), jawLen = static_cast<float>(g.geometry.jawLengthMm);
+    const float w = static_cast<float>(spec.markerWidthMm),
+                housing = static_cast<float>(g.geometry.housingMm);
+    const float shaft = static_cast<float>(g.geometry.shaftLengthMm),
+                jawLen = static_cast<float>(g.geometry.jawLengthMm);
     const float thick = static_cast<float>(spec.diameterMm * g.geometry.jawThicknessFrac);
     f.meshes.push_back({g.markers[i], tool, glm::vec4(1.0f)});
     f.meshes.push_back({g.shafts[i], tool * along(0.5f * w + 0.5f * shaft), glm::vec4(1.0f)});
@@ -324,8 +330,9 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
     const glm::mat4 hinge = tool * along(-0.5f * w - housing);
     for (const float side : {1.0f, -1.0f}) {
       if (!o.jaws) break;
-      const glm::mat4 blade = hinge * glm::rotate(glm::mat4(1.0f), side * half, glm::vec3(1, 0, 0)) *
-                              glm::translate(glm::mat4(1.0f), glm::vec3(0, side * 0.5f * thick, -0.5f * jawLen));
+      const glm::mat4 blade =
+          hinge * glm::rotate(glm::mat4(1.0f), side * half, glm::vec3(1, 0, 0)) *
+          glm::translate(glm::mat4(1.0f), glm::vec3(0, side * 0.5f * thick, -0.5f * jawLen));
       f.meshes.push_back({g.jaws[i], blade, glm::vec4(1.0f)});
     }
   }
@@ -398,7 +405,8 @@ cv::Mat Simulator::expose(const cv::Mat& radiance, int frameIndex) const {
 void Simulator::addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<ToolTruth>& truth) const {
   for (const Flash& fl : script_.flashes) {
     if (fl.frame != frameIndex) continue;
-    const auto it = std::find_if(truth.begin(), truth.end(), [&](const ToolTruth& t) { return t.tool == fl.tool; });
+    const auto it =
+        std::find_if(truth.begin(), truth.end(), [&](const ToolTruth& t) { return t.tool == fl.tool; });
     if (it == truth.end() || it->positionMm.z() <= 1.0 || it->breadthPx <= 0) continue;
     const vision::ToolSpec& spec = specs_[static_cast<std::size_t>(it - truth.begin())];
     // Across the shaft's image direction (towards the entry, rotated +90° in the image).
@@ -409,10 +417,11 @@ void Simulator::addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<
     const Eigen::Vector2d c = it->pixel + fl.offsetBreadths * it->breadthPx * across;
     const double sigma = std::max(0.5, fl.radiusBreadths * it->breadthPx);
     const int r = static_cast<int>(std::ceil(4 * sigma));
-    for (int y = std::max(0, static_cast<int>(c.y()) - r); y <= std::min(radiance.rows - 1, static_cast<int>(c.y()) + r); ++y) {
+    for (int y = std::max(0, static_cast<int>(c.y()) - r);
+         y <= std::min(radiance.rows - 1, static_cast<int>(c.y()) + r); ++y) {
       auto* row = radiance.ptr<cv::Vec3f>(y);
-      for (int x = std::max(0, static_cast<int>(c.x()) - r); x <= std::min(radiance.cols - 1, static_cast<int>(c.x()) + r);
-           ++x) {
+      for (int x = std::max(0, static_cast<int>(c.x()) - r);
+           x <= std::min(radiance.cols - 1, static_cast<int>(c.x()) + r); ++x) {
         // Glare on the painted strip only (a reflection on the marker's surface, not beside it).
         const cv::Vec3f v = row[x];
         const auto level = [](float f) { return static_cast<int>(std::clamp(f, 0.0f, 255.0f)); };

@@ -1,4 +1,3 @@
-#include "core/text_file.hpp"
 #include "app/vision/tool_spec.hpp"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 
 #include "app/toml_document.hpp"
 #include "app/toml_fields.hpp"
+#include "core/text_file.hpp"
 
 namespace ts::vision {
 
@@ -18,9 +18,12 @@ bool ToolSpec::acceptsColour(int b, int g, int r) const {
   if (delta < minSaturation * mx) return false;
   if (delta == 0) return false;
   double h;  // degrees, as OpenCV's HSV (float) definition
-  if (mx == r) h = 60.0 * (g - b) / delta;
-  else if (mx == g) h = 120.0 + 60.0 * (b - r) / delta;
-  else h = 240.0 + 60.0 * (r - g) / delta;
+  if (mx == r)
+    h = 60.0 * (g - b) / delta;
+  else if (mx == g)
+    h = 120.0 + 60.0 * (b - r) / delta;
+  else
+    h = 240.0 + 60.0 * (r - g) / delta;
   if (h < 0) h += 360.0;
   if (hueLoDeg <= hueHiDeg) return h >= hueLoDeg && h <= hueHiDeg;
   return h >= hueLoDeg || h <= hueHiDeg;
@@ -28,9 +31,12 @@ bool ToolSpec::acceptsColour(int b, int g, int r) const {
 
 std::string_view roleName(ToolRole role) {
   switch (role) {
-    case ToolRole::Grasper: return "grasper";
-    case ToolRole::Scissors: return "scissors";
-    case ToolRole::Other: return "other";
+    case ToolRole::Grasper:
+      return "grasper";
+    case ToolRole::Scissors:
+      return "scissors";
+    case ToolRole::Other:
+      return "other";
   }
   return "other";
 }
@@ -41,12 +47,13 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
   const toml::table& root = *parsed;
   for (auto&& [k, v] : root) {
     (void)v;
-    if (k.str() != "tool") return makeError(sourceName + ": unknown top-level key '" + std::string(k.str()) + "'");
+    if (k.str() != "tool")
+      return makeError(sourceName + ": unknown top-level key '" + std::string(k.str()) + "'");
   }
   const toml::array* tools = root["tool"].as_array();
   if (!tools || tools->empty()) return makeError(sourceName + ": tool: no [[tool]] entries");
-  static const std::set<std::string> known{"name", "role", "hue", "min_saturation", "min_value",
-                                           "diameter_mm", "marker_width_mm"};
+  static const std::set<std::string> known{
+      "name", "role", "hue", "min_saturation", "min_value", "diameter_mm", "marker_width_mm"};
   std::vector<ToolSpec> out;
   int index = 0;
   for (const toml::node& node : *tools) {
@@ -66,10 +73,14 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
     if (!roleNode) return c.error("role", "missing");
     const std::optional<std::string> role = roleNode->value<std::string>();
     if (!roleNode->is_string()) return c.error("role", "expected a string (grasper | scissors | other)");
-    if (*role == "grasper") s.role = ToolRole::Grasper;
-    else if (*role == "scissors") s.role = ToolRole::Scissors;
-    else if (*role == "other") s.role = ToolRole::Other;
-    else return c.error("role", "'" + *role + "' is not one of grasper | scissors | other");
+    if (*role == "grasper")
+      s.role = ToolRole::Grasper;
+    else if (*role == "scissors")
+      s.role = ToolRole::Scissors;
+    else if (*role == "other")
+      s.role = ToolRole::Other;
+    else
+      return c.error("role", "'" + *role + "' is not one of grasper | scissors | other");
     const toml::node* hueNode = t->get("hue");
     if (!hueNode) return c.error("hue", "missing");
     const toml::array* hue = hueNode->as_array();
@@ -78,7 +89,8 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
     s.hueLoDeg = *(*hue)[0].value<double>();
     s.hueHiDeg = *(*hue)[1].value<double>();
     for (double h : {s.hueLoDeg, s.hueHiDeg}) {
-      if (!(h >= 0 && h <= 360)) return c.error("hue", "value " + tomlNumberText(h) + " out of range [0, 360]");
+      if (!(h >= 0 && h <= 360))
+        return c.error("hue", "value " + tomlNumberText(h) + " out of range [0, 360]");
     }
     auto sat = c.number("min_saturation", 0, 1);
     if (!sat) return sat.error();

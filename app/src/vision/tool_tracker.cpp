@@ -1,11 +1,10 @@
 #include "app/vision/tool_tracker.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <optional>
-
-#include <Eigen/Dense>
 
 #include "app/vision/marker_measurement.hpp"
 #include "app/vision/marker_model_fit.hpp"
@@ -89,8 +88,10 @@ int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
   // The blob's extent along each row and column: a near-white pixel between two blob
   // pixels of its row or column lies in a hole or bite of the strip (glare on it), not
   // beside it (a highlight of the background behind).
-  std::vector<int> rowLo(static_cast<std::size_t>(box.height), INT_MAX), rowHi(static_cast<std::size_t>(box.height), INT_MIN);
-  std::vector<int> colLo(static_cast<std::size_t>(box.width), INT_MAX), colHi(static_cast<std::size_t>(box.width), INT_MIN);
+  std::vector<int> rowLo(static_cast<std::size_t>(box.height), INT_MAX),
+      rowHi(static_cast<std::size_t>(box.height), INT_MIN);
+  std::vector<int> colLo(static_cast<std::size_t>(box.width), INT_MAX),
+      colHi(static_cast<std::size_t>(box.width), INT_MIN);
   for (const cv::Point& p : blob.pixels) {
     if (!box.contains(p)) continue;
     const auto r = static_cast<std::size_t>(p.y - box.y), c = static_cast<std::size_t>(p.x - box.x);
@@ -197,7 +198,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         bool touched = false;
         for (std::size_t j = 0; j < tools_.size() && !touched; ++j) {
           if (j != i && tracks_[j].initialised) {
-            touched = touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
+            touched =
+                touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
           }
         }
         if (touched && !(active && !config_.stills && innovation(m.positionMm) <= config_.gateChi2)) {
@@ -211,8 +213,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     };
     if (active && tr.x(2) > 0) {
       const Eigen::Vector2d c = camera_.project(tr.x.head<3>());
-      const Eigen::Vector3d vPx = tr.x.tail<3>() * (camera_.fx / std::max(tr.x(2), 5.0)) *
-                                  (config_.defaultFrameMs / 1000.0);
+      const Eigen::Vector3d vPx =
+          tr.x.tail<3>() * (camera_.fx / std::max(tr.x(2), 5.0)) * (config_.defaultFrameMs / 1000.0);
       const double half = std::max<double>(config_.roiMinHalfPx, config_.roiScale * tr.breadthPx) +
                           std::hypot(vPx.x(), vPx.y());
       if (std::isfinite(c.x()) && std::isfinite(c.y())) {

@@ -91,7 +91,7 @@ struct ScanHeader {
   // Rescale Slope/Intercept; empty when the file has no such groups.
   std::vector<std::array<double, 3>> framePositions;
   std::vector<std::array<double, 2>> frameRescale;  // {slope, intercept}
-  bool frameOrientationsDiffer = false;  // per-frame Image Orientation not all equal
+  bool frameOrientationsDiffer = false;             // per-frame Image Orientation not all equal
   // Set only on the per-frame views series assembly makes of a multi-frame file:
   // the frame of `path` this header stands for.
   std::optional<unsigned> frameOfFile;

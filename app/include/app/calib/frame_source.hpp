@@ -3,10 +3,9 @@
 // image files, sorted by name) and video files, in the order given. Frames are
 // streamed to a sink, never all held at once.
 #include <functional>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "core/result.hpp"
 

@@ -3,16 +3,15 @@
 // script's scene with the engine (pinhole, supersampled), then on the CPU
 // applies lens distortion (cv::remap), vignetting, the circular FOV and
 // seeded Gaussian sensor noise, and reports the ground truth per tool.
+#include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <opencv2/core/mat.hpp>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <opencv2/core/mat.hpp>
-
-#include "app/sim/motion_script.hpp"
 #include "app/frames/frame_source.hpp"
+#include "app/sim/motion_script.hpp"
 #include "app/vision/camera_intrinsics.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
@@ -22,14 +21,14 @@ namespace ts::sim {
 
 struct ToolTruth {
   std::string tool;
-  bool visible = false;              // in front of the camera and the tip's pixel inside the FOV circle
+  bool visible = false;                 // in front of the camera and the tip's pixel inside the FOV circle
   Eigen::Vector3d positionMm{0, 0, 0};  // strip centre on the axis, camera frame
-  Eigen::Vector3d axis{0, 0, 1};     // unit, from the tip towards the entry
-  Eigen::Vector2d pixel{0, 0};       // projection of positionMm, with the camera's distortion
-  double breadthPx = 0;              // distance between the two silhouette lines at the tip (undistorted, x fx)
+  Eigen::Vector3d axis{0, 0, 1};        // unit, from the tip towards the entry
+  Eigen::Vector2d pixel{0, 0};          // projection of positionMm, with the camera's distortion
+  double breadthPx = 0;  // distance between the two silhouette lines at the tip (undistorted, x fx)
   double jawDeg = 0;
   std::array<bool, 2> switches{false, false};
-  double visibleFraction = 0;        // of the strip's image area, seen by the camera (markerVisibleFraction)
+  double visibleFraction = 0;  // of the strip's image area, seen by the camera (markerVisibleFraction)
 };
 
 struct SimFrame {
@@ -47,7 +46,8 @@ vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera,
 vision::CameraIntrinsics defaultCamera(int width, int height);
 
 // Truth for one tool pose (no rendering).
-ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool, const Keyframe& pose);
+ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool,
+                       const Keyframe& pose);
 
 class Simulator {
  public:
@@ -83,12 +83,12 @@ class Simulator {
   Status renderPinhole(double tS, cv::Mat& accumulate);
 
   MotionScript script_;
-  std::vector<vision::ToolSpec> specs_;   // one per script tool, in script order
+  std::vector<vision::ToolSpec> specs_;  // one per script tool, in script order
   vision::CameraIntrinsics camera_;
   std::unique_ptr<Gpu> gpu_;
-  int padX_ = 0, padY_ = 0;   // canvas margin rendered around the frame for distortion
-  cv::Mat mapX_, mapY_;       // output pixel -> canvas pixel (empty without distortion)
-  cv::Mat sensorGain_;        // CV_32F: vignetting x FOV coverage
+  int padX_ = 0, padY_ = 0;  // canvas margin rendered around the frame for distortion
+  cv::Mat mapX_, mapY_;      // output pixel -> canvas pixel (empty without distortion)
+  cv::Mat sensorGain_;       // CV_32F: vignetting x FOV coverage
 };
 
 // The simulator as a frame source (frames 0 .. frameCount-1), with the truth of

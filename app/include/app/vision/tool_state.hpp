@@ -1,16 +1,16 @@
 #pragma once
 // What the tracker says about one tool in one frame (issue 3 §2, issue 14 §1).
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace ts::vision {
 
 // Why a state is (or is not) to be believed; a bitmask in ToolState::flags.
 enum class TrackFlag : std::uint32_t {
-  Occluded = 1u << 0,   // a blob was found but its measurement was refused (hidden, cut, self-contradicting)
-  Partial = 1u << 1,    // the blob is narrower than the shaft the measured pose predicts: part of the strip is hidden
+  Occluded = 1u << 0,  // a blob was found but its measurement was refused (hidden, cut, self-contradicting)
+  Partial =
+      1u << 1,  // the blob is narrower than the shaft the measured pose predicts: part of the strip is hidden
   Glare = 1u << 2,      // near-white glare on the strip: the frame was not measured
   Predicted = 1u << 3,  // no accepted measurement this frame: the position is the filter's prediction
   Restarted = 1u << 4,  // a confident measurement far from the prediction restarted the track here
@@ -25,17 +25,17 @@ constexpr std::uint32_t kUntrustedFlags = flagBit(TrackFlag::Occluded) | flagBit
 std::string flagNames(std::uint32_t flags);
 
 struct ToolState {
-  std::string tool;                       // ToolSpec::name
+  std::string tool;  // ToolSpec::name
   int toolIndex = -1;
-  bool visible = false;                   // with hysteresis (TrackerConfig); may coast on the prediction
-  bool measured = false;                  // an accepted measurement in this frame (else predicted)
-  double confidence = 0;                  // 0..1: how well the measured pose explains the image; 0 when not measured
-  std::uint32_t flags = 0;                // TrackFlag bits
-  Eigen::Vector2d pixel{0, 0};            // strip centre in the (distorted) image, px
-  double breadthPx = 0;                   // marker breadth across the shaft, px
-  Eigen::Vector3d positionMm{0, 0, 0};    // strip centre on the axis, camera frame (filtered)
+  bool visible = false;         // with hysteresis (TrackerConfig); may coast on the prediction
+  bool measured = false;        // an accepted measurement in this frame (else predicted)
+  double confidence = 0;        // 0..1: how well the measured pose explains the image; 0 when not measured
+  std::uint32_t flags = 0;      // TrackFlag bits
+  Eigen::Vector2d pixel{0, 0};  // strip centre in the (distorted) image, px
+  double breadthPx = 0;         // marker breadth across the shaft, px
+  Eigen::Vector3d positionMm{0, 0, 0};  // strip centre on the axis, camera frame (filtered)
   Eigen::Vector3d velocityMmPerS{0, 0, 0};
-  Eigen::Vector3d axis{0, 0, 0};          // unit shaft direction, tip towards the entry (last accepted measurement)
+  Eigen::Vector3d axis{0, 0, 0};  // unit shaft direction, tip towards the entry (last accepted measurement)
   std::int64_t frameIndex = 0;
   double captureTimeMs = 0;
 

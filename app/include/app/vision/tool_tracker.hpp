@@ -2,11 +2,10 @@
 // Per-frame detection + measurement and, over time, one constant-velocity
 // Kalman filter per tool with innovation gating, visible/lost hysteresis, a
 // search window around the prediction and full-frame re-acquisition.
-#include <memory>
-#include <vector>
-
 #include <Eigen/Core>
+#include <memory>
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/camera_intrinsics.hpp"
@@ -17,15 +16,15 @@
 namespace ts::vision {
 
 struct TrackerConfig {
-  int minArea = 12;              // px, blob area gate
-  double maxElongation = 12.0;   // blob shape gate
-  double minConfidence = 0.15;   // measurement gate
-  int hitsToAcquire = 2;         // consecutive accepted frames before "visible"
-  int missesToLose = 2;          // consecutive frames without one before "lost"
-  double gateChi2 = 16.27;       // innovation gate, chi-square 3 dof, p = 0.001
-  int rejectsToReset = 3;        // consecutive gated-out measurements that restart the filter
-  double accelMmPerS2 = 1500;    // process noise: white acceleration
-  double roiScale = 2.0;         // window half-size in marker breadths (+ motion margin)
+  int minArea = 12;             // px, blob area gate
+  double maxElongation = 12.0;  // blob shape gate
+  double minConfidence = 0.15;  // measurement gate
+  int hitsToAcquire = 2;        // consecutive accepted frames before "visible"
+  int missesToLose = 2;         // consecutive frames without one before "lost"
+  double gateChi2 = 16.27;      // innovation gate, chi-square 3 dof, p = 0.001
+  int rejectsToReset = 3;       // consecutive gated-out measurements that restart the filter
+  double accelMmPerS2 = 1500;   // process noise: white acceleration
+  double roiScale = 2.0;        // window half-size in marker breadths (+ motion margin)
   int roiMinHalfPx = 32;
   double defaultFrameMs = 1000.0 / 30.0;  // dt for the first step / equal timestamps
   // Specular glare on the marker: a blob with at least glareMinPx near-white pixels (every
@@ -38,8 +37,8 @@ struct TrackerConfig {
   double glareReach = 0.25;
   // Analysis by synthesis (fitMarkerModel): a measurement is accepted only when the strip
   // projected at its pose fills the blob (explained) and the blob fills it (coverage).
-  double minExplained = 0.8;     // below: the pose contradicts its own blob (depth, tilt, tip outside)
-  double minCoverage = 0.7;      // below: the blob is cut (an occluder, the jaws): flagged Partial
+  double minExplained = 0.8;  // below: the pose contradicts its own blob (depth, tilt, tip outside)
+  double minCoverage = 0.7;   // below: the blob is cut (an occluder, the jaws): flagged Partial
   // A measurement outside the innovation gate restarts the track at once when its model score
   // (coverage x explained) reaches this; below, it takes rejectsToReset such frames.
   double restartScore = 0.8;

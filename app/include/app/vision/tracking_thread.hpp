@@ -3,14 +3,13 @@
 // out. Thread-safe; a frame submitted while the previous one is still waiting
 // replaces it (stale frames are dropped, never queued).
 #include <condition_variable>
-#include <memory>
 #include <cstdint>
+#include <memory>
 #include <mutex>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <thread>
 #include <vector>
-
-#include <opencv2/core/mat.hpp>
 
 #include "app/vision/tool_tracker.hpp"
 
