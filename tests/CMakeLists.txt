@@ -23,7 +23,7 @@ endfunction()
 # Test-support library (tests/support): linked by the suites that need it.
 add_subdirectory(support)
 
-foreach(suite core layering engine render window scene calib scans scanview vision sim input interaction viewer bench)
+foreach(suite core layering engine render window scene camera calib scans scanview vision sim input interaction viewer bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
