@@ -17,7 +17,7 @@ namespace tv = ts::vision;
 namespace {
 
 struct Fixture {
-  tv::CameraIntrinsics cam;
+  ts::camera::CameraModel cam;
   tv::ToolSpec spec;
   cv::Mat frame;
   cv::Point2d centroid;
@@ -33,7 +33,7 @@ const Fixture& fixture(int w, int h) {
   f.cam.fx = f.cam.fy = 500.0 * h / 480.0;
   f.cam.cx = (w - 1) / 2.0;
   f.cam.cy = (h - 1) / 2.0;
-  f.cam.fov = tv::FovCircle{f.cam.cx, f.cam.cy, 0.49 * h};
+  f.cam.fov = ts::camera::FovCircle{f.cam.cx, f.cam.cy, 0.49 * h};
   f.spec.name = "grasper";
   f.spec.hueLoDeg = 200;
   f.spec.hueHiDeg = 250;

@@ -4,8 +4,6 @@ target_compile_definitions(toolsight_calib_testdata PRIVATE TOOLSIGHT_BINARY_DIR
 
 toolsight_test(NAME test_calib SOURCES test_calibration.cpp
   LIBS toolsight_calib_testdata LABELS unit)
-toolsight_test(NAME test_calib_camera_model SOURCES test_camera_model.cpp
-  LIBS toolsight_calib_testdata LABELS unit)
 toolsight_test(NAME test_calib_renderer SOURCES test_board_renderer.cpp
   LIBS toolsight_calib_testdata LABELS unit)
 toolsight_test(NAME test_calib_thesis SOURCES test_thesis_calibration.cpp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "app/sim/camera_conversion.hpp"
 #include "app/sim/simulator.hpp"
 
 namespace ts::calib::testing {
@@ -81,11 +80,13 @@ sim::Prop whiteBackground(double depth_mm) {
   return p;
 }
 
-vision::CameraIntrinsics simCamera(const CameraModel& truth, std::optional<vision::FovCircle> fov) {
-  return sim::toIntrinsics(truth, fov);
+camera::CameraModel simCamera(const camera::CameraModel& truth, std::optional<camera::FovCircle> fov) {
+  camera::CameraModel cam = truth;
+  cam.fov = fov;
+  return cam;
 }
 
-Result<cv::Mat> renderProps(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+Result<cv::Mat> renderProps(const gfx::Context& ctx, const camera::CameraModel& camera,
                             std::vector<sim::Prop> props, double light_mm, std::uint32_t seed) {
   sim::MotionScript s;
   s.source = "board";

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "app/calib/board.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "app/sim/motion_script.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "board_renderer.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
@@ -33,12 +33,12 @@ sim::Prop whiteBackground(double depth_mm);
 
 // The truth camera as the simulator's intrinsics; `fov`: the scope's disc (none: the
 // simulator's default, here a rectangular camera via fov_radius = 2).
-vision::CameraIntrinsics simCamera(const CameraModel& truth,
-                                   std::optional<vision::FovCircle> fov = std::nullopt);
+camera::CameraModel simCamera(const camera::CameraModel& truth,
+                                   std::optional<camera::FovCircle> fov = std::nullopt);
 
 // One frame (noise sigma 2, vignetting, inverse-square light of unit intensity at
 // `light_mm`) of `props` seen by `camera`.
-Result<cv::Mat> renderProps(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+Result<cv::Mat> renderProps(const gfx::Context& ctx, const camera::CameraModel& camera,
                             std::vector<sim::Prop> props, double light_mm, std::uint32_t seed);
 
 }  // namespace ts::calib::testing

@@ -12,10 +12,10 @@
 
 namespace ts::calib::testing {
 
-CameraModel truthCamera() {
-  CameraModel m;
-  m.image_width = 640;
-  m.image_height = 480;
+camera::CameraModel truthCamera() {
+  camera::CameraModel m;
+  m.width = 640;
+  m.height = 480;
   m.fx = 500.0;
   m.fy = 500.0;
   m.cx = 322.3;
@@ -37,7 +37,7 @@ BoardSpec chessboard9x6() { return {PatternKind::Chessboard, 9, 6, 10.0, 0.3}; }
 BoardSpec dotGrid7x5() { return {PatternKind::Circles, 7, 5, 15.0, 0.3}; }
 BoardSpec asymmetricGrid4x11() { return {PatternKind::AsymmetricCircles, 4, 11, 8.0, 0.3}; }
 
-BoardPose poseLookingAt(const BoardSpec& board, const CameraModel& cam, double u, double v, double z, double rx_deg,
+BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, double u, double v, double z, double rx_deg,
                         double ry_deg, double rz_deg) {
   const double d = std::numbers::pi / 180.0;
   cv::Matx33d rx, ry, rz;
@@ -51,13 +51,13 @@ BoardPose poseLookingAt(const BoardSpec& board, const CameraModel& cam, double u
   cv::Point3d c(0, 0, 0);
   for (const auto& p : pts) c += cv::Point3d(p.x, p.y, p.z);
   c *= 1.0 / static_cast<double>(pts.size());
-  const auto ray = undistortPoints(cam, {cv::Point2d(u, v)}).front();
-  const cv::Vec3d target(ray.x * z, ray.y * z, z);
+  const Eigen::Vector2d ray = cam.pixelToNormalized({u, v});
+  const cv::Vec3d target(ray.x() * z, ray.y() * z, z);
   pose.translation = target - pose.rotation * cv::Vec3d(c.x, c.y, c.z);
   return pose;
 }
 
-std::vector<BoardPose> coveragePoses(const BoardSpec& board, const CameraModel& cam, double depth_scale) {
+std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam, double depth_scale) {
   struct P {
     double u, v, z, rx, ry, rz;
   };

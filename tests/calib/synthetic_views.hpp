@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "app/calib/board.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "board_renderer.hpp"
 
 namespace ts::calib::testing {
 
-CameraModel truthCamera();
+camera::CameraModel truthCamera();
 // One renderer for the truth camera (its ray table takes a moment), shared by the tests.
 const BoardRenderer& truthRenderer();
 
@@ -23,11 +23,11 @@ BoardSpec asymmetricGrid4x11();  // OpenCV's 4x11 asymmetric grid, s = 8 mm
 
 // A pose putting the board's centre on the ray through pixel (u, v) at depth z
 // (mm), rotated by rx, ry, rz (degrees, applied x then y then z).
-BoardPose poseLookingAt(const BoardSpec& board, const CameraModel& cam, double u, double v, double z,
+BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, double u, double v, double z,
                         double rx_deg, double ry_deg, double rz_deg);
 
 // 12 poses across the image, tilted up to 30°, scaled so the board is ~1/3 of the image.
-std::vector<BoardPose> coveragePoses(const BoardSpec& board, const CameraModel& cam, double depth_scale);
+std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam, double depth_scale);
 
 BoardRenderOptions noisyOptions(std::uint32_t seed);
 

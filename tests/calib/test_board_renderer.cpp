@@ -1,9 +1,11 @@
 // The board renderer as numbers: detected board points land where the camera
-// model projects them (so the renderer and CameraModel agree on distortion and
+// model projects them (so the renderer and camera::CameraModel agree on distortion and
 // on the pixel-centre convention), and the FOV circle is found where it was drawn.
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <opencv2/calib3d.hpp>
 
 #include "app/calib/calibration.hpp"
 #include "app/calib/fov_circle.hpp"
@@ -31,7 +33,10 @@ Agreement compareWithProjection(const BoardSpec& board, const BoardPose& pose, c
     const cv::Vec3d c = pose.rotation * cv::Vec3d(p.x, p.y, p.z) + pose.translation;
     cam.emplace_back(c[0], c[1], c[2]);
   }
-  const auto proj = projectPoints(truthCamera(), cam);
+  std::vector<cv::Point2d> proj;
+  const camera::CameraModel truth = truthCamera();
+  cv::projectPoints(cam, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera::cameraMatrix(truth),
+                    camera::distortionCoefficients(truth), proj);
   const bool reversed = cv::norm(cv::Point2d(found.front()) - proj.front()) > cv::norm(cv::Point2d(found.back()) - proj.front());
   Agreement a;
   for (std::size_t i = 0; i < proj.size(); ++i) {
@@ -62,9 +67,9 @@ TEST(BoardRenderer, DotCentresLandOnTheirProjection) {
 TEST(BoardRenderer, PixelZeroIsTheCentreOfTheTopLeftPixel) {
   // A camera without distortion looking at a white plane with one black square
   // [0, s]² of the chessboard's top-left square: its edges fall at known pixels.
-  CameraModel cam;
-  cam.image_width = 64;
-  cam.image_height = 48;
+  camera::CameraModel cam;
+  cam.width = 64;
+  cam.height = 48;
   cam.fx = cam.fy = 100.0;
   cam.cx = 10.0;
   cam.cy = 20.0;
@@ -100,22 +105,22 @@ TEST(BoardRenderer, NoiseIsSeededAndBgrIsThreeChannels) {
 }
 
 TEST(BoardRenderer, RejectsCameraWithoutImageSize) {
-  CameraModel cam = truthCamera();
-  cam.image_width = 0;
+  camera::CameraModel cam = truthCamera();
+  cam.width = 0;
   EXPECT_FALSE(BoardRenderer::create(cam, 4).ok());
 }
 
-void expectCircle(const std::optional<FovCircle>& got, const FovCircle& truth, const char* what) {
+void expectCircle(const std::optional<camera::FovCircle>& got, const camera::FovCircle& truth, const char* what) {
   ASSERT_TRUE(got.has_value()) << what;
-  EXPECT_NEAR(got->center.x, truth.center.x, 1.0) << what;
-  EXPECT_NEAR(got->center.y, truth.center.y, 1.0) << what;
+  EXPECT_NEAR(got->cx, truth.cx, 1.0) << what;
+  EXPECT_NEAR(got->cy, truth.cy, 1.0) << what;
   EXPECT_NEAR(got->radius, truth.radius, 1.0) << what;
-  std::cout << what << ": centre error (" << got->center.x - truth.center.x << ", " << got->center.y - truth.center.y
+  std::cout << what << ": centre error (" << got->cx - truth.cx << ", " << got->cy - truth.cy
             << ") px, radius error " << got->radius - truth.radius << " px\n";
 }
 
 TEST(FovCircle, FoundInsideTheImage) {
-  const FovCircle truth{{318.4, 243.7}, 205.3};
+  const camera::FovCircle truth{318.4, 243.7, 205.3};
   BoardRenderOptions o = testing::noisyOptions(3);
   o.fov = truth;
   o.vignetting = 0.3;
@@ -123,7 +128,7 @@ TEST(FovCircle, FoundInsideTheImage) {
 }
 
 TEST(FovCircle, FoundWhenCutByTheTopAndBottomEdges) {
-  const FovCircle truth{{322.3, 237.8}, 290.6};
+  const camera::FovCircle truth{322.3, 237.8, 290.6};
   BoardRenderOptions o = testing::noisyOptions(4);
   o.fov = truth;
   o.vignetting = 0.4;
@@ -131,7 +136,7 @@ TEST(FovCircle, FoundWhenCutByTheTopAndBottomEdges) {
 }
 
 TEST(FovCircle, FoundInTheMeanOfBoardViews) {
-  const FovCircle truth{{325.1, 236.2}, 260.4};
+  const camera::FovCircle truth{325.1, 236.2, 260.4};
   const auto board = testing::dotGrid7x5();
   CalibrationViews views(board);
   int i = 0;
@@ -161,8 +166,8 @@ TEST(FovCircle, FitCircleIsExactOnExactPoints) {
   }
   const auto c = fitCircle(pts);
   ASSERT_TRUE(c.has_value());
-  EXPECT_NEAR(c->center.x, 100.0, 1e-9);
-  EXPECT_NEAR(c->center.y, -20.0, 1e-9);
+  EXPECT_NEAR(c->cx, 100.0, 1e-9);
+  EXPECT_NEAR(c->cy, -20.0, 1e-9);
   EXPECT_NEAR(c->radius, 50.0, 1e-9);
   EXPECT_FALSE(fitCircle({{0, 0}, {1, 1}}).has_value());
 }

@@ -26,8 +26,8 @@ class SimCalibration : public ts::testing::VulkanTest {
  protected:
   // OpenCV's calibration of `board` in the coverage poses at `depth_scale` of their depth.
   void calibrateBoard(const BoardSpec& board, double depth_scale, const char* name) {
-    const CameraModel truth = testing::truthCamera();
-    const vision::CameraIntrinsics cam = testing::simCamera(truth);
+    const camera::CameraModel truth = testing::truthCamera();
+    const camera::CameraModel cam = testing::simCamera(truth);
     CalibrationViews views(board);
     const auto poses = testing::coveragePoses(board, truth, depth_scale);
     for (std::size_t i = 0; i < poses.size(); ++i) {

@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "cli_run.hpp"
 #include "synthetic_views.hpp"
 
@@ -61,9 +61,9 @@ TEST_F(CalibrateCli, DirectoryOfChessboardImages) {
   EXPECT_NE(r.err.find("zz_blank.png: chessboard 9x6 not found, skipped"), std::string::npos) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.out.find("12 of 13 images used"), std::string::npos) << r.out;
-  auto m = loadCameraModel(cam);
+  auto m = camera::loadCameraModel(cam);
   ASSERT_TRUE(m.ok()) << m.message();
-  const CameraModel t = truthCamera();
+  const camera::CameraModel t = truthCamera();
   EXPECT_NEAR(m->fx, t.fx, 0.005 * t.fx);
   EXPECT_NEAR(m->fy, t.fy, 0.005 * t.fy);
   EXPECT_NEAR(m->cx, t.cx, 1.0);
@@ -92,12 +92,12 @@ TEST_F(CalibrateCli, VideoFile) {
   const CliRun r = runToolsight(dir, "calibrate --pattern chessboard --board 9x6 --square 10 --every 2 --out '" +
                                          cam.string() + "' '" + clip.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
-  auto m = loadCameraModel(cam);
+  auto m = camera::loadCameraModel(cam);
   ASSERT_TRUE(m.ok()) << m.message();
   EXPECT_EQ(m->views.value(), 12);
   std::cout << "from MJPEG video: fx " << m->fx << " fy " << m->fy << " cx " << m->cx << " cy " << m->cy << " rms "
             << m->rms.value() << '\n';
-  const CameraModel t = truthCamera();
+  const camera::CameraModel t = truthCamera();
   EXPECT_NEAR(m->fx, t.fx, 0.005 * t.fx);
   EXPECT_NEAR(m->cx, t.cx, 1.0);
   EXPECT_NEAR(m->cy, t.cy, 1.0);
@@ -162,14 +162,14 @@ TEST_F(CalibrateCli, BadArgumentsFail) {
 
 TEST(CalibrateCliThesis, PrintsTheTableAndTheComparison) {
   const auto dir = testing::scratchDir("cli_thesis");
-  const CameraModel cam = truthCamera();
+  const camera::CameraModel cam = truthCamera();
   const BoardSpec grid{PatternKind::Circles, 6, 4, 5.0, 0.3};
   std::string args = "calibrate --pattern circles --board 6x4 --square 5 --method thesis --depths 30,40,50,60,70,80,90,100";
   const double tilts[][2] = {{6, -4}, {-5, 5}, {4, 6}, {-6, -3}, {5, -5}, {-4, 4}, {6, 3}, {-5, -6}};
   for (int i = 0; i < 8; ++i) {
     const double z = 30.0 + 10.0 * i;
     BoardRenderOptions o = testing::noisyOptions(static_cast<std::uint32_t>(80 + i));
-    o.fov = FovCircle{{cam.cx, cam.cy}, 300.0};
+    o.fov = camera::FovCircle{cam.cx, cam.cy, 300.0};
     const auto pose = testing::poseLookingAt(grid, cam, cam.cx, cam.cy, z, tilts[i][0], tilts[i][1], 0);
     const auto path = dir / ("z" + std::to_string(30 + 10 * i) + ".png");
     cv::imwrite(path.string(), truthRenderer().render(grid, pose, o));
@@ -181,7 +181,7 @@ TEST(CalibrateCliThesis, PrintsTheTableAndTheComparison) {
   std::cout << r.out;
   EXPECT_NE(r.out.find("depth_mm  spacing_px"), std::string::npos);
   EXPECT_NE(r.out.find("thesis - opencv: fx"), std::string::npos);
-  auto m = loadCameraModel(out);
+  auto m = camera::loadCameraModel(out);
   ASSERT_TRUE(m.ok()) << m.message();
   EXPECT_NEAR(m->fx, cam.fx, 0.02 * cam.fx);
   EXPECT_NEAR(m->cx, cam.cx, 1.0);

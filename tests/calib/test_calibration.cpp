@@ -27,8 +27,8 @@ CalibrationViews renderViews(const BoardSpec& board, double depth_scale, const B
   return views;
 }
 
-void expectTruth(const CameraModel& m, const char* what) {
-  const CameraModel t = truthCamera();
+void expectTruth(const camera::CameraModel& m, const char* what) {
+  const camera::CameraModel t = truthCamera();
   std::cout << what << ": fx " << m.fx << " fy " << m.fy << " cx " << m.cx << " cy " << m.cy << " k1 " << m.distortion[0]
             << " k2 " << m.distortion[1] << " rms " << m.rms.value_or(-1) << " views " << m.views.value_or(-1) << '\n';
   EXPECT_NEAR(m.fx, t.fx, 0.005 * t.fx) << what;

@@ -21,7 +21,7 @@ BoardSpec thesisGrid() { return {PatternKind::Circles, 6, 4, 5.0, 0.3}; }
 struct ThesisData {
   CalibrationViews views{thesisGrid()};
   std::vector<double> depths;
-  FovCircle fov{};
+  camera::FovCircle fov{};
 };
 
 // Grid centre on the optical axis at depth z, tilted a few degrees as a hand-held
@@ -29,8 +29,8 @@ struct ThesisData {
 // thesis's assumption; a real scope's may be off by a few pixels).
 ThesisData renderThesisViews() {
   ThesisData d;
-  const CameraModel cam = truthCamera();
-  d.fov = FovCircle{{cam.cx, cam.cy}, 300.0};
+  const camera::CameraModel cam = truthCamera();
+  d.fov = camera::FovCircle{cam.cx, cam.cy, 300.0};
   const double tilts[][2] = {{6, -4}, {-5, 5}, {4, 6}, {-6, -3}, {5, -5}, {-4, 4}, {6, 3}, {-5, -6}};
   int i = 0;
   for (double z = 30; z <= 100; z += 10, ++i) {
@@ -49,8 +49,8 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
   ASSERT_EQ(d.views.views().size(), 8U) << "skipped " << d.views.skipped().size();
   auto thesis = calibrateThesis(d.views, d.depths);
   ASSERT_TRUE(thesis.ok()) << thesis.message();
-  const CameraModel t = truthCamera();
-  const CameraModel& m = thesis->model;
+  const camera::CameraModel t = truthCamera();
+  const camera::CameraModel& m = thesis->model;
   std::cout << "thesis: f " << m.fx << " (" << 100.0 * (m.fx - t.fx) / t.fx << " %), centre (" << m.cx << ", " << m.cy
             << ") error (" << m.cx - t.cx << ", " << m.cy - t.cy << ") px, rms " << m.rms.value_or(-1) << " px\n";
   for (const auto& row : thesis->table)
@@ -79,7 +79,7 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
 TEST(ThesisCalibration, CentreFromAWhiteBackgroundShot) {
   const ThesisData d = renderThesisViews();
   BoardRenderOptions o = testing::noisyOptions(9);
-  o.fov = FovCircle{{330.6, 241.1}, 280.0};  // the disc of this shot, not the grid frames' one
+  o.fov = camera::FovCircle{330.6, 241.1, 280.0};  // the disc of this shot, not the grid frames' one
   o.vignetting = 0.3;
   auto r = calibrateThesis(d.views, d.depths, truthRenderer().renderWhite(o));
   ASSERT_TRUE(r.ok()) << r.message();

@@ -32,7 +32,7 @@ BoardSpec thesisGrid() { return {PatternKind::Circles, 6, 4, 5.0, 0.3}; }
 // projection of its centre under perspective and distortion; the blob detector
 // finds the centroid), the same 4 adjacent pairs nearest `centre`, f = Δpx·Z/Δmm.
 // Its gap to the truth is the method's own error (no distortion model, the tilt).
-double methodFocal(const BoardSpec& grid, const BoardPose& pose, const CameraModel& cam, cv::Point2d centre,
+double methodFocal(const BoardSpec& grid, const BoardPose& pose, const camera::CameraModel& cam, cv::Point2d centre,
                    double z) {
   const auto object = testing::liftedBoardPoints(grid);
   const double r = grid.dot_radius_fraction * grid.square_mm;
@@ -79,10 +79,10 @@ double methodFocal(const BoardSpec& grid, const BoardPose& pose, const CameraMod
 }
 
 TEST_F(SimThesisCalibration, ComparedWithTruthAndOpenCvAndTheCli) {
-  const CameraModel truth = testing::truthCamera();
+  const camera::CameraModel truth = testing::truthCamera();
   // The scope's disc centred on the principal point: the thesis's assumption.
-  const vision::FovCircle disc{truth.cx, truth.cy, 280.0};
-  const vision::CameraIntrinsics cam = testing::simCamera(truth, disc);
+  const camera::FovCircle disc{truth.cx, truth.cy, 280.0};
+  const camera::CameraModel cam = testing::simCamera(truth, disc);
   const BoardSpec grid = thesisGrid();
   const auto dir = testing::scratchDir("sim_thesis");
 
@@ -113,7 +113,7 @@ TEST_F(SimThesisCalibration, ComparedWithTruthAndOpenCvAndTheCli) {
   ASSERT_TRUE(thesis.ok()) << thesis.message();
   auto opencv = calibrateOpenCv(views);
   ASSERT_TRUE(opencv.ok()) << opencv.message();
-  const CameraModel& m = thesis->model;
+  const camera::CameraModel& m = thesis->model;
 
   std::printf(
       "depth_mm  spacing_px  mm_per_px  truth_mm_per_px  focal_px  method_exact_centres   error_%%\n");
@@ -161,7 +161,7 @@ TEST_F(SimThesisCalibration, ComparedWithTruthAndOpenCvAndTheCli) {
                                     (dir / "white.png").string() + "' --out '" + out.string() + "'" + files);
   ASSERT_EQ(r.status, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  auto written = loadCameraModel(out);
+  auto written = camera::loadCameraModel(out);
   ASSERT_TRUE(written.ok()) << written.message();
   EXPECT_NEAR(written->fx, m.fx, 1e-6 * m.fx);
   EXPECT_NEAR(written->cx, m.cx, 1e-6);

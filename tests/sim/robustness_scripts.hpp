@@ -12,7 +12,7 @@ namespace ts::sim {
 
 namespace tv = ts::vision;
 
-inline vision::CameraIntrinsics camera640() { return report::protocolCamera(false); }
+inline camera::CameraModel camera640() { return report::protocolCamera(false); }
 
 // The protocol's blue grasper and a green tool.
 inline std::vector<tv::ToolSpec> specs() {

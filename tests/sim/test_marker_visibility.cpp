@@ -16,7 +16,7 @@ Keyframe pose(Eigen::Vector3d tip, Eigen::Vector3d entry, double jawDeg = 0) {
   return k;
 }
 
-const vision::CameraIntrinsics kCamera = defaultCamera(640, 480);
+const camera::CameraModel kCamera = camera::defaultCamera(640, 480);
 
 TEST(MarkerVisibility, AloneAndInViewTheWholeStripIsSeen) {
   // The shaft comes towards the lens: the jaws lie beyond the strip, behind it.

@@ -262,7 +262,7 @@ TEST(TomlDocument, SyntaxErrorsNameFileAndLineForScriptsAndToolFiles) {
 }
 
 TEST(Truth, BreadthOfAShaftAcrossTheViewIsTheTangentAngle) {
-  vision::CameraIntrinsics cam;
+  camera::CameraModel cam;
   vision::ToolSpec spec;
   spec.name = "grasper";
   spec.diameterMm = 5.0;
@@ -279,13 +279,13 @@ TEST(Truth, BreadthOfAShaftAcrossTheViewIsTheTangentAngle) {
   }
   k.tip = {0, 0, -5};
   EXPECT_FALSE(computeTruth(cam, spec, k).visible);
-  cam.fov = vision::FovCircle{319.5, 239.5, 100};
+  cam.fov = camera::FovCircle{319.5, 239.5, 100};
   k.tip = {30, 0, 60};  // 250 px from the centre, outside the circle
   EXPECT_FALSE(computeTruth(cam, spec, k).visible);
 }
 
 TEST(Truth, DistortedPixel) {
-  vision::CameraIntrinsics cam;
+  camera::CameraModel cam;
   cam.distortion = {-0.28, 0.05, 0, 0, 0};
   vision::ToolSpec spec;
   Keyframe k;

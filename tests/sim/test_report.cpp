@@ -82,7 +82,7 @@ TEST(ReportPoses, RodsRestTheShaftOnEachTopFace) {
 }
 
 TEST(ReportPoses, RandomPosesCoverTheFovWithTheShaftAngleRange) {
-  const vision::CameraIntrinsics cam = protocolCamera(false);
+  const camera::CameraModel cam = protocolCamera(false);
   const auto a = randomPoses(cam, 200, 5), b = randomPoses(cam, 200, 5), c = randomPoses(cam, 200, 6);
   ASSERT_EQ(a.size(), 200u);
   double maxRho = 0, minAngle = 180, maxAngle = 0;

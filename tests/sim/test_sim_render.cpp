@@ -23,8 +23,8 @@ vision::ToolSpec blueTool() {
   return s;
 }
 
-vision::CameraIntrinsics camera(int w, int h) {
-  vision::CameraIntrinsics c;
+camera::CameraModel camera(int w, int h) {
+  camera::CameraModel c;
   c.width = w;
   c.height = h;
   c.fx = c.fy = 500.0 * w / 640.0;
@@ -94,7 +94,7 @@ TEST_F(SimRender, MarkerCentroidOnTheTruthPixel) {
 // whose centre's ray meets the cylinder first within the marker's width (an
 // independent ray cast), for the tilted shaft of the accuracy protocol.
 TEST_F(SimRender, StripMaskMatchesARayCast) {
-  const vision::CameraIntrinsics cam = camera(640, 480);
+  const camera::CameraModel cam = camera(640, 480);
   const Eigen::Vector3d axis = Eigen::Vector3d(-1, -0.6, -0.5).normalized();
   for (const double depth : {40.0, 90.0}) {
     const Eigen::Vector3d tip(0, 0, depth);
@@ -135,7 +135,7 @@ TEST_F(SimRender, StripMaskMatchesARayCast) {
 // The distorted frame is the pinhole frame moved by the lens model: the marker's
 // centroid with distortion is where the distortion takes the pinhole centroid.
 TEST_F(SimRender, DistortionMovesTheMarkerByTheLensModel) {
-  vision::CameraIntrinsics cam = camera(320, 240);
+  camera::CameraModel cam = camera(320, 240);
   cam.distortion = {-0.28, 0.06, 0, 0, 0};
   const Eigen::Vector3d tip(18, 10, 50);  // far off axis, where k1 moves it by several px
   MotionScript s = staticScript(320, 240, tip, tip + Eigen::Vector3d(-80, 50, 0));
@@ -192,7 +192,7 @@ TEST_F(SimRender, SupersamplingKeepsThePixelGrid) {
 // 1/(s·n). Edge position per row from the coverage of a flat white plate on
 // black, against the projection of its edge.
 TEST_F(SimRender, SubpixelPassesResolveANearVerticalEdge) {
-  const vision::CameraIntrinsics cam = camera(320, 240);
+  const camera::CameraModel cam = camera(320, 240);
   MotionScript s;
   s.source = "test";
   s.width = 320;
@@ -261,7 +261,7 @@ TEST_F(SimRender, OutsideTheFovIsBlackAndTheTissueIsLit) {
   s.scene.supersample = 1;
   auto sim = Simulator::create(ctx(), s, {blueTool()}, camera(320, 240));
   ASSERT_TRUE(sim.ok()) << sim.message();
-  const vision::FovCircle fov = *(*sim)->camera().fov;
+  const camera::FovCircle fov = *(*sim)->camera().fov;
   EXPECT_NEAR(fov.radius, 0.48 * 240, 1e-9);
   auto f = (*sim)->frame(0);
   ASSERT_TRUE(f.ok()) << f.message();

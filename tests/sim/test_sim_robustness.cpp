@@ -196,8 +196,8 @@ TEST_F(SimRobustness, SpecularFlashDoesNotMoveTheEstimate) {
   const Tracked run = render(ctx(), s, &images);
   ASSERT_EQ(run.frames.size(), 12u);
   tv::ColourClassifier cls(specs());
-  vision::CameraIntrinsics withFov = camera640();
-  withFov.fov = tv::FovCircle{319.5, 239.5, 0.48 * 480};
+  camera::CameraModel withFov = camera640();
+  withFov.fov = camera::FovCircle{319.5, 239.5, 0.48 * 480};
   tv::BlobDetector det(cls, *withFov.fov);
   for (const int frame : kFlashes) {
     const std::size_t f = static_cast<std::size_t>(frame);
@@ -233,8 +233,8 @@ TEST_F(SimRobustness, SpecularFlashDoesNotMoveTheEstimate) {
 
 // The largest distance of the strip's outline from the FOV centre, px
 // (both rims of the strip, 72 points each, projected with the camera).
-double stripOutlineRadius(const ToolTruth& t, const vision::CameraIntrinsics& cam, const tv::ToolSpec& spec,
-                          const tv::FovCircle& fov) {
+double stripOutlineRadius(const ToolTruth& t, const camera::CameraModel& cam, const tv::ToolSpec& spec,
+                          const camera::FovCircle& fov) {
   const Eigen::Vector3d a = t.axis, u = a.unitOrthogonal(), v = a.cross(u);
   double worst = 0;
   for (const double side : {-0.5, 0.5}) {
@@ -260,8 +260,8 @@ TEST_F(SimRobustness, LostWhenLeavingTheFovReacquiredWhenBack) {
   s.tools.push_back(track("grasper", {key(0, {10, 2, 60}, dir), key(0.6, {42, 2, 60}, dir), key(1.2, {10, 2, 60}, dir)}));
   const Tracked run = render(ctx(), s);
   ASSERT_EQ(run.frames.size(), 36u);
-  const vision::CameraIntrinsics cam = camera640();
-  const tv::FovCircle fov{319.5, 239.5, 0.48 * 480};
+  const camera::CameraModel cam = camera640();
+  const camera::FovCircle fov{319.5, 239.5, 0.48 * 480};
   int leave = -1, back = -1, lostAt = -1, visibleAt = -1;
   bool wasIn = true;
   for (std::size_t f = 0; f < run.frames.size(); ++f) {

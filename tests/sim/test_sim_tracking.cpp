@@ -58,7 +58,7 @@ struct SimPose {
 
 // Each pose held for a second of the script; the tracker (fresh per pose) sees
 // three exposures of its render. Rows of errors per group, in pose order.
-std::vector<DepthErrors> runPoses(gfx::Context& ctx, const vision::CameraIntrinsics& cam,
+std::vector<DepthErrors> runPoses(gfx::Context& ctx, const camera::CameraModel& cam,
                                   const std::vector<SimPose>& poses, bool jaws) {
   vision::ToolSpec spec;
   spec.name = "grasper";
@@ -141,7 +141,7 @@ std::vector<DepthErrors> runPoses(gfx::Context& ctx, const vision::CameraIntrins
 
 // Table 2.1 protocol, reduced: 5 positions per depth (the centre and
 // +/-min(10 mm, 0.2 z) in x and y), the shaft towards (-1, -0.6, -0.5).
-std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const vision::CameraIntrinsics& cam, int depthStep,
+std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const camera::CameraModel& cam, int depthStep,
                                      bool jaws) {
   std::vector<SimPose> poses;
   for (int depth = 30; depth <= 100; depth += depthStep) {
@@ -164,8 +164,8 @@ void print(const char* title, const std::vector<DepthErrors>& rows) {
                 e.mz, e.rms(e.sx), e.rms(e.sy), e.rms(e.sz), e.medianAbsZ());
 }
 
-vision::CameraIntrinsics camera640() {
-  vision::CameraIntrinsics c;
+camera::CameraModel camera640() {
+  camera::CameraModel c;
   c.fx = c.fy = 500;
   c.cx = 319.5;
   c.cy = 239.5;
@@ -196,7 +196,7 @@ TEST_F(SimTracking, Table21DepthsPinholeWithJaws) {
 // A wide scope, k1 = -0.28 (issue 3 §4): the simulator distorts the pinhole render,
 // the tracker undistorts its edge points.
 TEST_F(SimTracking, Table21DepthsDistortedWithoutJaws) {
-  vision::CameraIntrinsics cam = camera640();
+  camera::CameraModel cam = camera640();
   cam.distortion = {-0.28, 0, 0, 0, 0};
   const auto rows = runProtocol(ctx(), cam, 20, false);
   ASSERT_EQ(rows.size(), 4u);
@@ -210,7 +210,7 @@ TEST_F(SimTracking, Table21DepthsDistortedWithoutJaws) {
 // 50-90 deg from the view ray (nearer the camera towards the entry), random
 // azimuth; seeded; the realistic tool with its jaws. Rows: 30-65 and 65-100 mm.
 TEST_F(SimTracking, RandomPosesOverFovWithJaws) {
-  const vision::CameraIntrinsics cam = camera640();
+  const camera::CameraModel cam = camera640();
   cv::RNG rng(2028);
   std::vector<SimPose> poses;
   for (int i = 0; i < 16; ++i) {

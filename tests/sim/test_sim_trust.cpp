@@ -44,7 +44,7 @@ class SimTrust : public ts::testing::VulkanTest {};
 
 TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
   const MotionScript s = seenScript();
-  auto sim = Simulator::create(ctx(), s, specs(), defaultCamera(640, 480));
+  auto sim = Simulator::create(ctx(), s, specs(), camera::defaultCamera(640, 480));
   ASSERT_TRUE(sim.ok()) << sim.message();
   tv::ToolTracker tracker((*sim)->camera(), specs());
   const bool debug = std::getenv("TS_DEBUG") != nullptr;

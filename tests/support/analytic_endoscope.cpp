@@ -114,7 +114,7 @@ double hitTool(const AnalyticTool& t, const V3& ray, V3& normal, double& axial) 
 
 Hit shade(const AnalyticScene& sc, const V2& px, bool surfaceOnly) {
   Hit h;
-  const FovCircle fov = sc.camera.fovOrFrame();
+  const camera::FovCircle fov = sc.camera.fovOrFrame();
   if (std::hypot(px.x() - fov.cx, px.y() - fov.cy) > fov.radius) {
     h.surface = -1;
     return h;

@@ -11,7 +11,7 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 
 namespace ts::vision::testing {
 
@@ -27,7 +27,7 @@ struct AnalyticTool {
 };
 
 struct AnalyticScene {
-  CameraIntrinsics camera;
+  camera::CameraModel camera;
   std::vector<AnalyticTool> tools;
   double tissueDepthMm = 150.0;  // tissue plane z = const
   bool tissue = true;            // false: flat grey background

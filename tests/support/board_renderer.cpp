@@ -127,8 +127,8 @@ BoardPose poseFromRodrigues(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   return pose;
 }
 
-Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supersample) {
-  if (model.image_width <= 0 || model.image_height <= 0)
+Result<BoardRenderer> BoardRenderer::create(const camera::CameraModel& model, int supersample) {
+  if (model.width <= 0 || model.height <= 0)
     return makeError("board renderer: the camera model has no image size");
   if (supersample < 1 || supersample > 16) return makeError("board renderer: supersample must be 1..16");
   if (model.distortion.size() == 14 && (model.distortion[12] != 0.0 || model.distortion[13] != 0.0))
@@ -136,8 +136,8 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
   BoardRenderer r;
   r.model_ = model;
   r.supersample_ = supersample;
-  const int w = model.image_width;
-  const int h = model.image_height;
+  const int w = model.width;
+  const int h = model.height;
   const int ss = supersample;
   r.rays_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
                  static_cast<std::size_t>(ss * ss));
@@ -176,8 +176,8 @@ Result<BoardRenderer> BoardRenderer::create(const CameraModel& model, int supers
 
 cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
                               const BoardRenderOptions& o) const {
-  const int w = model_.image_width;
-  const int h = model_.image_height;
+  const int w = model_.width;
+  const int h = model_.height;
   const int ss = supersample_;
   const int n = ss * ss;
   // Camera ray (x, y, 1) → board homogeneous point: H^-1 with H = [r1 r2 t].
@@ -186,7 +186,7 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
                          pose.rotation(2, 0), pose.rotation(2, 1), pose.translation[2]);
   const cv::Matx33d hinv = hmat.inv();
   const bool has_fov = o.fov.has_value();
-  const cv::Point2d vc = has_fov ? o.fov->center : cv::Point2d(model_.cx, model_.cy);
+  const cv::Point2d vc = has_fov ? cv::Point2d(o.fov->cx, o.fov->cy) : cv::Point2d(model_.cx, model_.cy);
   const double vr = has_fov ? o.fov->radius : 0.5 * std::hypot(w, h);
   std::vector<cv::Point2d> offsets;
   for (int a = 0; a < ss; ++a)
@@ -202,8 +202,8 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {
             if (has_fov) {
-              const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - o.fov->center.x;
-              const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - o.fov->center.y;
+              const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - o.fov->cx;
+              const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - o.fov->cy;
               if (dx * dx + dy * dy > o.fov->radius * o.fov->radius) {
                 sum += o.fov_outside;
                 continue;

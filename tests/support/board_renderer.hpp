@@ -1,5 +1,5 @@
 #pragma once
-// CPU renderer of calibration boards seen through a CameraModel, for the tests
+// CPU renderer of calibration boards seen through a camera::CameraModel, for the tests
 // (test-support library): inverse mapping, so distortion is exact. For every output
 // sample the distorted pixel is undistorted (Newton iteration on the model's
 // own distortion function, converged to 1e-12), the ray meets the board plane
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/calib/board.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "core/result.hpp"
 
 namespace ts::calib {
@@ -31,7 +31,7 @@ struct BoardRenderOptions {
   double white = 220.0;     // grey level of the sheet (the whole z = 0 plane)
   double background = 0.0;  // grey level where a ray misses the plane
   // Dark outside this circle (the scope's field of view); edge anti-aliased.
-  std::optional<FovCircle> fov;
+  std::optional<camera::FovCircle> fov;
   double fov_outside = 8.0;  // grey level outside the field of view
   // Radial fall-off: gain 1 - vignetting * (r / r_ref)^2, r from the FOV centre
   // (or the principal point), r_ref the FOV radius (or half the image diagonal).
@@ -45,18 +45,18 @@ class BoardRenderer {
  public:
   // Precomputes the ray of every sample (image size from the model, which
   // must have one); fails for a distortion model it cannot invert.
-  static Result<BoardRenderer> create(const CameraModel& model, int supersample = 4);
+  static Result<BoardRenderer> create(const camera::CameraModel& model, int supersample = 4);
 
   [[nodiscard]] cv::Mat render(const BoardSpec& board, const BoardPose& pose,
                                const BoardRenderOptions& options) const;
   // A uniformly lit white plane facing the camera (the thesis's image-centre shot).
   [[nodiscard]] cv::Mat renderWhite(const BoardRenderOptions& options) const;
 
-  [[nodiscard]] const CameraModel& model() const { return model_; }
+  [[nodiscard]] const camera::CameraModel& model() const { return model_; }
 
  private:
   BoardRenderer() = default;
-  CameraModel model_;
+  camera::CameraModel model_;
   int supersample_ = 4;
   // Normalised ray (x, y) per sample, row-major over (height*ss) x (width*ss);
   // NaN where the distortion could not be inverted.

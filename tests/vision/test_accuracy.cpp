@@ -16,14 +16,14 @@ namespace tv = ts::vision;
 
 namespace {
 
-tv::CameraIntrinsics camera640() {
-  tv::CameraIntrinsics c;
+ts::camera::CameraModel camera640() {
+  ts::camera::CameraModel c;
   c.fx = c.fy = 500;
   c.cx = 319.5;
   c.cy = 239.5;
   c.width = 640;
   c.height = 480;
-  c.fov = tv::FovCircle{319.5, 239.5, 236};
+  c.fov = ts::camera::FovCircle{319.5, 239.5, 236};
   return c;
 }
 
@@ -41,7 +41,7 @@ tv::ToolSpec blueTool() {
 // (normalised undistorted coordinates x fx): the tangent planes through the
 // camera centre have normals n = (r/D) p^ + /- sqrt(1 - (r/D)^2) (a x p^),
 // p the axis point's offset perpendicular to the axis, D = |p|.
-double trueBreadthPx(const tv::testing::AnalyticTool& t, const tv::CameraIntrinsics& cam) {
+double trueBreadthPx(const tv::testing::AnalyticTool& t, const ts::camera::CameraModel& cam) {
   const Eigen::Vector3d a = t.towardsEntry.normalized();
   const Eigen::Vector3d pp = t.tip - a * t.tip.dot(a);
   const double dd = pp.norm(), r = 0.5 * t.diameterMm;
@@ -69,7 +69,7 @@ struct DepthRow {
 
 // 9 grid points per depth (spacing min(10 mm, 0.2·Z) so the corners stay in
 // the FOV), the shaft 67 deg from the view ray, noise sigma 2 levels.
-std::vector<DepthRow> runTable(const tv::CameraIntrinsics& cam, const std::vector<int>& depths) {
+std::vector<DepthRow> runTable(const ts::camera::CameraModel& cam, const std::vector<int>& depths) {
   const tv::ToolSpec spec = blueTool();
   tv::ColourClassifier cls({spec});
   tv::BlobDetector det(cls, *cam.fov);
@@ -160,7 +160,7 @@ TEST(Accuracy, Table21IssueTargets) {
 // Wide-scope distortion k1 = -0.28: rendered distorted, measured with the
 // model (edge points undistorted). Printed; see the report for figures.
 TEST(Accuracy, DistortedScopeK1) {
-  tv::CameraIntrinsics cam = camera640();
+  ts::camera::CameraModel cam = camera640();
   cam.distortion = {-0.28, 0.0, 0.0, 0.0, 0.0};
   const auto rows = runTable(cam, {50, 100});
   // The targets (reached: RMS z 0.43 / 0.36 mm at 50 / 100 mm, x, y <= 0.19 mm).
@@ -183,7 +183,7 @@ struct RandomResult {
   int n = 0, failed = 0;
 };
 
-RandomResult runRandom(const tv::CameraIntrinsics& cam, int count, std::uint32_t seed) {
+RandomResult runRandom(const ts::camera::CameraModel& cam, int count, std::uint32_t seed) {
   const tv::ToolSpec spec = blueTool();
   tv::ColourClassifier cls({spec});
   tv::BlobDetector det(cls, *cam.fov);
@@ -259,7 +259,7 @@ TEST(Accuracy, RandomPosesOverFov) {
 // directions); RMS x 0.10, y 0.07, z 0.44 mm (0.16 mm at 30-65 mm, 0.56 mm at
 // 65-100 mm).
 TEST(Accuracy, RandomPosesOverFovDistorted) {
-  tv::CameraIntrinsics cam = camera640();
+  ts::camera::CameraModel cam = camera640();
   cam.distortion = {-0.28, 0.0, 0.0, 0.0, 0.0};
   const RandomResult r = runRandom(cam, 32, 2027);
   EXPECT_EQ(r.failed, 0);

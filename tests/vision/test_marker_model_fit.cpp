@@ -15,7 +15,7 @@ namespace {
 // Pixels whose viewing ray first meets the cylinder (radius r about the axis
 // through `centre`) within w/2 of `centre` along the axis; `keep` filters pixels.
 template <class Keep>
-Blob castStrip(const CameraIntrinsics& cam, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+Blob castStrip(const camera::CameraModel& cam, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
                const ToolSpec& spec, Keep keep) {
   const Eigen::Vector3d a = axis.normalized();
   const double r = 0.5 * spec.diameterMm, hw = 0.5 * spec.markerWidthMm;
@@ -39,7 +39,7 @@ Blob castStrip(const CameraIntrinsics& cam, const Eigen::Vector3d& centre, const
 }
 
 struct Fixture {
-  CameraIntrinsics cam;
+  camera::CameraModel cam;
   ToolSpec spec;
   Eigen::Vector3d centre{4, -3, 60}, axis = Eigen::Vector3d(-1, -0.6, -0.5).normalized();
 };

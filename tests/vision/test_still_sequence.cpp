@@ -22,8 +22,8 @@ struct Still {
 };
 
 std::vector<Still> gridStills() {
-  tv::CameraIntrinsics cam;
-  cam.fov = tv::FovCircle{319.5, 239.5, 236};
+  ts::camera::CameraModel cam;
+  cam.fov = ts::camera::FovCircle{319.5, 239.5, 236};
   std::vector<Still> out;
   for (const int depth : {30, 40, 50, 60, 70, 80, 90, 100}) {
     const double step = std::min(10.0, 0.2 * depth);  // the corners stay in the FOV
@@ -49,8 +49,8 @@ struct Tally {
 };
 
 Tally track(const std::vector<Still>& stills, bool stillsMode) {
-  tv::CameraIntrinsics cam;
-  cam.fov = tv::FovCircle{319.5, 239.5, 236};
+  ts::camera::CameraModel cam;
+  cam.fov = ts::camera::FovCircle{319.5, 239.5, 236};
   tv::TrackerConfig config;
   config.stills = stillsMode;
   tv::ToolTracker tracker(cam, {ts::report::protocolTool()}, config);

@@ -55,7 +55,7 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
          "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
          "   data: [ 0., 0., 0., 0., 0. ]\nfov_center: [ 319.5, 239.5 ]\nfov_radius: 236.\n";
   tt::AnalyticScene sc;
-  sc.camera.fov = ts::vision::FovCircle{319.5, 239.5, 236};
+  sc.camera.fov = ts::camera::FovCircle{319.5, 239.5, 236};
   tt::AnalyticTool t;
   t.tip = {0, 0, 60};
   t.towardsEntry = {-1, -0.6, -0.5};

@@ -14,14 +14,14 @@ namespace tt = ts::vision::testing;
 
 namespace {
 
-tv::CameraIntrinsics camera(int w, int h) {
-  tv::CameraIntrinsics c;
+ts::camera::CameraModel camera(int w, int h) {
+  ts::camera::CameraModel c;
   c.width = w;
   c.height = h;
   c.fx = c.fy = 500.0 * w / 640.0;
   c.cx = (w - 1) / 2.0;
   c.cy = (h - 1) / 2.0;
-  c.fov = tv::FovCircle{c.cx, c.cy, 236.0 * w / 640.0};
+  c.fov = ts::camera::FovCircle{c.cx, c.cy, 236.0 * w / 640.0};
   return c;
 }
 
@@ -57,7 +57,7 @@ tt::AnalyticTool greenTool(Eigen::Vector3d tip) {
 }  // namespace
 
 TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
-  const tv::CameraIntrinsics cam = camera(640, 480);
+  const ts::camera::CameraModel cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   int bothVisible = 0;
   for (int f = 0; f < 14; ++f) {
@@ -90,7 +90,7 @@ TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
 }
 
 TEST(Tracking, SpecularFlashDoesNotMoveEstimate) {
-  const tv::CameraIntrinsics cam = camera(640, 480);
+  const ts::camera::CameraModel cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   Eigen::Vector3d before{0, 0, 0};
   for (int f = 0; f < 7; ++f) {
@@ -116,7 +116,7 @@ TEST(Tracking, SpecularFlashDoesNotMoveEstimate) {
 // A confident measurement far outside the innovation gate is a fast move, not a reason to lose
 // the tool: the track restarts there at once (flag Restarted) and follows it back.
 TEST(Tracking, ConfidentJumpRestartsTheTrackAtOnce) {
-  const tv::CameraIntrinsics cam = camera(640, 480);
+  const ts::camera::CameraModel cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   Eigen::Vector3d before{0, 0, 0};
   for (int f = 0; f < 8; ++f) {
@@ -145,7 +145,7 @@ TEST(Tracking, ConfidentJumpRestartsTheTrackAtOnce) {
 }
 
 TEST(Tracking, LostWithinOneFrameReacquiredWithinTwo) {
-  const tv::CameraIntrinsics cam = camera(640, 480);
+  const ts::camera::CameraModel cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
   constexpr int kLeave = 4, kBack = 8;
   for (int f = 0; f < 12; ++f) {
@@ -173,7 +173,7 @@ TEST(Tracking, LostWithinOneFrameReacquiredWithinTwo) {
 // 100 frames of tissue at 320x240 (fewer and smaller than the 300 at
 // 640x480, to keep the suite fast): bluish veins and white highlights, no tool.
 TEST(Tracking, NoFalseDetectionOnTissue) {
-  const tv::CameraIntrinsics cam = camera(320, 240);
+  const ts::camera::CameraModel cam = camera(320, 240);
   tv::ToolTracker tracker(cam, specs());
   for (int f = 0; f < 100; ++f) {
     tt::AnalyticScene sc;
@@ -189,7 +189,7 @@ TEST(Tracking, NoFalseDetectionOnTissue) {
 }
 
 TEST(Tracking, ThreadDeliversLatestStates) {
-  const tv::CameraIntrinsics cam = camera(640, 480);
+  const ts::camera::CameraModel cam = camera(640, 480);
   tv::TrackingThread thread(std::make_unique<tv::ToolTracker>(cam, specs()));
   tt::AnalyticScene sc;
   sc.camera = cam;

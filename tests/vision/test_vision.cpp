@@ -7,7 +7,7 @@
 
 #include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace tv = ts::vision;
@@ -194,7 +194,7 @@ TEST(BlobDetector, SameBlobsAsOpenCvPipeline) {
   }
   for (int frame = 0; frame < 3; ++frame) {
     tv::testing::AnalyticScene sc;
-    sc.camera.fov = tv::FovCircle{319.5, 239.5, 236};
+    sc.camera.fov = ts::camera::FovCircle{319.5, 239.5, 236};
     sc.seed = 40u + static_cast<std::uint32_t>(frame);
     tv::testing::AnalyticTool a;
     a.tip = {-8.0 + 8 * frame, 4, 55};
@@ -220,8 +220,8 @@ TEST(BlobDetector, SameBlobsAsOpenCvPipeline) {
   }
 }
 
-TEST(CameraIntrinsics, DistortionRoundTrip) {
-  tv::CameraIntrinsics c;
+TEST(CameraModel, DistortionRoundTrip) {
+  ts::camera::CameraModel c;
   c.distortion = {-0.28, 0.08, 0.001, -0.0005, 0.0};
   for (double x = 0; x < 640; x += 80) {
     for (double y = 0; y < 480; y += 80) {

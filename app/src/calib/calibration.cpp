@@ -104,7 +104,7 @@ cv::Mat CalibrationViews::meanImage() const {
   return mean;
 }
 
-Result<CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvCalibrationOptions& options) {
+Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvCalibrationOptions& options) {
   const auto& board = views.board();
   const int n = static_cast<int>(views.views().size());
   if (n < kMinViews)
@@ -128,7 +128,7 @@ Result<CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvC
     return makeError("calibrateCamera failed: " + e.err);
   }
   if (!std::isfinite(rms)) return makeError("calibrateCamera did not converge");
-  auto model = cameraModelFromMatrices(k, dist, views.imageSize());
+  auto model = camera::cameraModelFromMatrices(k, dist, views.imageSize());
   if (!model) return makeError("calibrateCamera gave an invalid camera: " + model.message());
   model->rms = rms;
   model->views = n;
@@ -136,16 +136,16 @@ Result<CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvC
   return model;
 }
 
-double reprojectionRms(const CalibrationViews& views, const CameraModel& model) {
+double reprojectionRms(const CalibrationViews& views, const camera::CameraModel& model) {
   const auto object = boardPoints(views.board());
   double sum = 0.0;
   std::size_t count = 0;
   for (const auto& v : views.views()) {
     cv::Vec3d rvec;
     cv::Vec3d tvec;
-    if (!cv::solvePnP(object, v.image_points, model.cameraMatrix(), model.distortionCoefficients(), rvec, tvec)) continue;
+    if (!cv::solvePnP(object, v.image_points, camera::cameraMatrix(model), camera::distortionCoefficients(model), rvec, tvec)) continue;
     std::vector<cv::Point2f> proj;
-    cv::projectPoints(object, rvec, tvec, model.cameraMatrix(), model.distortionCoefficients(), proj);
+    cv::projectPoints(object, rvec, tvec, camera::cameraMatrix(model), camera::distortionCoefficients(model), proj);
     for (std::size_t i = 0; i < proj.size(); ++i) {
       const cv::Point2f d = proj[i] - v.image_points[i];
       sum += static_cast<double>(d.dot(d));

@@ -9,7 +9,7 @@
 namespace ts::calib {
 namespace {
 
-std::optional<FovCircle> kasaFit(const std::vector<cv::Point2d>& pts) {
+std::optional<camera::FovCircle> kasaFit(const std::vector<cv::Point2d>& pts) {
   cv::Mat1d a(static_cast<int>(pts.size()), 3);
   cv::Mat1d rhs(static_cast<int>(pts.size()), 1);
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -24,7 +24,7 @@ std::optional<FovCircle> kasaFit(const std::vector<cv::Point2d>& pts) {
   const cv::Point2d c{-sol(0) / 2.0, -sol(1) / 2.0};
   const double r2 = c.x * c.x + c.y * c.y - sol(2);
   if (!(r2 > 0.0)) return std::nullopt;
-  return FovCircle{c, std::sqrt(r2)};
+  return camera::FovCircle{c.x, c.y, std::sqrt(r2)};
 }
 
 double bilinear(const cv::Mat1f& g, double x, double y) {
@@ -39,7 +39,7 @@ double bilinear(const cv::Mat1f& g, double x, double y) {
 
 // Sub-pixel boundary points along rays from `guess`'s centre; `rays_inside`
 // counts the rays whose whole profile lies inside the image.
-std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, double min_contrast, int& rays_inside) {
+std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const camera::FovCircle& guess, double min_contrast, int& rays_inside) {
   rays_inside = 0;
   constexpr int kRays = 720;
   constexpr double kReach = 12.0;
@@ -50,7 +50,7 @@ std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, 
   for (int k = 0; k < kRays; ++k) {
     const double th = 2.0 * std::numbers::pi * k / kRays;
     const cv::Point2d dir{std::cos(th), std::sin(th)};
-    const auto at = [&](double r) { return guess.center + dir * r; };
+    const auto at = [&](double r) { return cv::Point2d(guess.cx, guess.cy) + dir * r; };
     const cv::Point2d p_in = at(guess.radius - kReach);
     const cv::Point2d p_out = at(guess.radius + kReach);
     if (std::min({p_in.x, p_out.x, p_in.y, p_out.y}) < 0.0 || std::max(p_in.x, p_out.x) > max_x ||
@@ -89,7 +89,7 @@ std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const FovCircle& guess, 
 
 }  // namespace
 
-std::optional<FovCircle> fitCircle(const std::vector<cv::Point2d>& pts) {
+std::optional<camera::FovCircle> fitCircle(const std::vector<cv::Point2d>& pts) {
   if (pts.size() < 3) return std::nullopt;
   auto c = kasaFit(pts);
   if (!c) return std::nullopt;
@@ -98,7 +98,7 @@ std::optional<FovCircle> fitCircle(const std::vector<cv::Point2d>& pts) {
     cv::Matx33d jtj = cv::Matx33d::zeros();
     cv::Vec3d jtr(0, 0, 0);
     for (const auto& p : pts) {
-      const cv::Point2d d = p - c->center;
+      const cv::Point2d d = p - cv::Point2d(c->cx, c->cy);
       const double n = std::hypot(d.x, d.y);
       if (n < 1e-12) continue;
       const cv::Vec3d j(-d.x / n, -d.y / n, -1.0);
@@ -108,15 +108,16 @@ std::optional<FovCircle> fitCircle(const std::vector<cv::Point2d>& pts) {
     }
     cv::Vec3d step;
     if (!cv::solve(jtj, -jtr, step, cv::DECOMP_CHOLESKY)) break;
-    c->center += cv::Point2d(step[0], step[1]);
+    c->cx += step[0];
+    c->cy += step[1];
     c->radius += step[2];
     if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) < 1e-9) break;
   }
-  if (!(c->radius > 0.0) || !std::isfinite(c->center.x) || !std::isfinite(c->center.y)) return std::nullopt;
+  if (!(c->radius > 0.0) || !std::isfinite(c->cx) || !std::isfinite(c->cy)) return std::nullopt;
   return c;
 }
 
-std::optional<FovCircle> detectFovCircle(const cv::Mat& image) {
+std::optional<camera::FovCircle> detectFovCircle(const cv::Mat& image) {
   if (image.empty()) return std::nullopt;
   cv::Mat grey;
   if (image.channels() == 3) {
@@ -186,7 +187,7 @@ std::optional<FovCircle> detectFovCircle(const cv::Mat& image) {
     // Drop points off the circle (a dark dot or square next to the border) and refit.
     std::vector<double> res;
     res.reserve(pts.size());
-    for (const auto& p : pts) res.push_back(std::abs(std::hypot(p.x - fit->center.x, p.y - fit->center.y) - fit->radius));
+    for (const auto& p : pts) res.push_back(std::abs(std::hypot(p.x - fit->cx, p.y - fit->cy) - fit->radius));
     std::vector<double> sorted = res;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
     const double cut = std::max(0.5, 4.0 * sorted[sorted.size() / 2]);

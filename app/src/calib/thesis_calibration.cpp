@@ -40,7 +40,7 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
   if (!white_background.empty() && !fov) return makeError("the white-background image shows no circular field of view");
   cv::Point2d centre{(size.width - 1) / 2.0, (size.height - 1) / 2.0};
   if (fov) {
-    centre = fov->center;
+    centre = cv::Point2d(fov->cx, fov->cy);
     out.centre_from_fov = true;
   }
 
@@ -76,8 +76,8 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
 
   double f = 0.0;
   for (const auto& row : out.table) f += row.focal_px / static_cast<double>(out.table.size());
-  out.model.image_width = size.width;
-  out.model.image_height = size.height;
+  out.model.width = size.width;
+  out.model.height = size.height;
   out.model.fx = f;
   out.model.fy = f;
   out.model.cx = centre.x;

@@ -9,7 +9,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "app/calib/calibration.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "app/calib/frame_source.hpp"
 #include "app/calib/thesis_calibration.hpp"
 #include "app/cli.hpp"
@@ -39,7 +39,7 @@ std::string num(double v, int precision, int width = 0, bool plus = false) {
   return s.str();
 }
 
-void printModel(const std::string& title, const calib::CameraModel& m) {
+void printModel(const std::string& title, const camera::CameraModel& m) {
   std::cout << title << ": fx " << num(m.fx, 2) << "  fy " << num(m.fy, 2) << "  cx " << num(m.cx, 2)
             << "  cy " << num(m.cy, 2);
   if (!m.distortion.empty()) std::cout << "  k1 " << num(m.distortion[0], 4) << "  k2 " << num(m.distortion[1], 4);
@@ -47,7 +47,7 @@ void printModel(const std::string& title, const calib::CameraModel& m) {
   if (m.views) std::cout << "  views " << *m.views;
   std::cout << '\n';
   if (m.fov)
-    std::cout << "  field of view: circle centre (" << num(m.fov->center.x, 2) << ", " << num(m.fov->center.y, 2)
+    std::cout << "  field of view: circle centre (" << num(m.fov->cx, 2) << ", " << num(m.fov->cy, 2)
               << ") radius " << num(m.fov->radius, 2) << " px\n";
 }
 
@@ -76,7 +76,7 @@ int runThesis(const calib::CalibrationViews& views, const std::vector<double>& d
   auto result = calib::calibrateThesis(views, depths, white);
   if (!result) return fail(result.message());
   const auto& table = result->table;
-  auto s = calib::saveCameraModel(result->model, out, [&](cv::FileStorage& fs) {
+  auto s = camera::saveCameraModel(result->model, out, [&](cv::FileStorage& fs) {
     // Figure 2.13: the pixel → mm factor per depth.
     std::vector<double> depth;
     std::vector<double> mm_per_px;
@@ -149,7 +149,7 @@ int run(const CalibrateArgs& args) {
   if (!thesis) {
     auto model = calib::calibrateOpenCv(views, options);
     if (!model) return fail(model.message());
-    if (auto s = calib::saveCameraModel(*model, args.out); !s) return fail(s.message());
+    if (auto s = camera::saveCameraModel(*model, args.out); !s) return fail(s.message());
     printModel("opencv", *model);
     std::cout << "wrote " << args.out << " (" << views.views().size() << " of " << views.frameCount()
               << " images used)\n";

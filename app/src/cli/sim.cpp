@@ -1,4 +1,5 @@
 // toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames]
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,8 +8,8 @@
 #include <opencv2/videoio.hpp>
 #include <vector>
 
+#include "app/camera/camera_file.hpp"
 #include "app/cli.hpp"
-#include "app/sim/camera_conversion.hpp"
 #include "app/sim/simulator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
@@ -46,13 +47,13 @@ int runSim(const SimArgs& a) {
   if (!script) return fail(script.message());
   auto tools = tv::loadToolSpecs(a.tools);
   if (!tools) return fail(tools.message());
-  tv::CameraIntrinsics cam;
+  camera::CameraModel cam;
   if (!a.calibration.empty()) {
-    auto c = tv::loadIntrinsics(a.calibration);
+    auto c = camera::loadCameraModel(a.calibration);
     if (!c) return fail(c.message());
     cam = *c;
   } else {
-    cam = sim::defaultCamera(script->width, script->height);
+    cam = camera::defaultCamera(script->width, script->height);
   }
   if (cam.width != script->width || cam.height != script->height) {
     log::info("sim: calibration " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
@@ -81,7 +82,10 @@ int runSim(const SimArgs& a) {
 
   staged.emplace_back(dir / "camera.yml");
   // The camera the frames are rendered with, as --calibration reads it: track runs on the output as is.
-  if (auto st = calib::saveCameraModel(sim::toCameraModel(s.camera()), staged.back().tmp()); !st) {
+  // The FOV circle is kept unless it covers the whole frame (a rectangular camera has none).
+  camera::CameraModel rendered = s.camera();
+  if (rendered.fov && !(rendered.fov->radius < 0.5 * std::hypot(rendered.width, rendered.height))) rendered.fov.reset();
+  if (auto st = camera::saveCameraModel(rendered, staged.back().tmp()); !st) {
     return fail(st.message());
   }
 

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/camera/camera_file.hpp"
 #include "app/cli.hpp"
 #include "app/frames/frame_source.hpp"
 #include "app/vision/tool_tracker.hpp"
@@ -33,7 +34,7 @@ std::string fmt(double v, int prec) {
 }
 
 int runTrack(const TrackArgs& a) {
-  auto cam = tv::loadIntrinsics(a.calibration);
+  auto cam = camera::loadCameraModel(a.calibration);
   if (!cam) return fail(cam.message());
   auto tools = tv::loadToolSpecs(a.tools);
   if (!tools) return fail(tools.message());

@@ -1,6 +1,7 @@
 // The viewer's "sim:SCRIPT.toml" source: the simulated endoscope with its own
 // camera and its scripted handle switch, registered with the viewer by the
 // binary (the viewer library does not link the simulator).
+#include "app/camera/camera_file.hpp"
 #include "app/cli.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/viewer/viewer_source.hpp"
@@ -22,9 +23,9 @@ Result<viewer::ViewerSource> openSimSource(const std::string& spec, const viewer
   if (!script) return script.error();
   auto tools = vision::loadToolSpecs(config.tools);
   if (!tools) return tools.error();
-  vision::CameraIntrinsics cam = sim::defaultCamera(script->width, script->height);
+  camera::CameraModel cam = camera::defaultCamera(script->width, script->height);
   if (!config.calibration.empty()) {
-    auto c = vision::loadIntrinsics(config.calibration);
+    auto c = camera::loadCameraModel(config.calibration);
     if (!c) return c.error();
     cam = sim::fitCameraToSize(*c, script->width, script->height);
   }

@@ -4,5 +4,5 @@ toolsight_app_module(NAME report
     protocol_poses.cpp
     tracking_protocol.cpp
     tracking_report.cpp
-  PUBLIC toolsight_sim toolsight_vision toolsight_engine toolsight_core Eigen3::Eigen)
+  PUBLIC toolsight_camera toolsight_sim toolsight_vision toolsight_engine toolsight_core Eigen3::Eigen)
 target_sources(toolsight PRIVATE ../cli/report.cpp)

@@ -57,8 +57,8 @@ const std::vector<Rod>& rodLayout() {
   return rods;
 }
 
-vision::CameraIntrinsics protocolCamera(bool distorted) {
-  vision::CameraIntrinsics c;
+camera::CameraModel protocolCamera(bool distorted) {
+  camera::CameraModel c;
   c.fx = c.fy = 500;
   c.cx = 319.5;
   c.cy = 239.5;
@@ -125,11 +125,11 @@ std::vector<ProtocolPose> rodPoses() {
   return out;
 }
 
-std::vector<ProtocolPose> randomPoses(const vision::CameraIntrinsics& camera, int count, std::uint32_t seed) {
+std::vector<ProtocolPose> randomPoses(const camera::CameraModel& camera, int count, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const vision::FovCircle fov = camera.fov ? *camera.fov
-                                           : vision::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
+  const camera::FovCircle fov = camera.fov ? *camera.fov
+                                           : camera::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
                                                                0.48 * std::min(camera.width, camera.height)};
   std::vector<ProtocolPose> out;
   for (int k = 0; k < count; ++k) {

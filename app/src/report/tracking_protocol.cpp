@@ -14,7 +14,7 @@ namespace {
 constexpr double kHoldS = 1.0;    // each pose owns one second of the script
 constexpr double kSampleS = 0.5;  // and is rendered in the middle of it
 
-sim::MotionScript protocolScript(const vision::CameraIntrinsics& camera, const std::vector<ProtocolPose>& poses,
+sim::MotionScript protocolScript(const camera::CameraModel& camera, const std::vector<ProtocolPose>& poses,
                                  const ProtocolOptions& options, const vision::ToolSpec& tool) {
   sim::MotionScript s;
   s.source = "report tracking";
@@ -62,7 +62,7 @@ sim::MotionScript protocolScript(const vision::CameraIntrinsics& camera, const s
 
 }  // namespace
 
-Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera::CameraModel& camera,
                                            const std::vector<ProtocolPose>& poses, const ProtocolOptions& options) {
   const vision::ToolSpec tool = protocolTool();
   auto sim = sim::Simulator::create(ctx, protocolScript(camera, poses, options, tool), {tool}, camera);
@@ -120,7 +120,7 @@ std::vector<DepthRow> summarise(const std::vector<PoseResult>& poses) {
 }
 
 std::vector<PixelScaleRow> pixelScale(const std::vector<PoseResult>& gridPoses, const vision::ToolSpec& tool,
-                                      const vision::CameraIntrinsics& camera) {
+                                      const camera::CameraModel& camera) {
   std::map<int, PixelScaleRow> rows;
   for (const PoseResult& p : gridPoses) {
     PixelScaleRow& row = rows[p.pose.depthBin];
@@ -146,11 +146,11 @@ Result<TrackingReport> runTrackingReport(const gfx::Context& ctx, const Protocol
   TrackingReport report;
   report.options = options;
   report.tool = protocolTool();
-  const vision::CameraIntrinsics pinhole = protocolCamera(false), wide = protocolCamera(true);
+  const camera::CameraModel pinhole = protocolCamera(false), wide = protocolCamera(true);
   struct Job {
     PoseSet set;
     std::string title;
-    vision::CameraIntrinsics camera;
+    camera::CameraModel camera;
     std::vector<ProtocolPose> poses;
   };
   const int randomCount = options.quick ? std::min(options.randomPoses, 8) : options.randomPoses;

@@ -5,6 +5,6 @@ toolsight_app_module(NAME sim
     scene_meshes.cpp
     marker_visibility.cpp
     simulator.cpp
-  PUBLIC toolsight_vision toolsight_calib toolsight_frames toolsight_engine toolsight_core toolsight_opencv Eigen3::Eigen glm::glm
+  PUBLIC toolsight_camera toolsight_vision toolsight_calib toolsight_frames toolsight_engine toolsight_core toolsight_opencv Eigen3::Eigen glm::glm
   PRIVATE toolsight_toml)
 target_sources(toolsight PRIVATE ../cli/sim.cpp)

@@ -33,7 +33,7 @@ bool hides(const Occluder& o, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-double markerVisibleFraction(const vision::CameraIntrinsics& camera,
+double markerVisibleFraction(const camera::CameraModel& camera,
                              const std::vector<vision::ToolSpec>& specs, const std::vector<Keyframe>& poses,
                              std::size_t tool, bool jaws, const ToolGeometry& geometry,
                              const MarkerVisibilityParams& params) {
@@ -58,7 +58,7 @@ double markerVisibleFraction(const vision::CameraIntrinsics& camera,
   }
   const Eigen::Matrix3d R = toolFrame(poses[tool].tip, poses[tool].entry);
   const double r = 0.5 * specs[tool].diameterMm, w = specs[tool].markerWidthMm;
-  const vision::FovCircle fov = camera.fovOrFrame();
+  const camera::FovCircle fov = camera.fovOrFrame();
   double facing = 0, seen = 0;
   for (int k = 0; k < params.aroundSteps; ++k) {
     const double phi = 2.0 * std::numbers::pi * (k + 0.5) / params.aroundSteps;

@@ -60,9 +60,9 @@ std::vector<glm::dvec2> subpixelPattern(int n) {
 
 }  // namespace
 
-vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height) {
+camera::CameraModel fitCameraToSize(const camera::CameraModel& camera, int width, int height) {
   if (camera.width == width && camera.height == height) return camera;
-  vision::CameraIntrinsics c = camera;
+  camera::CameraModel c = camera;
   const double sx = static_cast<double>(width) / camera.width,
                sy = static_cast<double>(height) / camera.height;
   c.fx *= sx;
@@ -79,7 +79,7 @@ vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera,
   return c;
 }
 
-ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool,
+ToolTruth computeTruth(const camera::CameraModel& camera, const vision::ToolSpec& tool,
                        const Keyframe& pose) {
   ToolTruth t;
   t.tool = tool.name;
@@ -90,7 +90,7 @@ ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::Too
   const Eigen::Vector3d& c = pose.tip;
   if (c.z() <= 1.0) return t;  // behind the near plane: not visible, no pixel
   t.pixel = camera.project(c);
-  const tv::FovCircle fov = camera.fovOrFrame();
+  const camera::FovCircle fov = camera.fovOrFrame();
   t.visible = std::hypot(t.pixel.x() - fov.cx, t.pixel.y() - fov.cy) <= fov.radius && t.pixel.x() >= -0.5 &&
               t.pixel.y() >= -0.5 && t.pixel.x() <= camera.width - 0.5 && t.pixel.y() <= camera.height - 0.5;
   // Silhouette: the two planes through the lens tangent to the shaft cylinder.
@@ -132,7 +132,7 @@ glm::mat4 along(float z) { return glm::translate(glm::mat4(1.0f), glm::vec3(0, 0
 
 Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, MotionScript script,
                                                      std::vector<vision::ToolSpec> tools,
-                                                     vision::CameraIntrinsics camera) {
+                                                     camera::CameraModel camera) {
   if (camera.width != script.width || camera.height != script.height) {
     return makeError(script.source + ": width/height " + std::to_string(script.width) + "x" +
                      std::to_string(script.height) + " differ from the camera's " +
@@ -153,12 +153,12 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
   }
   if (!o.distortion) camera.distortion.clear();
   if (!camera.fov) {
-    camera.fov = tv::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
+    camera.fov = camera::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
                                o.fovRadiusFrac * std::min(camera.width, camera.height)};
   }
   sim->camera_ = camera;
   const int w = camera.width, h = camera.height;
-  const tv::FovCircle fov = *camera.fov;
+  const camera::FovCircle fov = *camera.fov;
 
   // Distortion: each output pixel looks up the pinhole canvas where its ray lands.
   if (camera.hasDistortion()) {
@@ -445,16 +445,6 @@ Result<SimFrame> Simulator::frame(int index) {
   f.index = index;
   f.timeMs = 1000.0 * t;
   return f;
-}
-
-vision::CameraIntrinsics defaultCamera(int width, int height) {
-  vision::CameraIntrinsics cam;
-  cam.width = width;
-  cam.height = height;
-  cam.fx = cam.fy = 500.0 * width / 640.0;
-  cam.cx = (width - 1) / 2.0;
-  cam.cy = (height - 1) / 2.0;
-  return cam;
 }
 
 Result<bool> SimulatorSource::next(frames::Frame& frame) {

@@ -16,7 +16,8 @@
 #include "app/input/switch_spec.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
-#include "app/viewer/engine_camera.hpp"
+#include "app/camera/camera_file.hpp"
+#include "app/camera/engine_intrinsics.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -125,7 +126,7 @@ struct ViewerSession::Impl {
   ViewerConfig config;
   std::unique_ptr<gfx::Context> ctx;
   ViewerSource source;
-  vision::CameraIntrinsics camera;
+  camera::CameraModel camera;
   gfx::Intrinsics engineCamera;
   std::vector<vision::ToolSpec> tools;
   std::string pointerTool;
@@ -235,7 +236,7 @@ Status ViewerSession::Impl::setUp() {
   // Headless, a file or the simulator is played in lock-step (deterministic); a live source never waits.
   lockstep = config.lockstep || (!windowed && !source.frames->live());
   if (!config.calibration.empty()) {
-    auto cam = vision::loadIntrinsics(config.calibration);
+    auto cam = camera::loadCameraModel(config.calibration);
     if (!cam) return cam.error();
     camera = *cam;
   } else if (source.camera) {
@@ -243,7 +244,7 @@ Status ViewerSession::Impl::setUp() {
   } else {
     return makeError("--calibration: required for " + config.source);
   }
-  engineCamera = toEngineCamera(camera);
+  engineCamera = camera::toEngineIntrinsics(camera);
   auto specs = vision::loadToolSpecs(config.tools);
   if (!specs) return specs.error();
   tools = *specs;

@@ -1,7 +1,6 @@
 # app/vision: tool tracking from the endoscope image (issue 3 §2, docs/TRACKING.md).
 toolsight_app_module(NAME vision
   SOURCES
-    camera_intrinsics.cpp
     tool_spec.cpp
     colour_classifier.cpp
     blob.cpp
@@ -13,6 +12,6 @@ toolsight_app_module(NAME vision
     tool_state.cpp
     tool_tracker.cpp
     tracking_thread.cpp
-  PUBLIC toolsight_core toolsight_opencv Eigen3::Eigen
+  PUBLIC toolsight_camera toolsight_core toolsight_opencv Eigen3::Eigen
   PRIVATE toolsight_toml)
 target_sources(toolsight PRIVATE ../cli/track.cpp)

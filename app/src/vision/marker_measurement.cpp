@@ -37,7 +37,7 @@ struct EdgeSet {
 // silhouette is straight), with the strip's edges; unchanged when there are
 // too few.
 constexpr double kAnchorTolPx = 0.5;
-std::vector<V2> anchoredEdges(const std::vector<V2>& px, std::size_t nStrip, const CameraIntrinsics& camera) {
+std::vector<V2> anchoredEdges(const std::vector<V2>& px, std::size_t nStrip, const camera::CameraModel& camera) {
   if (nStrip < 4 || px.size() < nStrip + 4) return px;
   std::vector<V2> xs;
   xs.reserve(px.size());
@@ -69,12 +69,12 @@ std::vector<V2> anchoredEdges(const std::vector<V2>& px, std::size_t nStrip, con
 
 }  // namespace
 
-double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera) {
+double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const camera::CameraModel& camera) {
   return blob.length > 0 ? camera.fx * spec.diameterMm / blob.length : 0;
 }
 
 MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const ToolSpec& spec,
-                                const CameraIntrinsics& camera) {
+                                const camera::CameraModel& camera) {
   MarkerMeasurement out;
   auto fail = [&](const char* why) {
     out.ok = false;
@@ -83,7 +83,7 @@ MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const Tool
   };
   if (blob.pixels.size() < 6) return fail("blob too small");
   const V2 c0{blob.centroid.x, blob.centroid.y};
-  const FovCircle fov = camera.fovOrFrame();
+  const camera::FovCircle fov = camera.fovOrFrame();
   auto inFov = [&](const V2& q, double margin) { return inFovCircle(bgr, fov, q, margin); };
   auto extent = [&](const V2& d) { return blobExtent(blob, c0, d); };
 

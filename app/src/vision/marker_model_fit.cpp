@@ -10,7 +10,7 @@ namespace ts::vision {
 
 MarkerModelFit fitMarkerModel(const Blob& blob, const Eigen::Vector3d& positionMm,
                               const Eigen::Vector3d& axis, const ToolSpec& spec,
-                              const CameraIntrinsics& camera, const MarkerModelFitParams& params) {
+                              const camera::CameraModel& camera, const MarkerModelFitParams& params) {
   MarkerModelFit fit;
   if (blob.pixels.empty() || !(positionMm.z() > 0) || axis.squaredNorm() < 0.5) return fit;
   const Eigen::Vector3d a = axis.normalized(), e1 = a.unitOrthogonal(), e2 = a.cross(e1);

@@ -8,7 +8,7 @@
 
 namespace ts::vision::edges {
 
-bool inFovCircle(const cv::Mat& img, const FovCircle& fov, const V2& q, double margin) {
+bool inFovCircle(const cv::Mat& img, const camera::FovCircle& fov, const V2& q, double margin) {
   return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(img, q.x(), q.y());
 }
 
@@ -31,7 +31,7 @@ V2 ShaftDirection::runMiddle() const {
   return {std::cos(phi), std::sin(phi)};
 }
 
-ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const FovCircle& fov) {
+ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const camera::FovCircle& fov) {
   const V2 c0{blob.centroid.x, blob.centroid.y};
   auto inFov = [&](const V2& q, double margin) { return inFovCircle(bgr, fov, q, margin); };
   auto extent = [&](const V2& d) { return blobExtent(blob, c0, d); };

@@ -217,7 +217,7 @@ std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r
 bool isGrey(const V3& col) { return saturation(col) < 0.25 && col.maxCoeff() > 20; }
 
 // See the header: the shaft keeps its full breadth to the FOV edge, jaws do not.
-int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+int fullBreadthRun(const cv::Mat& bgr, const camera::FovCircle& fov, const V2& c0, const V2& d, double start,
                    double mid, double hb) {
   auto inFov = [&](const V2& q, double margin) {
     return std::hypot(q.x() - fov.cx, q.y() - fov.cy) < fov.radius - margin && inImage(bgr, q.x(), q.y());
@@ -248,7 +248,7 @@ int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const
   return run;
 }
 
-int shaftStations(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+int shaftStations(const cv::Mat& bgr, const camera::FovCircle& fov, const V2& c0, const V2& d, double start,
                   double step, double mid, double hb) {
   const V2 n{-d.y(), d.x()};
   const double tol = std::max(2.5, 0.2 * hb), rr = hb + tol + 4.0;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 
 namespace ts::vision::edges {
 
@@ -70,7 +70,7 @@ bool isGrey(const V3& col);
 // shaft runs on to the FOV edge at full breadth (wider where it comes nearer
 // the camera); jaw blades beyond the strip are narrower (closed) or leave a
 // gap (open), and a shaft that ends past the strip gives way to tissue.
-int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+int fullBreadthRun(const cv::Mat& bgr, const camera::FovCircle& fov, const V2& c0, const V2& d, double start,
                    double mid, double hb);
 
 // How many of kShaftStations lines across d, `step` px apart from `start` (px
@@ -80,11 +80,11 @@ int fullBreadthRun(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const
 // background (which "grey" alone does not: a white rod top, a plate, another tool's narrower shaft behind the
 // marker).
 constexpr int kShaftStations = 6;
-int shaftStations(const cv::Mat& bgr, const FovCircle& fov, const V2& c0, const V2& d, double start,
+int shaftStations(const cv::Mat& bgr, const camera::FovCircle& fov, const V2& c0, const V2& d, double start,
                   double step, double mid, double hb);
 
 // q more than margin inside the FOV circle and inside the image.
-bool inFovCircle(const cv::Mat& img, const FovCircle& fov, const V2& q, double margin);
+bool inFovCircle(const cv::Mat& img, const camera::FovCircle& fov, const V2& q, double margin);
 // The blob's pixels' extent along d, measured from c0.
 std::pair<double, double> blobExtent(const Blob& blob, const V2& c0, const V2& d);
 
@@ -99,7 +99,7 @@ struct ShaftDirection {
   // The middle of the run of best scores that holds `best`.
   [[nodiscard]] V2 runMiddle() const;
 };
-ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const FovCircle& fov);
+ShaftDirection findShaftDirection(const cv::Mat& bgr, const Blob& blob, const camera::FovCircle& fov);
 
 // Nearest intersection of a ray from the origin with the cylinder (axis point x0, unit a, radius r).
 std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r);

@@ -60,7 +60,7 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
 }  // namespace
 
 bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& other, const ToolSpec& otherSpec,
-                         const CameraIntrinsics& camera, const TrackerConfig& config) {
+                         const camera::CameraModel& camera, const TrackerConfig& config) {
   if (blob.pixels.empty() || other.axis.squaredNorm() < 0.5 || !(other.positionMm.z() > 0)) return false;
   const Eigen::Vector3d a = other.axis.normalized();
   const double r = 0.5 * otherSpec.diameterMm;
@@ -112,7 +112,7 @@ int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach) {
   return count;
 }
 
-ToolTracker::ToolTracker(CameraIntrinsics camera, std::vector<ToolSpec> tools, TrackerConfig config)
+ToolTracker::ToolTracker(camera::CameraModel camera, std::vector<ToolSpec> tools, TrackerConfig config)
     : camera_(std::move(camera)),
       tools_(std::move(tools)),
       config_(config),

@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/calib/board.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "core/result.hpp"
 
 namespace ts::calib {
@@ -56,9 +56,9 @@ struct OpenCvCalibrationOptions {
 };
 
 // Fewer than kMinViews views → an error saying how many of how many frames showed the board.
-Result<CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvCalibrationOptions& options = {});
+Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views, const OpenCvCalibrationOptions& options = {});
 
 // RMS reprojection error (px) of `model` on the views, each view's pose from solvePnP.
-double reprojectionRms(const CalibrationViews& views, const CameraModel& model);
+double reprojectionRms(const CalibrationViews& views, const camera::CameraModel& model);
 
 }  // namespace ts::calib

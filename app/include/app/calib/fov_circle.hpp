@@ -14,15 +14,15 @@
 
 #include <opencv2/core.hpp>
 
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 
 namespace ts::calib {
 
 // `image`: 8-bit or float, one or three channels (use the mean of the frames).
-std::optional<FovCircle> detectFovCircle(const cv::Mat& image);
+std::optional<camera::FovCircle> detectFovCircle(const cv::Mat& image);
 
 // Geometric least-squares circle through points (algebraic Kåsa fit, then
 // Gauss-Newton on the distances). nullopt for fewer than 3 points or a degenerate set.
-std::optional<FovCircle> fitCircle(const std::vector<cv::Point2d>& points);
+std::optional<camera::FovCircle> fitCircle(const std::vector<cv::Point2d>& points);
 
 }  // namespace ts::calib

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "app/calib/calibration.hpp"
-#include "app/calib/camera_model.hpp"
+#include "app/camera/camera_file.hpp"
 #include "core/result.hpp"
 
 namespace ts::calib {
@@ -29,7 +29,7 @@ struct DepthScale {
 };
 
 struct ThesisCalibration {
-  CameraModel model;                // fx = fy = f, no distortion, rms from solvePnP per view
+  camera::CameraModel model;                // fx = fy = f, no distortion, rms from solvePnP per view
   std::vector<DepthScale> table;    // sorted by depth
   bool centre_from_fov = false;     // false: no FOV circle, the image centre was used
 };

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "app/sim/simulator.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
@@ -96,7 +96,7 @@ struct PixelScaleRow {
 struct SetReport {
   PoseSet set = PoseSet::Grid;
   std::string title;
-  vision::CameraIntrinsics camera;
+  camera::CameraModel camera;
   std::vector<PoseResult> poses;
   std::vector<DepthRow> rows;
 };
@@ -109,7 +109,7 @@ struct TrackingReport {
 };
 
 // The protocol's camera: 640x480, fx = fy = 500, centred; with k1 = -0.28 when `distorted`.
-vision::CameraIntrinsics protocolCamera(bool distorted);
+camera::CameraModel protocolCamera(bool distorted);
 // The blue grasper of tools.toml's example (5 mm shaft, 2 mm strip).
 vision::ToolSpec protocolTool();
 // Depths of the grid (30..100 step 10; quick: 30, 60, 100) and the distorted set (quick: 50, 100).
@@ -122,16 +122,16 @@ std::vector<int> protocolDepths(PoseSet set, bool quick);
 // uniform 50-90° from the view ray, pointing back towards the lens side, any azimuth.
 std::vector<ProtocolPose> gridPoses(PoseSet set, const std::vector<int>& depths);
 std::vector<ProtocolPose> rodPoses();
-std::vector<ProtocolPose> randomPoses(const vision::CameraIntrinsics& camera, int count, std::uint32_t seed);
+std::vector<ProtocolPose> randomPoses(const camera::CameraModel& camera, int count, std::uint32_t seed);
 
 // Renders and tracks `poses` (all of one set) in one simulator.
-Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera::CameraModel& camera,
                                            const std::vector<ProtocolPose>& poses, const ProtocolOptions& options);
 
 // Per depth bin, ascending.
 std::vector<DepthRow> summarise(const std::vector<PoseResult>& poses);
 std::vector<PixelScaleRow> pixelScale(const std::vector<PoseResult>& gridPoses, const vision::ToolSpec& tool,
-                                      const vision::CameraIntrinsics& camera);
+                                      const camera::CameraModel& camera);
 
 // The whole report (every set).
 Result<TrackingReport> runTrackingReport(const gfx::Context& ctx, const ProtocolOptions& options);

@@ -12,7 +12,7 @@
 
 #include "app/frames/frame_source.hpp"
 #include "app/sim/motion_script.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
@@ -39,14 +39,10 @@ struct SimFrame {
 };
 
 // The camera at the script's frame size: the calibration scaled when its size differs.
-vision::CameraIntrinsics fitCameraToSize(const vision::CameraIntrinsics& camera, int width, int height);
-
-// The camera `toolsight sim` and the viewer's sim: source use without a calibration:
-// a 65° scope (fx = fy = 500 px at 640 px wide), principal point at the centre, no distortion.
-vision::CameraIntrinsics defaultCamera(int width, int height);
+camera::CameraModel fitCameraToSize(const camera::CameraModel& camera, int width, int height);
 
 // Truth for one tool pose (no rendering).
-ToolTruth computeTruth(const vision::CameraIntrinsics& camera, const vision::ToolSpec& tool,
+ToolTruth computeTruth(const camera::CameraModel& camera, const vision::ToolSpec& tool,
                        const Keyframe& pose);
 
 class Simulator {
@@ -56,7 +52,7 @@ class Simulator {
   // fov_radius·min(w, h) at the image centre is used (and reported by camera()).
   static Result<std::unique_ptr<Simulator>> create(const gfx::Context& ctx, MotionScript script,
                                                    std::vector<vision::ToolSpec> tools,
-                                                   vision::CameraIntrinsics camera);
+                                                   camera::CameraModel camera);
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -64,7 +60,7 @@ class Simulator {
   [[nodiscard]] int frameCount() const { return script_.frameCount(); }
   [[nodiscard]] const MotionScript& script() const { return script_; }
   // The camera the frames are taken with (distortion cleared when the script turns it off).
-  [[nodiscard]] const vision::CameraIntrinsics& camera() const { return camera_; }
+  [[nodiscard]] const camera::CameraModel& camera() const { return camera_; }
 
   // Frame i: render at t = i / fps (averaging sub-frames with motion blur), then post-process.
   Result<SimFrame> frame(int index);
@@ -84,7 +80,7 @@ class Simulator {
 
   MotionScript script_;
   std::vector<vision::ToolSpec> specs_;  // one per script tool, in script order
-  vision::CameraIntrinsics camera_;
+  camera::CameraModel camera_;
   std::unique_ptr<Gpu> gpu_;
   int padX_ = 0, padY_ = 0;  // canvas margin rendered around the frame for distortion
   cv::Mat mapX_, mapY_;      // output pixel -> canvas pixel (empty without distortion)

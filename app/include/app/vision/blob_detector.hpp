@@ -14,7 +14,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/colour_classifier.hpp"
 
 namespace ts::vision {
@@ -26,7 +26,7 @@ struct BlobDetectorOptions {
 
 class BlobDetector {
  public:
-  BlobDetector(const ColourClassifier& classifier, FovCircle fov, BlobDetectorOptions options = {});
+  BlobDetector(const ColourClassifier& classifier, camera::FovCircle fov, BlobDetectorOptions options = {});
 
   // Blobs of the tools in `toolMask` inside `window` (clipped to the frame and
   // the FOV circle). `bgr` is CV_8UC3.
@@ -37,7 +37,7 @@ class BlobDetector {
   void rowSpan(int y, int& x0, int& x1) const;  // FOV span of row y, [x0, x1)
 
   const ColourClassifier& classifier_;
-  FovCircle fov_;
+  camera::FovCircle fov_;
   cv::Rect window_;
   BlobDetectorOptions options_;
   std::vector<std::uint8_t> tiles_, classes_, tmp_, eroded_, opened_;

@@ -19,7 +19,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::vision {
@@ -38,9 +38,9 @@ struct MarkerMeasurement {
 };
 
 MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const ToolSpec& spec,
-                                const CameraIntrinsics& camera);
+                                const camera::CameraModel& camera);
 
 // Thesis eq. (2), kept for comparison: Z = f·d/d1 with d1 the blob breadth.
-double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera);
+double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const camera::CameraModel& camera);
 
 }  // namespace ts::vision

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::vision {
@@ -29,6 +29,6 @@ struct MarkerModelFitParams {
 
 MarkerModelFit fitMarkerModel(const Blob& blob, const Eigen::Vector3d& positionMm,
                               const Eigen::Vector3d& axis, const ToolSpec& spec,
-                              const CameraIntrinsics& camera, const MarkerModelFitParams& params = {});
+                              const camera::CameraModel& camera, const MarkerModelFitParams& params = {});
 
 }  // namespace ts::vision

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/vision/blob_detector.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/colour_classifier.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "app/vision/tool_state.hpp"
@@ -55,14 +55,14 @@ struct TrackerConfig {
 
 // Whether `other`'s shaft, where it is nearer than depthMm, comes within config.occluderMarginPx of the blob.
 bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& other, const ToolSpec& otherSpec,
-                         const CameraIntrinsics& camera, const TrackerConfig& config);
+                         const camera::CameraModel& camera, const TrackerConfig& config);
 
 // Near-white pixels (all channels >= level) within `reach` px (Chebyshev) of the blob's pixels.
 int countGlareNear(const cv::Mat& bgr, const Blob& blob, int level, int reach);
 
 class ToolTracker {
  public:
-  ToolTracker(CameraIntrinsics camera, std::vector<ToolSpec> tools, TrackerConfig config = {});
+  ToolTracker(camera::CameraModel camera, std::vector<ToolSpec> tools, TrackerConfig config = {});
   ~ToolTracker();
   ToolTracker(const ToolTracker&) = delete;
   ToolTracker& operator=(const ToolTracker&) = delete;
@@ -71,13 +71,13 @@ class ToolTracker {
   const std::vector<ToolState>& process(const cv::Mat& bgr, std::int64_t frameIndex, double captureTimeMs);
   [[nodiscard]] const std::vector<ToolState>& states() const { return states_; }
   [[nodiscard]] const std::vector<ToolSpec>& tools() const { return tools_; }
-  [[nodiscard]] const CameraIntrinsics& camera() const { return camera_; }
+  [[nodiscard]] const camera::CameraModel& camera() const { return camera_; }
   // The search window used for tool i in the last frame (full frame when re-acquiring).
   [[nodiscard]] cv::Rect lastWindow(int tool) const;
 
  private:
   struct Track;
-  CameraIntrinsics camera_;
+  camera::CameraModel camera_;
   std::vector<ToolSpec> tools_;
   TrackerConfig config_;
   ColourClassifier classifier_;
