@@ -70,7 +70,7 @@ TEST_F(CalibrateCli, DirectoryOfChessboardImages) {
   EXPECT_NEAR(m->cy, t.cy, 1.0);
   EXPECT_LT(m->rms.value(), 0.3);
   EXPECT_EQ(m->views.value(), 12);
-  EXPECT_EQ(m->image_width, 640);
+  EXPECT_EQ(m->width, 640);
 }
 
 TEST_F(CalibrateCli, VideoFile) {

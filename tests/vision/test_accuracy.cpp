@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
+#include "test_camera.hpp"
 #include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
@@ -16,16 +17,7 @@ namespace tv = ts::vision;
 
 namespace {
 
-ts::camera::CameraModel camera640() {
-  ts::camera::CameraModel c;
-  c.fx = c.fy = 500;
-  c.cx = 319.5;
-  c.cy = 239.5;
-  c.width = 640;
-  c.height = 480;
-  c.fov = ts::camera::FovCircle{319.5, 239.5, 236};
-  return c;
-}
+ts::camera::CameraModel camera640() { return ts::testing::scopeCamera(); }
 
 tv::ToolSpec blueTool() {
   tv::ToolSpec s;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "test_camera.hpp"
 #include "analytic_endoscope.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
@@ -14,16 +15,7 @@ namespace tt = ts::vision::testing;
 
 namespace {
 
-ts::camera::CameraModel camera(int w, int h) {
-  ts::camera::CameraModel c;
-  c.width = w;
-  c.height = h;
-  c.fx = c.fy = 500.0 * w / 640.0;
-  c.cx = (w - 1) / 2.0;
-  c.cy = (h - 1) / 2.0;
-  c.fov = ts::camera::FovCircle{c.cx, c.cy, 236.0 * w / 640.0};
-  return c;
-}
+ts::camera::CameraModel camera(int w, int h) { return ts::testing::scopeCamera(w, h); }
 
 std::vector<tv::ToolSpec> specs() {
   tv::ToolSpec blue;
