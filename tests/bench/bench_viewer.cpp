@@ -30,7 +30,7 @@ const fs::path kDemo = fs::path(TOOLSIGHT_SOURCE_DIR) / "examples" / "demo";
 constexpr int kFrames = 60;  // 2 s of the demo: the grasper enters the ring and dwells on CT
 
 struct Recording {
-  vision::CameraIntrinsics camera;
+  camera::CameraModel camera;
   double fps = 30;
   std::vector<cv::Mat> images;
   std::vector<std::array<bool, 2>> switches;  // per frame, OR over the tools (one radio switch)
@@ -45,7 +45,7 @@ const Recording& recording(int w, int h) {
   if (!script || !tools) std::abort();
   script->width = w;
   script->height = h;
-  auto simulator = sim::Simulator::create(bench::context(), *script, *tools, sim::defaultCamera(w, h));
+  auto simulator = sim::Simulator::create(bench::context(), *script, *tools, camera::defaultCamera(w, h));
   if (!simulator) std::abort();
   Recording r;
   r.camera = (*simulator)->camera();

@@ -1,4 +1,4 @@
-// Every reader of a --calibration file runs the markup pre-check before
+// The --calibration reader runs the markup pre-check before
 // OpenCV's FileStorage: a file nested 50 000 levels deep (which overflowed
 // FileStorage's recursion and crashed `track` and `sim`) is one error line.
 #include <gtest/gtest.h>
@@ -7,8 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "app/calib/camera_model.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_file.hpp"
 
 namespace ts {
 namespace {
@@ -24,35 +23,29 @@ std::filesystem::path writeDeepYaml() {
 TEST(CalibrationPrecheck, FiftyThousandNestedBracketsAreAnErrorForBothReaders) {
   const auto file = writeDeepYaml();
   const std::string expected = file.string() + ": line 3: nested deeper than 64 levels";
-  const auto model = calib::loadCameraModel(file);
+  const auto model = camera::loadCameraModel(file);
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.message(), expected);
-  const auto intrinsics = vision::loadIntrinsics(file);
-  ASSERT_FALSE(intrinsics.ok());
-  EXPECT_EQ(intrinsics.message(), expected);
 }
 
 TEST(CalibrationPrecheck, BinaryFilesAreRefusedBeforeOpenCvSeesThem) {
   const auto file = std::filesystem::temp_directory_path() / "toolsight_calibration_precheck" / "cam.png";
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file, std::ios::binary) << std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
-  const auto model = calib::loadCameraModel(file);
+  const auto model = camera::loadCameraModel(file);
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.message(),
             file.string() + ": binary data (a NUL byte at offset 8), not a YAML, XML or JSON text file");
 }
 
-// OpenCV's parse errors are several lines (what()); both readers give one.
-TEST(CalibrationPrecheck, SyntaxErrorsAreOneLineInBothReaders) {
+// OpenCV's parse errors are several lines (what()); the reader gives one.
+TEST(CalibrationPrecheck, SyntaxErrorsAreOneLine) {
   const auto file = std::filesystem::temp_directory_path() / "toolsight_calibration_precheck" / "indent.yml";
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n  cols: 3\n";
-  const auto model = calib::loadCameraModel(file);
+  const auto model = camera::loadCameraModel(file);
   ASSERT_FALSE(model.ok());
   EXPECT_EQ(model.message().find('\n'), std::string::npos) << model.message();
-  const auto intrinsics = vision::loadIntrinsics(file);
-  ASSERT_FALSE(intrinsics.ok());
-  EXPECT_EQ(intrinsics.message().find('\n'), std::string::npos) << intrinsics.message();
 }
 
 }  // namespace

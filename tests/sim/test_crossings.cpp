@@ -18,7 +18,7 @@ constexpr std::uint32_t kTestSeed = 901;
 constexpr int kTestScripts = 2;
 
 TEST(CrossingScripts, AreAPureFunctionOfTheSeed) {
-  const vision::CameraIntrinsics camera = sim::defaultCamera(640, 480);
+  const camera::CameraModel camera = camera::defaultCamera(640, 480);
   const CrossingScript a = crossingScript(7, camera), b = crossingScript(7, camera),
                        c = crossingScript(8, camera);
   ASSERT_EQ(a.script.tools.size(), 2u);
@@ -33,7 +33,7 @@ TEST(CrossingScripts, AreAPureFunctionOfTheSeed) {
 }
 
 TEST(CrossingScripts, StayInTheTargetsRangesAndCrossAtTheCrossingTime) {
-  const vision::CameraIntrinsics camera = sim::defaultCamera(640, 480);
+  const camera::CameraModel camera = camera::defaultCamera(640, 480);
   const CrossingRanges ranges;
   int grasperInFront = 0;
   for (std::uint32_t seed = 1000; seed < 1100; ++seed) {

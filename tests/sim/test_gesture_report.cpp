@@ -20,9 +20,9 @@ using interaction::ToolGesture;
 
 class GestureReportTest : public ts::testing::VulkanTest {};
 
-vision::CameraIntrinsics camera320() {
-  vision::CameraIntrinsics c = sim::defaultCamera(320, 240);
-  c.fov = vision::FovCircle{c.cx, c.cy, 0.48 * 240};
+camera::CameraModel camera320() {
+  camera::CameraModel c = camera::defaultCamera(320, 240);
+  c.fov = camera::FovCircle{c.cx, c.cy, 0.48 * 240};
   return c;
 }
 
@@ -31,7 +31,7 @@ vision::CameraIntrinsics camera320() {
 // double triangle 6-8.5 mm ahead; the two shafts pass there one over the other,
 // at most pairDepthGapMm apart along the view ray. A lone tool's partner is behind the lens.
 TEST(GesturePoses, TheMeetingPointLiesWhereEachGestureSays) {
-  const vision::CameraIntrinsics cam = camera320();
+  const camera::CameraModel cam = camera320();
   const GesturePoseRanges r;
   std::mt19937 rng(5);
   for (const auto& [g, lo, hi] :

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "app/camera/camera_file.hpp"
 #include "app/frames/recording_source.hpp"
 #include "app/viewer/replay_source.hpp"
 #include "app/viewer/session_recorder.hpp"
@@ -124,16 +125,16 @@ TEST(Recording, ThePrintedConfigurationKeepsTheMenuLayoutAndExactNumbers) {
 
 TEST(Recording, TheCameraFileReadsBackTheSameCamera) {
   const fs::path d = freshDir("camera");
-  vision::CameraIntrinsics c;
+  camera::CameraModel c;
   c.fx = 250.00000000000003;
   c.fy = 251.1;
   c.cx = 159.5;
   c.cy = 119.5;
   c.width = 320;
   c.height = 240;
-  c.fov = vision::FovCircle{160.25, 120.125, 115.2};
-  ASSERT_TRUE(viewer::writeIntrinsics(c, d / "camera.yml"));
-  auto r = vision::loadIntrinsics(d / "camera.yml");
+  c.fov = camera::FovCircle{160.25, 120.125, 115.2};
+  ASSERT_TRUE(camera::saveCameraModel(c, d / "camera.yml"));
+  auto r = camera::loadCameraModel(d / "camera.yml");
   ASSERT_TRUE(r) << r.message();
   EXPECT_EQ(r->fx, c.fx);
   EXPECT_EQ(r->fy, c.fy);
@@ -149,7 +150,7 @@ TEST(Recording, AnExistingFolderIsRefusedAndAnUnfinishedOneLeavesNothing) {
   std::ofstream(d / "tools.toml") << "# tools\n";
   viewer::ViewerConfig c;
   c.tools = (d / "tools.toml").string();
-  const vision::CameraIntrinsics cam;
+  const camera::CameraModel cam;
   auto existing = viewer::SessionRecorder::create(d, c, cam, "sim:s.toml", 30);
   ASSERT_FALSE(existing);
   EXPECT_EQ(existing.message(),

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/camera/camera_file.hpp"
 #include "app/cli.hpp"
 #include "app/cli_flags.hpp"
 #include "app/frames/frame_source.hpp"
@@ -47,7 +48,7 @@ Status checkOutput(const TrackArgs& a) {
 
 int runTrack(const TrackArgs& a) {
   if (auto st = checkOutput(a); !st) return fail(st.message());
-  auto cam = tv::loadIntrinsics(a.calibration);
+  auto cam = camera::loadCameraModel(a.calibration);
   if (!cam) return fail(cam.message());
   auto tools = tv::loadToolSpecs(a.tools);
   if (!tools) return fail(tools.message());

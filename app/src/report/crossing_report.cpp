@@ -67,7 +67,7 @@ CrossingToolFrame scoreToolFrame(bool trusted, const Eigen::Vector3d& stateMm, d
 std::vector<CrossingScript> crossingScripts(const CrossingOptions& options) {
   CrossingRanges ranges = options.ranges;
   if (options.quick) ranges.durationS = 1.0;
-  const vision::CameraIntrinsics camera = sim::defaultCamera(640, 480);
+  const camera::CameraModel camera = camera::defaultCamera(640, 480);
   std::vector<CrossingScript> out;
   for (int k = 0; k < options.scripts; ++k)
     out.push_back(crossingScript(options.seed + static_cast<std::uint32_t>(k), camera, ranges));
@@ -76,7 +76,7 @@ std::vector<CrossingScript> crossingScripts(const CrossingOptions& options) {
 
 Result<CrossingScriptResult> runCrossingScript(const gfx::Context& ctx, const CrossingScript& script) {
   const sim::MotionScript& ms = script.script;
-  auto sim = sim::Simulator::create(ctx, ms, script.tools, sim::defaultCamera(ms.width, ms.height));
+  auto sim = sim::Simulator::create(ctx, ms, script.tools, camera::defaultCamera(ms.width, ms.height));
   if (!sim) return makeError("report tracking --crossings: " + sim.message());
   vision::ToolTracker tracker((*sim)->camera(), script.tools);
   CrossingScriptResult result;

@@ -47,7 +47,7 @@ Eigen::Vector3d entryAt(const Eigen::Vector3d& tip, const Eigen::Vector3d& axis)
   return tip + (tip.z() / -axis.z()) * axis;
 }
 
-Eigen::Vector2d imageDirection(const vision::CameraIntrinsics& camera, const Eigen::Vector3d& tip,
+Eigen::Vector2d imageDirection(const camera::CameraModel& camera, const Eigen::Vector3d& tip,
                                const Eigen::Vector3d& axis) {
   return (camera.project(tip + 5.0 * axis) - camera.project(tip)).normalized();
 }
@@ -73,7 +73,7 @@ std::vector<vision::ToolSpec> crossingTools() {
   return {grasper, scissors};
 }
 
-CrossingScript crossingScript(std::uint32_t seed, const vision::CameraIntrinsics& camera,
+CrossingScript crossingScript(std::uint32_t seed, const camera::CameraModel& camera,
                               const CrossingRanges& ranges) {
   Draw draw(seed);
   CrossingScript out;
@@ -94,7 +94,7 @@ CrossingScript crossingScript(std::uint32_t seed, const vision::CameraIntrinsics
 
   // The hidden marker B at tc.
   // The simulator's FOV circle where the camera has none (sim::SceneOptions::fovRadiusFrac).
-  vision::FovCircle fov = camera.fovOrFrame();
+  camera::FovCircle fov = camera.fovOrFrame();
   if (!camera.fov) fov.radius = s.scene.fovRadiusFrac * std::min(camera.width, camera.height);
   const double rad = ranges.centreFrac * fov.radius * std::sqrt(draw.unit()), ang = 2 * kPi * draw.unit();
   const Eigen::Vector2d pixelB(fov.cx + rad * std::cos(ang), fov.cy + rad * std::sin(ang));

@@ -27,9 +27,9 @@ constexpr double kAxisProbeMm =
 constexpr double kJawScaleProbeMm = 13.0;
 constexpr double kFovRadiusFrac = 0.48;  // sim::SceneOptions' default FOV
 
-vision::CameraIntrinsics experimentCamera(const GestureExperimentOptions& o) {
-  vision::CameraIntrinsics cam = sim::defaultCamera(o.width, o.height);
-  cam.fov = vision::FovCircle{cam.cx, cam.cy, kFovRadiusFrac * std::min(o.width, o.height)};
+camera::CameraModel experimentCamera(const GestureExperimentOptions& o) {
+  camera::CameraModel cam = camera::defaultCamera(o.width, o.height);
+  cam.fov = camera::FovCircle{cam.cx, cam.cy, kFovRadiusFrac * std::min(o.width, o.height)};
   return cam;
 }
 
@@ -47,7 +47,7 @@ sim::MotionScript baseScript(const GestureExperimentOptions& o, std::uint32_t se
 }
 
 interaction::ToolObservation observe(const vision::ToolState& st, const cv::Mat& image,
-                                     const vision::CameraIntrinsics& cam,
+                                     const camera::CameraModel& cam,
                                      const vision::JawSpreadParams& jaw) {
   interaction::ToolObservation o;
   if (!st.trusted() || st.axis.squaredNorm() < 0.5) return o;
@@ -69,7 +69,7 @@ struct Observed {
 Result<std::vector<Observed>> renderAndObserve(const gfx::Context& ctx, sim::MotionScript script,
                                                const std::vector<double>& times,
                                                const GestureExperimentOptions& o) {
-  const vision::CameraIntrinsics cam = experimentCamera(o);
+  const camera::CameraModel cam = experimentCamera(o);
   auto simulator = sim::Simulator::create(ctx, std::move(script), gestureTools(), cam);
   if (!simulator) return makeError("report gestures: " + simulator.message());
   sim::Simulator& s = **simulator;
@@ -222,7 +222,7 @@ Result<GestureReport> runGestureExperiment(const gfx::Context& ctx, const Gestur
     return makeError("report gestures: the training and held-out seeds must differ");
   GestureReport report;
   report.options = options;
-  const vision::CameraIntrinsics cam = experimentCamera(options);
+  const camera::CameraModel cam = experimentCamera(options);
   const GesturePoseRanges ranges;
   const auto drawSet = [&](std::uint32_t seed, int perGesture) {
     std::mt19937 rng(seed);

@@ -54,15 +54,15 @@ double jawFor(bool open, const GesturePoseRanges& r, std::mt19937& rng) {
   return open ? uniform(rng, r.openJawMinDeg, r.openJawMaxDeg) : uniform(rng, 0, r.closedJawMaxDeg);
 }
 
-Eigen::Vector2d jawEndPx(const vision::CameraIntrinsics& cam, const vision::ToolSpec& tool,
+Eigen::Vector2d jawEndPx(const camera::CameraModel& cam, const vision::ToolSpec& tool,
                          const sim::Keyframe& k) {
   return cam.project(k.tip - jawReachMm(tool) * (k.entry - k.tip).normalized());
 }
 
 // Strip and jaw end inside fovMarginFrac of the FOV.
-bool inView(const vision::CameraIntrinsics& cam, const vision::ToolSpec& tool, const sim::Keyframe& k,
+bool inView(const camera::CameraModel& cam, const vision::ToolSpec& tool, const sim::Keyframe& k,
             const GesturePoseRanges& r) {
-  const vision::FovCircle fov = cam.fovOrFrame();
+  const camera::FovCircle fov = cam.fovOrFrame();
   const auto inside = [&](const Eigen::Vector2d& p) {
     return std::hypot(p.x() - fov.cx, p.y() - fov.cy) <= r.fovMarginFrac * fov.radius;
   };
@@ -82,9 +82,9 @@ bool segmentsIntersect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, con
 }
 
 // A point at `offsetFrac` x radius at most from the FOV centre, at `depth`, in the camera frame.
-Eigen::Vector3d pointInView(const vision::CameraIntrinsics& cam, double offsetFrac, double depth,
+Eigen::Vector3d pointInView(const camera::CameraModel& cam, double offsetFrac, double depth,
                             std::mt19937& rng) {
-  const vision::FovCircle fov = cam.fovOrFrame();
+  const camera::FovCircle fov = cam.fovOrFrame();
   const double rPx = offsetFrac * fov.radius * std::sqrt(uniform(rng, 0, 1)),
                a = uniform(rng, 0, 2 * std::numbers::pi);
   const Eigen::Vector2d px(fov.cx + rPx * std::cos(a), fov.cy + rPx * std::sin(a));
@@ -92,7 +92,7 @@ Eigen::Vector3d pointInView(const vision::CameraIntrinsics& cam, double offsetFr
   return ray * (depth / ray.z());
 }
 
-GesturePose singleTool(ToolGesture g, const vision::CameraIntrinsics& cam, const GesturePoseRanges& r,
+GesturePose singleTool(ToolGesture g, const camera::CameraModel& cam, const GesturePoseRanges& r,
                        std::mt19937& rng) {
   GesturePose p;
   p.truth = g;
@@ -110,7 +110,7 @@ GesturePose singleTool(ToolGesture g, const vision::CameraIntrinsics& cam, const
 }
 
 // Cross, triangle, double triangle: both shafts through a meeting point C.
-GesturePose pairGesture(ToolGesture g, const vision::CameraIntrinsics& cam,
+GesturePose pairGesture(ToolGesture g, const camera::CameraModel& cam,
                         const std::vector<vision::ToolSpec>& tools, const GesturePoseRanges& r,
                         std::mt19937& rng) {
   GesturePose p;
@@ -142,7 +142,7 @@ GesturePose pairGesture(ToolGesture g, const vision::CameraIntrinsics& cam,
 
 // Two tools anywhere that neither cross nor meet: their image segments (jaw end to
 // 60 mm behind the strip) do not intersect and the jaw ends are far apart.
-GesturePose noGesture(const vision::CameraIntrinsics& cam, const std::vector<vision::ToolSpec>& tools,
+GesturePose noGesture(const camera::CameraModel& cam, const std::vector<vision::ToolSpec>& tools,
                       const GesturePoseRanges& r, std::mt19937& rng, bool& ok) {
   constexpr double kSegmentBehindMm = 60;
   GesturePose p;
@@ -184,7 +184,7 @@ std::vector<vision::ToolSpec> gestureTools() {
 }
 
 std::vector<GesturePose> generateGesturePoses(ToolGesture g, int count,
-                                              const vision::CameraIntrinsics& camera,
+                                              const camera::CameraModel& camera,
                                               const GesturePoseRanges& ranges, std::mt19937& rng) {
   const std::vector<vision::ToolSpec> tools = gestureTools();
   std::vector<GesturePose> out;

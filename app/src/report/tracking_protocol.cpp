@@ -14,9 +14,8 @@ namespace {
 constexpr double kHoldS = 1.0;    // each pose owns one second of the script
 constexpr double kSampleS = 0.5;  // and is rendered in the middle of it
 
-sim::MotionScript protocolScript(const vision::CameraIntrinsics& camera,
-                                 const std::vector<ProtocolPose>& poses, const ProtocolOptions& options,
-                                 const vision::ToolSpec& tool) {
+sim::MotionScript protocolScript(const camera::CameraModel& camera, const std::vector<ProtocolPose>& poses,
+                                 const ProtocolOptions& options, const vision::ToolSpec& tool) {
   sim::MotionScript s;
   s.source = "report tracking";
   s.width = camera.width;
@@ -64,7 +63,7 @@ sim::MotionScript protocolScript(const vision::CameraIntrinsics& camera,
 
 }  // namespace
 
-Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const vision::CameraIntrinsics& camera,
+Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera::CameraModel& camera,
                                            const std::vector<ProtocolPose>& poses,
                                            const ProtocolOptions& options) {
   const vision::ToolSpec tool = protocolTool();
@@ -123,7 +122,7 @@ std::vector<DepthRow> summarise(const std::vector<PoseResult>& poses) {
 }
 
 std::vector<PixelScaleRow> pixelScale(const std::vector<PoseResult>& gridPoses, const vision::ToolSpec& tool,
-                                      const vision::CameraIntrinsics& camera) {
+                                      const camera::CameraModel& camera) {
   std::map<int, PixelScaleRow> rows;
   for (const PoseResult& p : gridPoses) {
     PixelScaleRow& row = rows[p.pose.depthBin];
@@ -149,11 +148,11 @@ Result<TrackingReport> runTrackingReport(const gfx::Context& ctx, const Protocol
   TrackingReport report;
   report.options = options;
   report.tool = protocolTool();
-  const vision::CameraIntrinsics pinhole = protocolCamera(false), wide = protocolCamera(true);
+  const camera::CameraModel pinhole = protocolCamera(false), wide = protocolCamera(true);
   struct Job {
     PoseSet set;
     std::string title;
-    vision::CameraIntrinsics camera;
+    camera::CameraModel camera;
     std::vector<ProtocolPose> poses;
   };
   const int randomCount = options.quick ? std::min(options.randomPoses, 8) : options.randomPoses;

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "app/camera/camera_file.hpp"
 #include "app/frames/recording_source.hpp"
 #include "core/number_text.hpp"
 
@@ -75,35 +76,9 @@ bool ffv1IsLossless(const fs::path& scratch) {
   return same;
 }
 
-Status writeIntrinsics(const vision::CameraIntrinsics& c, const fs::path& file) {
-  std::string text;
-  try {
-    cv::FileStorage out(".yml",
-                        cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    out << "image_width" << c.width << "image_height" << c.height;
-    const cv::Mat k = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-    out << "camera_matrix" << k;
-    std::vector<double> d = c.distortion;
-    d.resize(std::max<std::size_t>(d.size(), 5), 0.0);  // none: zeros, which the tracker treats as none
-    out << "distortion_coefficients" << cv::Mat(d, true).reshape(1, 1);
-    if (c.fov) {
-      out << "fov_center" << std::vector<double>{c.fov->cx, c.fov->cy};
-      out << "fov_radius" << c.fov->radius;
-    }
-    text = out.releaseAndGetString();
-  } catch (const cv::Exception& e) {
-    return makeError(file.string() + ": cannot encode the camera (" + e.err + ")");
-  }
-  std::ofstream f(file, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) return makeError(file.string() + ": write failed");
-  return {};
-}
-
 Result<std::unique_ptr<SessionRecorder>> SessionRecorder::create(const fs::path& dirIn,
                                                                  const ViewerConfig& config,
-                                                                 const vision::CameraIntrinsics& camera,
+                                                                 const camera::CameraModel& camera,
                                                                  const std::string& sourceName, double fps) {
   auto target = recordingTarget(dirIn);
   if (!target) return target.error();
@@ -121,7 +96,7 @@ Result<std::unique_ptr<SessionRecorder>> SessionRecorder::create(const fs::path&
   if (ec) return makeError("--record: " + tmp.string() + ": " + ec.message());
   if (!fs::copy_file(config.tools, tmp / RecordingFiles::kTools, ec))
     return makeError(config.tools + ": cannot be copied into the recording (" + ec.message() + ")");
-  if (auto st = writeIntrinsics(camera, tmp / RecordingFiles::kCamera); !st) return st.error();
+  if (auto st = camera::saveCameraModel(camera, tmp / RecordingFiles::kCamera); !st) return st.error();
   r->stamps_.open(tmp / RecordingLayout::kStamps, std::ios::binary);
   r->switches_.open(tmp / RecordingFiles::kSwitch, std::ios::binary);
   if (!r->stamps_ || !r->switches_) return makeError("--record: " + tmp.string() + ": cannot be written");

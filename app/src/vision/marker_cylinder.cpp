@@ -30,7 +30,7 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
 }
 
-std::vector<V2> normalised(const CameraIntrinsics& camera, const std::vector<V2>& px) {
+std::vector<V2> normalised(const camera::CameraModel& camera, const std::vector<V2>& px) {
   std::vector<V2> xs;
   xs.reserve(px.size());
   for (const V2& q : px) xs.push_back(camera.pixelToNormalized(q));
@@ -38,7 +38,7 @@ std::vector<V2> normalised(const CameraIntrinsics& camera, const std::vector<V2>
 }
 
 // How far the first `count` points lie off l (median, px).
-double medianOffLinePx(const CameraIntrinsics& camera, const Line2& l, const std::vector<V2>& xs,
+double medianOffLinePx(const camera::CameraModel& camera, const Line2& l, const std::vector<V2>& xs,
                        std::size_t count) {
   std::vector<double> r;
   for (std::size_t i = 0; i < count && i < xs.size(); ++i) {
@@ -217,7 +217,7 @@ struct TangentPlanes {
 // nullopt when a line does not fit; stripOffLinePx is set when they do.
 std::optional<TangentPlanes> tangentPlanes(const MarkerContext& ctx, const ScanFrame& f, const EdgeSet& es,
                                            double& stripOffLinePx) {
-  const CameraIntrinsics& camera = ctx.camera;
+  const camera::CameraModel& camera = ctx.camera;
   const std::vector<V2> xlo = normalised(camera, es.lo), xhi = normalised(camera, es.hi);
   const double pxTol = ctx.params.lineFitMinResidualPx / camera.fx;
   const auto llo = fitLine(xlo, pxTol), lhi = fitLine(xhi, pxTol);
@@ -248,7 +248,7 @@ struct AxisFrame {
 };
 
 AxisFrame axisFrame(const MarkerContext& ctx, const ScanFrame& f, const TangentPlanes& tp, double r) {
-  const CameraIntrinsics& camera = ctx.camera;
+  const camera::CameraModel& camera = ctx.camera;
   const MarkerMeasureParams& p = ctx.params;
   AxisFrame out;
   // The ray through the silhouettes' midpoint beside the strip meets the
@@ -291,7 +291,7 @@ AxisFrame axisFrame(const MarkerContext& ctx, const ScanFrame& f, const TangentP
 }  // namespace
 
 CylinderSolve solveCylinder(const MarkerContext& ctx, const ScanFrame& f, const EdgeSet& es) {
-  const CameraIntrinsics& camera = ctx.camera;
+  const camera::CameraModel& camera = ctx.camera;
   const MarkerMeasureParams& p = ctx.params;
   CylinderSolve out;
   auto fail = [&](const char* why) {

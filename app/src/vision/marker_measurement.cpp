@@ -14,7 +14,7 @@ namespace ts::vision {
 namespace stages {
 
 MarkerContext::MarkerContext(const cv::Mat& image, const Blob& marker, const ToolSpec& tool,
-                             const CameraIntrinsics& intrinsics, const MarkerMeasureParams& numbers)
+                             const camera::CameraModel& intrinsics, const MarkerMeasureParams& numbers)
     : bgr(image),
       blob(marker),
       spec(tool),
@@ -138,12 +138,12 @@ MarkerMeasurement retryWeakStarts(const MarkerContext& ctx, const edges::ShaftDi
 
 }  // namespace stages
 
-double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera) {
+double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const camera::CameraModel& camera) {
   return blob.length > 0 ? camera.fx * spec.diameterMm / blob.length : 0;
 }
 
 MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const ToolSpec& spec,
-                                const CameraIntrinsics& camera, const MarkerMeasureParams& params) {
+                                const camera::CameraModel& camera, const MarkerMeasureParams& params) {
   if (blob.pixels.size() < static_cast<std::size_t>(params.minBlobPixels)) {
     MarkerMeasurement failed;
     failed.failure = "blob too small";

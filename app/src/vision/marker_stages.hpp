@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/marker_measure_params.hpp"
 #include "app/vision/marker_measurement.hpp"
 #include "app/vision/tool_spec.hpp"
@@ -29,15 +29,15 @@ struct MarkerContext {
   const cv::Mat& bgr;
   const Blob& blob;
   const ToolSpec& spec;
-  const CameraIntrinsics& camera;
+  const camera::CameraModel& camera;
   const MarkerMeasureParams& params;
   V2 c0;                 // blob centroid, px
-  FovCircle fov;         // the scope's field of view (or the frame)
+  camera::FovCircle fov;         // the scope's field of view (or the frame)
   V3 markerColour;       // mean BGR over the blob's pixels
   double markerSat = 0;  // its saturation
 
   MarkerContext(const cv::Mat& image, const Blob& marker, const ToolSpec& tool,
-                const CameraIntrinsics& intrinsics, const MarkerMeasureParams& numbers);
+                const camera::CameraModel& intrinsics, const MarkerMeasureParams& numbers);
   // q at least params.fovMarginPx inside the FOV and the image.
   [[nodiscard]] bool inFov(const V2& q) const;
 };

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "app/sim/motion_script.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::report {
@@ -69,8 +69,8 @@ struct CrossingScript {
 // >= 0.12, 5 mm shafts, 2 mm strips.
 std::vector<vision::ToolSpec> crossingTools();
 
-// The script for `seed` seen by `camera` (640x480 in the report: sim::defaultCamera).
-CrossingScript crossingScript(std::uint32_t seed, const vision::CameraIntrinsics& camera,
+// The script for `seed` seen by `camera` (640x480 in the report: camera::defaultCamera).
+CrossingScript crossingScript(std::uint32_t seed, const camera::CameraModel& camera,
                               const CrossingRanges& ranges = {});
 
 }  // namespace ts::report

@@ -20,7 +20,7 @@
 
 #include "app/interaction/tool_gesture.hpp"
 #include "app/sim/motion_script.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/jaw_spread.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
@@ -29,7 +29,7 @@
 namespace ts::report {
 
 struct GestureExperimentOptions {
-  int width = 320, height = 240;  // frames (the camera: sim::defaultCamera)
+  int width = 320, height = 240;  // frames (the camera: camera::defaultCamera)
   int trainPerGesture = 24;       // renders per gesture (None included) for training
   int testPerGesture = 30;        // and for the held-out set
   std::uint32_t trainSeed = 7;    // poses, noise and tissue of the training set
@@ -72,7 +72,7 @@ struct GesturePoseRanges {
 // `count` poses of gesture `g`, drawn with `rng`, all with both (or the one) tools' strips
 // and jaw ends inside the FOV; the None poses' tools neither cross nor meet in the image.
 std::vector<GesturePose> generateGesturePoses(interaction::ToolGesture g, int count,
-                                              const vision::CameraIntrinsics& camera,
+                                              const camera::CameraModel& camera,
                                               const GesturePoseRanges& ranges, std::mt19937& rng);
 
 // The grasper and scissors of the experiment (examples/demo/tools.toml's colours).

@@ -17,7 +17,7 @@
 
 #include "app/interaction/frame_input.hpp"
 #include "app/viewer/viewer_config.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "core/atomic_file.hpp"
 
 namespace ts::viewer {
@@ -45,7 +45,7 @@ class SessionRecorder {
   // sourceName and fps: what session_started logs as the source and its rate.
   static Result<std::unique_ptr<SessionRecorder>> create(const std::filesystem::path& dir,
                                                          const ViewerConfig& config,
-                                                         const vision::CameraIntrinsics& camera,
+                                                         const camera::CameraModel& camera,
                                                          const std::string& sourceName, double fps);
   SessionRecorder(const SessionRecorder&) = delete;
   SessionRecorder& operator=(const SessionRecorder&) = delete;
@@ -82,8 +82,5 @@ Result<std::filesystem::path> recordingTarget(const std::filesystem::path& dir);
 // True when this OpenCV's FFmpeg backend writes FFV1 in MKV and reads it back
 // bit-exactly (a two-frame probe written in `scratch` and removed).
 bool ffv1IsLossless(const std::filesystem::path& scratch);
-
-// Writes the camera as OpenCV FileStorage YAML that vision::loadIntrinsics reads back exactly.
-Status writeIntrinsics(const vision::CameraIntrinsics& camera, const std::filesystem::path& file);
 
 }  // namespace ts::viewer

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "app/vision/blob.hpp"
-#include "app/vision/camera_intrinsics.hpp"
+#include "app/camera/camera_model.hpp"
 #include "app/vision/marker_measure_params.hpp"
 #include "app/vision/tool_spec.hpp"
 
@@ -42,9 +42,9 @@ struct MarkerMeasurement {
 // tilt against the silhouettes' and whose shaft edges are weakly supported is
 // re-measured from other start directions. params: the tunable numbers.
 MarkerMeasurement measureMarker(const cv::Mat& bgr, const Blob& blob, const ToolSpec& spec,
-                                const CameraIntrinsics& camera, const MarkerMeasureParams& params = {});
+                                const camera::CameraModel& camera, const MarkerMeasureParams& params = {});
 
 // Thesis eq. (2), kept for comparison: Z = f·d/d1 with d1 the blob breadth.
-double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const CameraIntrinsics& camera);
+double thesisDepthMm(const Blob& blob, const ToolSpec& spec, const camera::CameraModel& camera);
 
 }  // namespace ts::vision
