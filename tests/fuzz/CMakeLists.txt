@@ -31,9 +31,7 @@ toolsight_fuzz_harness(NAME tool_spec SOURCES vision/tool_spec.cpp
   LIBS toolsight_toml toolsight_opencv Eigen3::Eigen)
 toolsight_fuzz_harness(NAME motion_script SOURCES sim/motion_script.cpp
   LIBS toolsight_toml toolsight_opencv Eigen3::Eigen)
-toolsight_fuzz_harness(NAME calibration_yaml
-  SOURCES calib/camera_model.cpp calib/fov_circle.cpp vision/camera_intrinsics.cpp
-  LIBS toolsight_core toolsight_opencv Eigen3::Eigen)
+toolsight_fuzz_harness(NAME calibration_yaml LIBS toolsight_camera)
 toolsight_fuzz_harness(NAME seeds_csv LIBS toolsight_interaction)
 toolsight_fuzz_harness(NAME dicom LIBS toolsight_scans)
 toolsight_fuzz_harness(NAME switch_bytes LIBS toolsight_input)
