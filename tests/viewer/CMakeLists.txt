@@ -10,3 +10,8 @@ toolsight_test(NAME test_session_report SOURCES test_session_report.cpp LIBS too
 toolsight_test(NAME test_viewer_replay SOURCES test_viewer_replay.cpp LIBS toolsight_viewer nlohmann_json::nlohmann_json LABELS render)
 target_compile_definitions(test_viewer_replay PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_viewer_replay toolsight)
+toolsight_test(NAME test_viewer_goldens SOURCES test_viewer_goldens.cpp ${PROJECT_SOURCE_DIR}/tests/render/golden_compare.cpp
+  LIBS toolsight_core toolsight_opencv nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO LABELS render)
+target_include_directories(test_viewer_goldens PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(test_viewer_goldens PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
+add_dependencies(test_viewer_goldens toolsight)

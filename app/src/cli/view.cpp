@@ -5,6 +5,7 @@
 
 #include "app/cli.hpp"
 #include "app/viewer/replay_source.hpp"
+#include "app/viewer/video_output.hpp"
 #include "app/viewer/viewer_session.hpp"
 #include "core/output_guard.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 
 struct ViewArgs {
   std::string source, config, calibration, tools, scans, volume, switchSource, pointerTool, menu, out, events,
-      size, record, replay;
+      size, record, replay, keyframes;
   std::int64_t frames = 0;
   double fps = 30;
   bool headless = false, lockstep = false, realtime = false, noVideo = false, loop = false, predict = false,
@@ -29,6 +30,22 @@ Status parseSize(const std::string& text, int& w, int& h) {
   };
   if (x == std::string::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h))
     return makeError("--size: expected WxH with sides 16-16384, got '" + text + "'");
+  return {};
+}
+
+// "30,75,120": frame numbers from 0, strictly increasing.
+Status parseKeyframes(const std::string& text, std::vector<std::int64_t>& frames) {
+  const Error bad =
+      makeError("--keyframes: expected increasing frame numbers N,N,... from 0, got '" + text + "'");
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+      return bad;
+    const std::int64_t n = std::stoll(item);
+    if (!frames.empty() && n <= frames.back()) return bad;
+    frames.push_back(n);
+  }
+  if (frames.empty() || text.back() == ',') return bad;
   return {};
 }
 
@@ -48,6 +65,10 @@ Status checkOutputs(const viewer::ViewerConfig& c, const std::string& configFile
   if (!c.out.empty())
     for (const char* name : {"surgeon.mp4", "surgeon.png", "surgeon", "scans.mp4", "scans.png", "scans"})
       outs.push_back(std::filesystem::path(c.out) / name);
+  if (!c.out.empty())
+    for (const std::int64_t k : c.keyframes)
+      for (const char* name : {"surgeon", "scans"})
+        outs.push_back(viewer::VideoOutput::keyframePath(c.out, name, k));
   return refuseOutputsThatAreInputs(outs, inputs);
 }
 
@@ -88,6 +109,8 @@ int runView(const ViewArgs& a, const CLI::App& sub) {
   if (given("--size"))
     if (auto st = parseSize(a.size, c.width, c.height); !st) return fail(st.message());
   if (given("--record")) c.record = a.record;
+  if (given("--keyframes"))
+    if (auto st = parseKeyframes(a.keyframes, c.keyframes); !st) return fail(st.message());
   if (a.headless) c.headless = true;
   if (a.lockstep) c.lockstep = true;
   if (a.realtime) c.realtime = true;
@@ -162,6 +185,9 @@ void registerView(CLI::App& app, Outcome& outcome) {
   sub->add_option(
       "--replay", a->replay,
       "rerun a --record folder in lock-step: the same events and frames (flags override its config)");
+  sub->add_option("--keyframes", a->keyframes,
+                  "headless: also write these frames (N,N,... from 0) as OUT/surgeon_NNNNNN.png and "
+                  "OUT/scans_NNNNNN.png");
   sub->add_flag("--print-config", a->printConfig, "print the effective configuration as TOML and exit");
   sub->footer(
       "Example: toolsight view sim:examples/demo/session.toml --tools examples/demo/tools.toml --headless "

@@ -7,13 +7,32 @@ namespace ts::viewer {
 
 namespace fs = std::filesystem;
 
-VideoOutput::VideoOutput(fs::path dir, std::string name, double fps)
-    : dir_(std::move(dir)), name_(std::move(name)), fps_(fps > 0 ? fps : 30) {}
+namespace {
+// The temporary name of a key frame (hidden, ".png" last so the extension picks the codec).
+fs::path keyframeTemp(const fs::path& dir, const std::string& name, std::int64_t frame) {
+  const fs::path real = VideoOutput::keyframePath(dir, name, frame);
+  return dir / ("." + real.stem().string() + ".part.png");
+}
+}  // namespace
+
+VideoOutput::VideoOutput(fs::path dir, std::string name, double fps, std::vector<std::int64_t> keyframes)
+    : dir_(std::move(dir)),
+      name_(std::move(name)),
+      fps_(fps > 0 ? fps : 30),
+      keyframes_(std::move(keyframes)) {}
+
+fs::path VideoOutput::keyframePath(const fs::path& dir, const std::string& name, std::int64_t frame) {
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, "_%06lld.png", static_cast<long long>(frame));
+  return dir / (name + suffix);
+}
 
 VideoOutput::~VideoOutput() {
   if (finished_) return;
   writer_.release();
   std::error_code ec;
+  for (std::size_t i = 0; i < keyframesWritten_; ++i)
+    fs::remove(keyframeTemp(dir_, name_, keyframes_[i]), ec);
   if (!tmpVideo_.empty()) fs::remove(tmpVideo_, ec);
   if (!tmpFrames_.empty()) fs::remove_all(tmpFrames_, ec);
 }
@@ -45,6 +64,11 @@ Status VideoOutput::write(const cv::Mat& bgr) {
   if (!opened_)
     if (auto st = open(bgr.size()); !st) return st;
   bgr.copyTo(last_);
+  if (keyframesWritten_ < keyframes_.size() && keyframes_[keyframesWritten_] == count_) {
+    if (!cv::imwrite(keyframeTemp(dir_, name_, count_).string(), bgr))
+      return makeError(keyframePath(dir_, name_, count_).string() + ": cannot be written");
+    ++keyframesWritten_;
+  }
   if (pngFrames_) {
     char file[32];
     std::snprintf(file, sizeof file, "%06lld.png", static_cast<long long>(count_));
@@ -58,6 +82,9 @@ Status VideoOutput::write(const cv::Mat& bgr) {
 }
 
 Status VideoOutput::finish() {
+  if (keyframesWritten_ < keyframes_.size())
+    return makeError("--keyframes: the session ended after " + std::to_string(count_) +
+                     " frames, before key frame " + std::to_string(keyframes_[keyframesWritten_]));
   if (!opened_) return {};
   writer_.release();
   std::error_code ec;
@@ -74,13 +101,20 @@ Status VideoOutput::finish() {
     fs::rename(pngTmp, png, ec);
     if (ec) return makeError(png.string() + ": " + ec.message());
   }
+  for (const std::int64_t k : keyframes_) {
+    fs::rename(keyframeTemp(dir_, name_, k), keyframePath(dir_, name_, k), ec);
+    if (ec) return makeError(keyframePath(dir_, name_, k).string() + ": " + ec.message());
+  }
   finished_ = true;
   return {};
 }
 
 std::string VideoOutput::describe() const {
   if (!opened_) return {};
-  return (pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4") + ", " + name_ + ".png";
+  std::string d = (pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4") + ", " + name_ + ".png";
+  if (!keyframes_.empty())
+    d += ", " + std::to_string(keyframes_.size()) + " key frames " + name_ + "_NNNNNN.png";
+  return d;
 }
 
 }  // namespace ts::viewer

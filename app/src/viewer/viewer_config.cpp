@@ -297,6 +297,11 @@ Status validate(const ViewerConfig& c) {
   if (c.headless && c.video && c.out.empty())
     return makeError("--out: a headless run needs an output folder (or --no-video)");
   if (c.lockstep && c.realtime) return makeError("--realtime: contradicts --lockstep (choose one)");
+  if (!c.keyframes.empty() && (!c.headless || !c.video))
+    return makeError("--keyframes: needs --headless with its video outputs (not --no-video)");
+  if (!c.keyframes.empty() && c.frames > 0 && c.keyframes.back() >= c.frames)
+    return makeError("--keyframes: frame " + std::to_string(c.keyframes.back()) + " is not within --frames " +
+                     std::to_string(c.frames) + " (frames are numbered from 0)");
   if (!c.record.empty())
     if (auto dir = recordingTarget(c.record); !dir) return dir.error();
   return {};

@@ -378,8 +378,8 @@ Status ViewerSession::Impl::openOutputs() {
   }
   if (!windowed && config.video) {
     const double fps = source.frames->fps();
-    surgeonOut = std::make_unique<VideoOutput>(config.out, "surgeon", fps);
-    scansOut = std::make_unique<VideoOutput>(config.out, "scans", fps);
+    surgeonOut = std::make_unique<VideoOutput>(config.out, "surgeon", fps, config.keyframes);
+    scansOut = std::make_unique<VideoOutput>(config.out, "scans", fps, config.keyframes);
   }
   return {};
 }

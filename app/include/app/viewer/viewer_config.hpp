@@ -62,7 +62,10 @@ struct ViewerConfig {
   int width = 0, height = 0;              // cameras: requested size
   int scanWidth = 640, scanHeight = 480;  // the scan view's size
   std::string record;                     // --record DIR (session_recorder.hpp); a flag only, not a key
-  std::string menuToml;                   // the [menu] table as read (TOML), printed back whole by toToml
+  // --keyframes N,N,...: frame numbers (from 0, increasing) whose surgeon and scan views are also written
+  // as OUT/surgeon_NNNNNN.png and OUT/scans_NNNNNN.png (video_output.hpp); a flag only, not a key
+  std::vector<std::int64_t> keyframes;
+  std::string menuToml;  // the [menu] table as read (TOML), printed back whole by toToml
 };
 
 // "dwell" | "switch" | "gesture", or an error naming `what` (a flag or a key).
