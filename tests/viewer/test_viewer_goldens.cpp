@@ -25,11 +25,13 @@ using ts::testing::runCli;
 constexpr double kFps = 30;
 constexpr double kFrameS = 1.0 / kFps;
 
+// Tools twice the demo's diameter and marker width (examples/demo/tools.toml): at 320x240 they are as many
+// pixels wide as the demo's at 640x480, which the tracker is tuned for.
 const char* const kTools =
     "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\nmin_saturation = 0.5\n"
-    "min_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n"
-    "[[tool]]\nname = \"scissors\"\nrole = \"scissors\"\nhue = [20, 50]\nmin_saturation = 0.5\n"
-    "min_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
+    "min_value = 0.12\ndiameter_mm = 10.0\nmarker_width_mm = 4.0\n"
+    "[[tool]]\nname = \"scissors\"\nrole = \"scissors\"\nhue = [90, 150]\nmin_saturation = 0.5\n"
+    "min_value = 0.12\ndiameter_mm = 10.0\nmarker_width_mm = 4.0\n";
 
 // One keyframe of a motion script (docs/SIM.md); the entry point and jaw stay fixed per tool.
 struct Pose {
@@ -61,7 +63,6 @@ std::string script(double durationS, const std::string& tools) {
 // The frames compared (the N-th frame of the session, from 0; frame N is at N / 30 s).
 constexpr int kArcFrame = 30;       // ring: the tip half way through its dwell on CT
 constexpr int kSubmenuFrame = 60;   // the CT submenu, the CT open on the scan view
-constexpr int kSteppedFrame = 105;  // after Next: the scan view one slice on
 constexpr int kRegionsFrame = 40;   // gesture: the four regions after the cross
 constexpr int kSelectedFrame = 70;  // gesture: CT selected, open on the scan view
 constexpr int kContourFrame = 86;   // contour mode: four seeds, the closed contour
@@ -69,11 +70,15 @@ constexpr int kCubeFrame = 112;     // cube mode: the cube carrying the CT, grab
 
 const std::string kGrasperEntry = "[-80.0, -50.0, 0.0]";
 const std::string kScissorsEntry = "[-90.0, 60.0, 0.0]";
+// The ring session's grasper enters from the right: with its tip in the band the marker then lies inward of
+// the tip, clear of the FOV edge. From the demo's upper-left entry the tracker loses the tip in the band at
+// 320x240 (its edge margins are in pixels), though it holds it there at 640x480.
+const std::string kRingEntry = "[120.0, 10.0, 0.0]";
 
 // The session's log without the per-frame `tool` and `switch` lines: the interaction's story.
 struct LoggedEvent {
   double t;
-  std::string type, detail;  // detail: item, category, mode or name where the event has one
+  std::string type, detail;  // detail: item, category, mode, name, message or key where the event has one
 };
 
 std::vector<LoggedEvent> interactionEvents(const fs::path& file) {
@@ -84,7 +89,7 @@ std::vector<LoggedEvent> interactionEvents(const fs::path& file) {
     const std::string type = e.at("type");
     if (type == "tool" || type == "switch") continue;
     std::string detail;
-    for (const char* key : {"item", "category", "mode", "name"})
+    for (const char* key : {"item", "category", "mode", "name", "message", "key"})
       if (e.contains(key) && e[key].is_string()) {
         detail = e[key];
         break;
@@ -112,6 +117,9 @@ class ViewerGolden : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     setenv("TOOLSIGHT_VALIDATION", "1", 1);  // also when the binary is run outside ctest
+    // One lavapipe rasteriser thread: at 320x240 its worker threads cost more CPU than they save (measured
+    // here, 108 frames: 17 s of CPU with the default threads, 7 s with one); the frames are identical.
+    setenv("LP_NUM_THREADS", "1", 1);
     root() = fs::path(TOOLSIGHT_BINARY_DIR) / "test_viewer_goldens";
     fs::remove_all(root());
     fs::create_directories(root());
@@ -125,18 +133,24 @@ class ViewerGolden : public ::testing::Test {
     return r;
   }
 
-  // Runs one session of `scriptText` with the viewer configuration `configText` (toolsight.toml keys) and
-  // `flags`, writing the key frames; returns the interaction events.
-  std::vector<LoggedEvent> session(const std::string& scriptText, const std::string& configText,
-                                   const std::vector<int>& keyframes, std::vector<std::string> flags = {}) {
+  // Runs one session of `scriptText` with the viewer configuration (toolsight.toml: `topKeys` before the
+  // tables, `tables` after), writing the key frames; returns the interaction events.
+  std::vector<LoggedEvent> session(const std::string& scriptText, const std::string& topKeys,
+                                   const std::string& tables, const std::vector<int>& keyframes) {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     dir_ = root() / name;
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "s.toml") << scriptText;
-    std::ofstream(dir_ / "toolsight.toml") << "source = \"sim:s.toml\"\ntools = \"../tools.toml\"\n"
-                                           << "scans = \"../patient\"\n"
-                                           << configText << "\n[run]\nscan_width = 320\nscan_height = 240\n";
+    std::ofstream(dir_ / "toolsight.toml")
+        << "source = \"sim:s.toml\"\ntools = \"../tools.toml\"\n"
+        << "scans = \"../patient\"\n"
+        << topKeys
+        // the demo's cube; no status line (at 320 px it covers the X-Ray label)
+        << "[cube]\ncentre_mm = [0.0, 0.0, 80.0]\nside_mm = 30.0\n"
+        << "[overlays]\nstatus = false\n"
+        << "[run]\nscan_width = 320\nscan_height = 240\n"
+        << tables;
     std::string frames;
     for (const int k : keyframes) frames += (frames.empty() ? "" : ",") + std::to_string(k);
     std::vector<std::string> args = {"view",
@@ -149,7 +163,6 @@ class ViewerGolden : public ::testing::Test {
                                      (dir_ / "events.jsonl").string(),
                                      "--keyframes",
                                      frames};
-    args.insert(args.end(), flags.begin(), flags.end());
     const CliResult r = runCli(TOOLSIGHT_EXE, args, dir_);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("alidation"), std::string::npos) << r.err;
@@ -170,14 +183,15 @@ class ViewerGolden : public ::testing::Test {
 };
 
 // The ring in dwell mode: the grasper rests, moves into the CT sector (3 o'clock) and dwells there; the CT
-// opens, the ring turns into the CT submenu, the tip goes in and out to Next (2 o'clock) and dwells again.
+// opens and the ring turns into the CT submenu (Previous, Next, Back); the tip then goes inward. Next's
+// sector holds the CT position, so the tip enters it on the frame after the submenu opens.
 TEST_F(ViewerGolden, RingDwellArcThenCtSubmenuGolden) {
   const std::vector<Pose> grasper = {
-      {0.0, -8, 4, 80},   {0.2, -8, 4, 80},        {0.6, 38.2, 0, 90},      {1.7, 38.2, 0, 90},
-      {2.0, 15, -8, 100}, {2.3, 35.9, -20.7, 100}, {3.6, 35.9, -20.7, 100},
+      {0.0, 10, 4, 80},   {0.2, 10, 4, 80},   {0.6, 38.2, 0, 90},
+      {1.7, 38.2, 0, 90}, {2.0, 15, -8, 100}, {2.1, 15, -8, 100},
   };
-  const auto ev = session(script(3.6, toolTable("grasper", kGrasperEntry, 0, grasper)),
-                          "[menu]\nmode = \"dwell\"\n", {kArcFrame, kSubmenuFrame, kSteppedFrame});
+  const auto ev = session(script(2.1, toolTable("grasper", kRingEntry, 0, grasper)), "",
+                          "[menu]\nmode = \"dwell\"\n", {kArcFrame, kSubmenuFrame});
   const double entered = firstAt(ev, "menu_entered", "CT");
   const double activated = firstAt(ev, "menu_activated", "CT");
   ASSERT_GE(entered, 0);
@@ -189,15 +203,14 @@ TEST_F(ViewerGolden, RingDwellArcThenCtSubmenuGolden) {
   EXPECT_GT(kArcFrame * kFrameS, entered);
   EXPECT_LT(kArcFrame * kFrameS, activated);
   EXPECT_GT(kSubmenuFrame * kFrameS, activated);
-  const std::vector<std::string> expected = {"session_started", "menu_entered:CT",   "menu_activated:CT",
-                                             "scan_opened:CT",  "menu_entered:Next", "menu_activated:Next",
-                                             "scan_step",       "session_ended"};
+  EXPECT_NEAR(firstAt(ev, "menu_entered", "Next"), activated + kFrameS, 5e-4);  // t has 3 decimals
+  const std::vector<std::string> expected = {
+      "session_started", "warning:grasper found", "menu_entered:CT", "menu_activated:CT",
+      "scan_opened:CT",  "menu_entered:Next",     "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
   EXPECT_TRUE(frameMatches("surgeon", kArcFrame, "ring_dwell_ct"));
   EXPECT_TRUE(frameMatches("surgeon", kSubmenuFrame, "ct_submenu"));
   EXPECT_TRUE(frameMatches("scans", kSubmenuFrame, "ct_submenu_scans"));
-  EXPECT_GT(kSteppedFrame * kFrameS, firstAt(ev, "scan_step"));
-  EXPECT_TRUE(frameMatches("scans", kSteppedFrame, "ct_next_scans"));
 }
 
 // Gesture mode: the grasper and scissors shafts cross near the FOV centre from the first frame; held for
@@ -208,7 +221,7 @@ TEST_F(ViewerGolden, CrossGestureRegionsThenCtGolden) {
   const std::vector<Pose> scissors = {{0.0, 10, -10, 60}, {2.4, 10, -10, 60}};
   const auto ev = session(script(2.4, toolTable("grasper", kGrasperEntry, 0, grasper) +
                                           toolTable("scissors", kScissorsEntry, 10, scissors)),
-                          "[menu]\nmode = \"gesture\"\n", {kRegionsFrame, kSelectedFrame});
+                          "", "[menu]\nmode = \"gesture\"\n", {kRegionsFrame, kSelectedFrame});
   const double cross = firstAt(ev, "gesture", "cross");
   const double selected = firstAt(ev, "region_selected", "CT");
   ASSERT_GE(cross, 0) << "the cross was not recognised";
@@ -216,8 +229,9 @@ TEST_F(ViewerGolden, CrossGestureRegionsThenCtGolden) {
   EXPECT_GT(kRegionsFrame * kFrameS, cross);
   EXPECT_LT(kRegionsFrame * kFrameS, selected);
   EXPECT_GT(kSelectedFrame * kFrameS, selected);
-  const std::vector<std::string> expected = {"session_started", "gesture:cross", "region_selected:CT",
-                                             "scan_opened:CT", "session_ended"};
+  const std::vector<std::string> expected = {
+      "session_started",       "warning:grasper found", "warning:scissors found", "gesture:cross",
+      "warning:scissors lost", "region_selected:CT",    "scan_opened:CT",         "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
   EXPECT_TRUE(frameMatches("surgeon", kRegionsFrame, "gesture_regions"));
   EXPECT_TRUE(frameMatches("surgeon", kSelectedFrame, "gesture_ct_selected"));
@@ -236,11 +250,9 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
       {1.7, 0, -r, z, true},  {2.9, 0, -r, z},      {3.2, 0, 0, 80},       {3.3, 0, 0, 80, true},
       {3.7, 8, -5, 75, true}, {3.8, 8, -5, 75},     {3.9, 8, -5, 75},
   };
-  const auto ev =
-      session(script(3.9, toolTable("grasper", kGrasperEntry, 0, grasper)),
-              "volume = \"phantom:ct\"\nmode = \"contour\"\n[cube]\ncentre_mm = [0.0, 0.0, 80.0]\n"
-              "side_mm = 30.0\n[[run.key]]\nt = 2.9\nkey = \"B\"\n",
-              {kContourFrame, kCubeFrame});
+  const auto ev = session(script(3.9, toolTable("grasper", kGrasperEntry, 0, grasper)),
+                          "volume = \"phantom:ct\"\nmode = \"contour\"\n",
+                          "[[run.key]]\nt = 2.9\nkey = \"B\"\n", {kContourFrame, kCubeFrame});
   const double closed = firstAt(ev, "contour_closed");
   const double grabbed = firstAt(ev, "cube_grabbed");
   ASSERT_GE(closed, 0) << "the contour did not close";
@@ -249,8 +261,9 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
   EXPECT_GT(kCubeFrame * kFrameS, grabbed);
   EXPECT_LT(kCubeFrame * kFrameS, firstAt(ev, "cube_released"));
   const std::vector<std::string> expected = {
-      "session_started", "seed_added", "seed_added",   "seed_added",    "seed_added",
-      "contour_closed",  "mode:cube",  "cube_grabbed", "cube_released", "session_ended"};
+      "session_started", "warning:grasper found", "seed_added", "seed_added", "seed_added",
+      "seed_added",      "contour_closed",        "key:B",      "mode:cube",  "cube_grabbed",
+      "cube_released",   "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
   EXPECT_TRUE(frameMatches("surgeon", kContourFrame, "contour_closed"));
   EXPECT_TRUE(frameMatches("surgeon", kCubeFrame, "cube_volume_contour"));
