@@ -270,3 +270,40 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
 }
 
 }  // namespace
+
+namespace {
+
+// --keyframes is checked before anything runs: one line, exit 2, nothing written.
+TEST(ViewKeyframes, BadKeyframesAreOneLineAndNothingIsWritten) {
+  const fs::path dir = fs::path(TOOLSIGHT_BINARY_DIR) / "test_viewer_goldens_flags";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "tools.toml") << kTools;
+  std::ofstream(dir / "s.toml") << script(0.5, toolTable("grasper", kGrasperEntry, 0, {{0.0, 10, 4, 80}}));
+  const std::string bad = "error: --keyframes: expected increasing frame numbers N,N,... from 0, got ";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--keyframes", "5,3"}, bad + "'5,3'\n"},
+      {{"--keyframes", "x"}, bad + "'x'\n"},
+      {{"--keyframes", "3,"}, bad + "'3,'\n"},
+      {{"--keyframes", "10", "--frames", "10"},
+       "error: --keyframes: frame 10 is not within --frames 10 (frames are numbered from 0)\n"},
+      {{"--keyframes", "10", "--no-video"},
+       "error: --keyframes: needs --headless with its video outputs (not --no-video)\n"},
+  };
+  for (const auto& [extra, err] : cases) {
+    std::vector<std::string> args = {"view",
+                                     "sim:" + (dir / "s.toml").string(),
+                                     "--tools",
+                                     (dir / "tools.toml").string(),
+                                     "--headless",
+                                     "--out",
+                                     (dir / "out").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = runCli(TOOLSIGHT_EXE, args, dir);
+    EXPECT_EQ(r.status, 2) << extra[1];
+    EXPECT_EQ(r.err, err);
+    EXPECT_FALSE(fs::exists(dir / "out")) << extra[1];
+  }
+}
+
+}  // namespace
