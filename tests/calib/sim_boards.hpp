@@ -8,8 +8,8 @@
 
 #include "app/calib/board.hpp"
 #include "app/camera/camera_file.hpp"
-#include "app/sim/motion_script.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/sim/motion_script.hpp"
 #include "board_renderer.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
@@ -34,7 +34,7 @@ sim::Prop whiteBackground(double depth_mm);
 // The truth camera as the simulator's intrinsics; `fov`: the scope's disc (none: the
 // simulator's default, here a rectangular camera via fov_radius = 2).
 camera::CameraModel simCamera(const camera::CameraModel& truth,
-                                   std::optional<camera::FovCircle> fov = std::nullopt);
+                              std::optional<camera::FovCircle> fov = std::nullopt);
 
 // One frame (noise sigma 2, vignetting, inverse-square light of unit intensity at
 // `light_mm`) of `props` seen by `camera`.

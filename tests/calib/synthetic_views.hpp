@@ -27,7 +27,8 @@ BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, 
                         double rx_deg, double ry_deg, double rz_deg);
 
 // 12 poses across the image, tilted up to 30°, scaled so the board is ~1/3 of the image.
-std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam, double depth_scale);
+std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam,
+                                     double depth_scale);
 
 BoardRenderOptions noisyOptions(std::uint32_t seed);
 

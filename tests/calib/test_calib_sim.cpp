@@ -34,8 +34,6 @@ class SimCalibration : public ts::testing::VulkanTest {
       auto image = testing::renderProps(ctx(), cam, testing::boardProps(board, poses[i]),
                                         poses[i].translation[2], 100 + static_cast<std::uint32_t>(i));
       ASSERT_TRUE(image.ok()) << image.message();
-      if (std::getenv("TS_DUMP"))
-        cv::imwrite("/tmp/sim" + std::string(name) + "_" + std::to_string(i) + ".png", *image);
       ASSERT_TRUE(views.add("view" + std::to_string(i), *image).ok());
     }
     std::printf("%s: board found in %zu of %zu simulated views\n", name, views.views().size(), poses.size());

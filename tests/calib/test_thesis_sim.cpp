@@ -32,8 +32,8 @@ BoardSpec thesisGrid() { return {PatternKind::Circles, 6, 4, 5.0, 0.3}; }
 // projection of its centre under perspective and distortion; the blob detector
 // finds the centroid), the same 4 adjacent pairs nearest `centre`, f = Δpx·Z/Δmm.
 // Its gap to the truth is the method's own error (no distortion model, the tilt).
-double methodFocal(const BoardSpec& grid, const BoardPose& pose, const camera::CameraModel& cam, cv::Point2d centre,
-                   double z) {
+double methodFocal(const BoardSpec& grid, const BoardPose& pose, const camera::CameraModel& cam,
+                   cv::Point2d centre, double z) {
   const auto object = testing::liftedBoardPoints(grid);
   const double r = grid.dot_radius_fraction * grid.square_mm;
   cv::Vec3d rvec;

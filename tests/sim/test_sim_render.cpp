@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/sim/simulator.hpp"
+#include "test_camera.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace ts::sim {
@@ -23,15 +24,7 @@ vision::ToolSpec blueTool() {
   return s;
 }
 
-camera::CameraModel camera(int w, int h) {
-  camera::CameraModel c;
-  c.width = w;
-  c.height = h;
-  c.fx = c.fy = 500.0 * w / 640.0;
-  c.cx = (w - 1) / 2.0;
-  c.cy = (h - 1) / 2.0;
-  return c;
-}
+camera::CameraModel camera(int w, int h) { return ts::testing::testCamera(w, h); }
 
 MotionScript staticScript(int w, int h, const Eigen::Vector3d& tip, const Eigen::Vector3d& entry) {
   MotionScript s;

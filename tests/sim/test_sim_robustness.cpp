@@ -41,7 +41,6 @@ Tracked render(gfx::Context& ctx, const MotionScript& s, std::vector<cv::Mat>* k
     if (!f.ok()) return run;
     run.states.push_back(tracker.process(f->image, f->index, f->timeMs));
     if (keep) keep->push_back(f->image);
-    if (std::getenv("TS_DUMP")) cv::imwrite("/tmp/robust_" + std::to_string(i) + ".png", f->image);
     f->image.release();
     run.frames.push_back(std::move(*f));
   }
@@ -128,10 +127,6 @@ TEST_F(SimRobustness, PartialOcclusionByTheOtherTool) {
       EXPECT_LT((b.positionMm - bTruth).norm(), 1.0) << "frame " << f;
     }
     if (f + 5 >= run.frames.size() && g.visible) ++visibleAfter;
-    if (std::getenv("TS_DEBUG")) {
-      std::printf("%zu green %d %d err %.3f | blue %d %d err %.3f\n", f, g.visible, g.measured,
-                  (g.positionMm - gTruth).norm(), b.visible, b.measured, (b.positionMm - bTruth).norm());
-    }
   }
   std::printf("occlusion: green unmeasured in %d of %zu frames, worst visible error %.3f mm (blue %.3f mm)\n",
               hiddenFrames, run.frames.size(), worst, worstBlue);

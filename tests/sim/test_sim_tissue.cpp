@@ -58,7 +58,6 @@ TEST_F(SimTissue, NoFalseDetectionOnThreeHundredFrames) {
       falseVisible += st.visible ? 1 : 0;
       falseMeasured += st.measured ? 1 : 0;
     }
-    if (i == 0 && std::getenv("TS_DUMP")) cv::imwrite("/tmp/robust_tissue.png", image);
     if (i % 30 == 0) {
       cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);  // H 0-180 (half degrees), S, V 0-255
       cv::inRange(hsv, cv::Scalar(100, 64, 40), cv::Scalar(125, 128, 255), mask);  // 200-250 deg, S 0.25-0.5

@@ -15,22 +15,16 @@
 #include "app/report/tracking_protocol.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
+#include "position_errors.hpp"
+#include "test_camera.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace ts::sim {
 namespace {
 
 struct DepthErrors {
-  int depth = 0, n = 0, lost = 0;
-  double mx = 0, my = 0, mz = 0, sx = 0, sy = 0, sz = 0;
-  std::vector<double> absZ;
-  double rms(double s) const { return n ? std::sqrt(s / n) : 0; }
-  double medianAbsZ() const {
-    if (absZ.empty()) return 0;
-    std::vector<double> v = absZ;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  }
+  int depth = 0, lost = 0;
+  ts::testing::PositionErrors errors;  // of the poses acquired
 };
 
 // Asserted on the table 2.1 protocol: the targets, RMS z <= 0.5 mm and RMS
@@ -43,9 +37,9 @@ constexpr double kTargetXY = 0.25;
 void expectTargets(const std::vector<DepthErrors>& rows) {
   for (const auto& e : rows) {
     EXPECT_EQ(e.lost, 0) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sz), kTargetZ) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sx), kTargetXY) << "depth " << e.depth;
-    EXPECT_LE(e.rms(e.sy), kTargetXY) << "depth " << e.depth;
+    EXPECT_LE(e.errors.rms().z(), kTargetZ) << "depth " << e.depth;
+    EXPECT_LE(e.errors.rms().x(), kTargetXY) << "depth " << e.depth;
+    EXPECT_LE(e.errors.rms().y(), kTargetXY) << "depth " << e.depth;
   }
 }
 
@@ -115,26 +109,13 @@ std::vector<DepthErrors> runPoses(gfx::Context& ctx, const camera::CameraModel& 
     std::vector<vision::ToolState> st;
     for (int k = 0; k < 3; ++k) {
       const cv::Mat img = (*sim)->expose(*radiance, frame++);
-      if (k == 0 && std::getenv("TS_DUMP"))
-        cv::imwrite("/tmp/simtrack_" + std::to_string(frame) + ".png", img);
       st = tracker.process(img, k, k * 1000.0 / 30.0);
     }
     if (!st[0].visible) {
       ++e.lost;
       continue;
     }
-    const Eigen::Vector3d d = st[0].positionMm - truth.positionMm;
-    if (std::getenv("TS_DEBUG"))
-      std::fprintf(stderr, "z %d px %.2f %.2f truth %.2f %.2f breadth %.3f truth %.3f err %.3f %.3f %.3f\n",
-                   p.depth, st[0].pixel.x(), st[0].pixel.y(), truth.pixel.x(), truth.pixel.y(),
-                   st[0].breadthPx, truth.breadthPx, d.x(), d.y(), d.z());
-    e.mx += d.x(), e.my += d.y(), e.mz += d.z();
-    e.sx += d.x() * d.x(), e.sy += d.y() * d.y(), e.sz += d.z() * d.z();
-    e.absZ.push_back(std::abs(d.z()));
-    ++e.n;
-  }
-  for (auto& e : out) {
-    if (e.n) e.mx /= e.n, e.my /= e.n, e.mz /= e.n;
+    e.errors.add(st[0].positionMm - truth.positionMm);
   }
   return out;
 }
@@ -159,20 +140,14 @@ std::vector<DepthErrors> runProtocol(gfx::Context& ctx, const camera::CameraMode
 
 void print(const char* title, const std::vector<DepthErrors>& rows) {
   std::printf("%s\ndepth  n lost  mean_x  mean_y  mean_z   rms_x  rms_y  rms_z  med|z|  (mm)\n", title);
-  for (const auto& e : rows)
-    std::printf("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f %6.3f\n", e.depth, e.n, e.lost, e.mx, e.my,
-                e.mz, e.rms(e.sx), e.rms(e.sy), e.rms(e.sz), e.medianAbsZ());
+  for (const auto& e : rows) {
+    const Eigen::Vector3d mean = e.errors.mean(), rms = e.errors.rms();
+    std::printf("%5d %2d %4d %7.3f %7.3f %7.3f %7.3f %6.3f %6.3f %6.3f\n", e.depth, e.errors.count(), e.lost,
+                mean.x(), mean.y(), mean.z(), rms.x(), rms.y(), rms.z(), e.errors.medianAbsZ());
+  }
 }
 
-camera::CameraModel camera640() {
-  camera::CameraModel c;
-  c.fx = c.fy = 500;
-  c.cx = 319.5;
-  c.cy = 239.5;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+camera::CameraModel camera640() { return ts::testing::testCamera(); }
 
 // The tool as the tracker's own analytic renderer draws it: no jaws, the shaft
 // ends just past the strip.

@@ -47,7 +47,6 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
   auto sim = Simulator::create(ctx(), s, specs(), camera::defaultCamera(640, 480));
   ASSERT_TRUE(sim.ok()) << sim.message();
   tv::ToolTracker tracker((*sim)->camera(), specs());
-  const bool debug = std::getenv("TS_DEBUG") != nullptr;
   int trusted = 0, wrong = 0, truthVisible = 0, mostlySeen = 0, mostlySeenTrusted = 0;
   for (int i = 0; i < (*sim)->frameCount(); ++i) {
     auto f = (*sim)->frame(i);
@@ -63,12 +62,6 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
       mostlySeen += mostly ? 1 : 0;
       mostlySeenTrusted += mostly && st.trusted() ? 1 : 0;
       const Eigen::Vector3d e = st.positionMm - truth->positionMm;
-      if (debug) {
-        std::printf(
-            "%2d %-8s vis %d meas %d trusted %d flags %-20s conf %.2f err %6.2f %6.2f %6.2f seen %.2f\n", i,
-            st.tool.c_str(), st.visible, st.measured, st.trusted(), tv::flagNames(st.flags).c_str(),
-            st.confidence, e.x(), e.y(), e.z(), truth->visibleFraction);
-      }
       if (!st.trusted()) continue;
       ++trusted;
       const bool bad = std::abs(e.z()) > 3.0 || std::abs(e.x()) > 1.0 || std::abs(e.y()) > 1.0;

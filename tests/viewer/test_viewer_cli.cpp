@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../support/cli_run.hpp"
+#include "../support/view_folder.hpp"
 
 namespace {
 
@@ -14,10 +14,6 @@ namespace fs = std::filesystem;
 using ts::testing::CliResult;
 using ts::testing::readWholeFile;
 using ts::testing::runCli;
-
-const char* const kTools =
-    "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\nmin_saturation = 0.5\n"
-    "min_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
 
 // 640x480 at 30 fps: the default camera (fx 500 px) and FOV circle (radius 0.48 x 480 px);
 // the ring band's middle, 0.92 of the radius, is 38.2 mm off the axis at a depth of 90 mm.
@@ -41,20 +37,9 @@ std::vector<nlohmann::json> readEvents(const fs::path& file) {
   return out;
 }
 
-class ViewCli : public ::testing::Test {
+class ViewCli : public ts::testing::ViewFolder {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(TOOLSIGHT_BINARY_DIR) / "test_viewer_cli" / info->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "tools.toml") << kTools;
-  }
-  CliResult view(std::vector<std::string> args) {
-    args.insert(args.begin(), "view");
-    return runCli(TOOLSIGHT_EXE, args, dir_);
-  }
-  fs::path dir_;
+  ViewCli() : ViewFolder("test_viewer_cli") {}
 };
 
 TEST_F(ViewCli, ACameraThatDoesNotExistIsOneLineAndNothingIsWritten) {

@@ -126,5 +126,32 @@ TEST(StageStats, NearestRankPercentiles) {
   EXPECT_EQ(percentiles({}).count, 0u);
 }
 
+TEST(StageStats, ReservoirIsExactBelowItsCapacity) {
+  SampleReservoir r(200);
+  for (int i = 100; i >= 1; --i) r.add(i);
+  const Percentiles p = r.percentiles();
+  EXPECT_DOUBLE_EQ(p.median, 50);
+  EXPECT_DOUBLE_EQ(p.p99, 99);
+  EXPECT_EQ(p.count, 100u);
+}
+
+// An hours-long session: memory stays at the capacity, count and max cover
+// every sample, and the percentiles of the uniform subset stay close to the
+// true ones (samples 1..100000 in a scrambled order: median 50000, p99 99000).
+TEST(StageStats, ReservoirStaysBoundedAndRepresentative) {
+  SampleReservoir r(4096);
+  r.reserve(1'000'000);
+  EXPECT_EQ(r.kept().capacity(), 4096u);
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) r.add(1 + (static_cast<long long>(i) * 7919) % n);
+  EXPECT_EQ(r.kept().size(), 4096u);
+  EXPECT_EQ(r.kept().capacity(), 4096u);
+  const Percentiles p = r.percentiles();
+  EXPECT_EQ(p.count, static_cast<std::size_t>(n));
+  EXPECT_DOUBLE_EQ(p.max, n);
+  EXPECT_NEAR(p.median, 50000, 2500);  // ~3 standard errors of a 4096-sample median
+  EXPECT_NEAR(p.p99, 99000, 600);
+}
+
 }  // namespace
 }  // namespace ts::viewer

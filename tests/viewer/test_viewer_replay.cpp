@@ -13,7 +13,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "../support/cli_run.hpp"
+#include "../support/view_folder.hpp"
 
 namespace {
 
@@ -21,10 +21,6 @@ namespace fs = std::filesystem;
 using ts::testing::CliResult;
 using ts::testing::readWholeFile;
 using ts::testing::runCli;
-
-const char* const kTools =
-    "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\nmin_saturation = 0.5\n"
-    "min_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
 
 // One keyframe of the grasper (the shaft's entry point fixed), button 2 never pressed.
 std::string keyframe(const char* t, const char* tip, bool button1) {
@@ -66,22 +62,14 @@ std::string withoutWallClock(const std::string& line) {
   return e.dump();
 }
 
-class ViewReplay : public ::testing::Test {
+class ViewReplay : public ts::testing::ViewFolder {
  protected:
+  ViewReplay() : ViewFolder("test_viewer_replay") {}
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(TOOLSIGHT_BINARY_DIR) / "test_viewer_replay" / info->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "tools.toml") << kTools;
+    ViewFolder::SetUp();
     std::ofstream(dir_ / "s.toml") << script();
     std::ofstream(dir_ / "toolsight.toml") << kConfig;
   }
-  CliResult view(std::vector<std::string> args) {
-    args.insert(args.begin(), "view");
-    return runCli(TOOLSIGHT_EXE, args, dir_);
-  }
-  fs::path dir_;
 };
 
 TEST_F(ViewReplay, AReplayWritesTheSameEventsAndFramesAsTheRecordedSession) {

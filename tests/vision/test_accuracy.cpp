@@ -8,10 +8,11 @@
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
-#include "test_camera.hpp"
 #include "analytic_endoscope.hpp"
 #include "app/vision/blob_detector.hpp"
 #include "app/vision/marker_measurement.hpp"
+#include "position_errors.hpp"
+#include "test_camera.hpp"
 
 namespace tv = ts::vision;
 
@@ -29,30 +30,6 @@ tv::ToolSpec blueTool() {
   return s;
 }
 
-// Distance between the two true silhouette lines at the tip's image, px
-// (normalised undistorted coordinates x fx): the tangent planes through the
-// camera centre have normals n = (r/D) p^ + /- sqrt(1 - (r/D)^2) (a x p^),
-// p the axis point's offset perpendicular to the axis, D = |p|.
-double trueBreadthPx(const tv::testing::AnalyticTool& t, const ts::camera::CameraModel& cam) {
-  const Eigen::Vector3d a = t.towardsEntry.normalized();
-  const Eigen::Vector3d pp = t.tip - a * t.tip.dot(a);
-  const double dd = pp.norm(), r = 0.5 * t.diameterMm;
-  const Eigen::Vector3d ph = pp / dd, q = a.cross(ph);
-  const Eigen::Vector3d x{t.tip.x() / t.tip.z(), t.tip.y() / t.tip.z(), 1.0};
-  double sum = 0;
-  for (double sign : {-1.0, 1.0}) {
-    const Eigen::Vector3d n = (r / dd) * ph + sign * std::sqrt(1 - r * r / (dd * dd)) * q;
-
-    sum += std::abs(n.dot(x)) / std::hypot(n.x(), n.y());
-  }
-  return sum * cam.fx;
-}
-
-struct Errors {
-  double sx = 0, sy = 0, sz = 0, mz = 0;
-  int n = 0, failed = 0;
-};
-
 struct DepthRow {
   int depth = 0;
   double meanZ = 0, rmsX = 0, rmsY = 0, rmsZ = 0;
@@ -68,7 +45,8 @@ std::vector<DepthRow> runTable(const ts::camera::CameraModel& cam, const std::ve
   std::vector<DepthRow> rows;
   std::printf("depth  n  mean_z   rms_x  rms_y  rms_z  (mm)   thesis: z 2-3, x/y 1-1.5\n");
   for (int depth : depths) {
-    Errors e;
+    ts::testing::PositionErrors e;
+    int failed = 0;
     const double step = std::min(10.0, 0.2 * depth);
     for (int gy = -1; gy <= 1; ++gy) {
       for (int gx = -1; gx <= 1; ++gx) {
@@ -80,14 +58,10 @@ std::vector<DepthRow> runTable(const ts::camera::CameraModel& cam, const std::ve
         t.towardsEntry = {-1.0, -0.6, -0.5};
         sc.tools.push_back(t);
         const cv::Mat img = tv::testing::renderAnalytic(sc);
-        if (std::getenv("TS_DUMP"))
-          cv::imwrite("/tmp/acc_" + std::to_string(depth) + "_" + std::to_string(gx) + "_" +
-                          std::to_string(gy) + ".png",
-                      img);
         std::vector<tv::Blob> blobs;
         det.detect(img, cv::Rect(0, 0, img.cols, img.rows), 1, blobs);
         if (blobs.empty()) {
-          ++e.failed;
+          ++failed;
           continue;
         }
         const tv::Blob* best = &blobs[0];
@@ -95,39 +69,21 @@ std::vector<DepthRow> runTable(const ts::camera::CameraModel& cam, const std::ve
           if (b.area > best->area) best = &b;
         const tv::MarkerMeasurement m = tv::measureMarker(img, *best, spec, cam);
         if (!m.ok) {
-          ++e.failed;
+          ++failed;
           continue;
         }
         const Eigen::Vector3d d = m.positionMm - t.tip;
-        if (std::getenv("TS_DEBUG"))
-          std::printf("  z %d (%d,%d) breadth %.3f truth %.3f err %.3f %.3f %.3f strip %.3f\n", depth, gx, gy,
-                      m.breadthPx, trueBreadthPx(t, cam), d.x(), d.y(), d.z(), m.stripWidthMm);
-        if (std::getenv("TS_DEBUG"))
-          std::printf("     axis err %.2f deg  along %.3f ray %.3f\n",
-                      std::acos(std::min(1.0, m.axis.dot(t.towardsEntry.normalized()))) * 180 / CV_PI,
-                      d.dot(t.towardsEntry.normalized()), d.dot(t.tip.normalized()));
-        if (std::getenv("TS_DEBUG")) {
-          const Eigen::Vector3d a = t.towardsEntry.normalized();
-          const Eigen::Vector3d ax = t.tip + a * a.dot(m.positionMm - t.tip);
-          std::printf("     true axis pt near pos %.3f %.3f %.3f\n", ax.x(), ax.y(), ax.z());
-        }
-        e.sx += d.x() * d.x();
-        e.sy += d.y() * d.y();
-        e.sz += d.z() * d.z();
-        e.mz += d.z();
-        ++e.n;
+        e.add(d);
       }
     }
     DepthRow r;
     r.depth = depth;
-    r.n = e.n;
-    r.failed = e.failed;
-    if (e.n > 0) {
-      r.meanZ = e.mz / e.n;
-      r.rmsX = std::sqrt(e.sx / e.n);
-      r.rmsY = std::sqrt(e.sy / e.n);
-      r.rmsZ = std::sqrt(e.sz / e.n);
-    }
+    r.n = e.count();
+    r.failed = failed;
+    r.meanZ = e.mean().z();
+    r.rmsX = e.rms().x();
+    r.rmsY = e.rms().y();
+    r.rmsZ = e.rms().z();
     std::printf("%5d %2d %7.3f %6.3f %6.3f %6.3f\n", depth, r.n, r.meanZ, r.rmsX, r.rmsY, r.rmsZ);
     rows.push_back(r);
   }
@@ -181,8 +137,7 @@ RandomResult runRandom(const ts::camera::CameraModel& cam, int count, std::uint3
   tv::BlobDetector det(cls, *cam.fov);
   cv::RNG rng(seed);
   RandomResult out;
-  double sx = 0, sy = 0, sz = 0, szn = 0, szf = 0;
-  int nn = 0, nf = 0;
+  ts::testing::PositionErrors all, near, far;  // near: 30-65 mm, far: 65-100 mm
   for (int i = 0; i < count; ++i) {
     const double depth = rng.uniform(30.0, 100.0);
     const double rad = 0.8 * cam.fov->radius * std::sqrt(rng.uniform(0.0, 1.0));
@@ -212,23 +167,15 @@ RandomResult runRandom(const ts::camera::CameraModel& cam, int count, std::uint3
       continue;
     }
     const Eigen::Vector3d d = m.positionMm - t.tip;
-    if (std::getenv("TS_DEBUG"))
-      std::printf("  random %2d px %.0f %.0f z %.1f theta %.0f err %.3f %.3f %.3f\n", i, px.x(), px.y(),
-                  depth, theta * 180 / CV_PI, d.x(), d.y(), d.z());
-    sx += d.x() * d.x();
-    sy += d.y() * d.y();
-    sz += d.z() * d.z();
-    (depth < 65 ? szn : szf) += d.z() * d.z();
-    ++(depth < 65 ? nn : nf);
-    ++out.n;
+    all.add(d);
+    (depth < 65 ? near : far).add(d);
   }
-  if (out.n) {
-    out.rmsX = std::sqrt(sx / out.n);
-    out.rmsY = std::sqrt(sy / out.n);
-    out.rmsZ = std::sqrt(sz / out.n);
-  }
-  if (nn) out.rmsZNear = std::sqrt(szn / nn);
-  if (nf) out.rmsZFar = std::sqrt(szf / nf);
+  out.n = all.count();
+  out.rmsX = all.rms().x();
+  out.rmsY = all.rms().y();
+  out.rmsZ = all.rms().z();
+  out.rmsZNear = near.rms().z();
+  out.rmsZFar = far.rms().z();
   std::printf("random poses: n %d failed %d  RMS x %.3f y %.3f z %.3f (z 30-65 mm %.3f, 65-100 mm %.3f)\n",
               out.n, out.failed, out.rmsX, out.rmsY, out.rmsZ, out.rmsZNear, out.rmsZFar);
   return out;

@@ -11,6 +11,7 @@
 #include "analytic_endoscope.hpp"
 #include "app/report/tracking_protocol.hpp"
 #include "app/vision/tool_tracker.hpp"
+#include "test_camera.hpp"
 
 namespace tv = ts::vision;
 
@@ -22,8 +23,7 @@ struct Still {
 };
 
 std::vector<Still> gridStills() {
-  ts::camera::CameraModel cam;
-  cam.fov = ts::camera::FovCircle{319.5, 239.5, 236};
+  const ts::camera::CameraModel cam = ts::testing::scopeCamera();
   std::vector<Still> out;
   for (const int depth : {30, 40, 50, 60, 70, 80, 90, 100}) {
     const double step = std::min(10.0, 0.2 * depth);  // the corners stay in the FOV
@@ -49,8 +49,7 @@ struct Tally {
 };
 
 Tally track(const std::vector<Still>& stills, bool stillsMode) {
-  ts::camera::CameraModel cam;
-  cam.fov = ts::camera::FovCircle{319.5, 239.5, 236};
+  const ts::camera::CameraModel cam = ts::testing::scopeCamera();
   tv::TrackerConfig config;
   config.stills = stillsMode;
   tv::ToolTracker tracker(cam, {ts::report::protocolTool()}, config);

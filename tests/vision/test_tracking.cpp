@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "test_camera.hpp"
 #include "analytic_endoscope.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
+#include "test_camera.hpp"
 
 namespace tv = ts::vision;
 namespace tt = ts::vision::testing;
@@ -196,4 +196,41 @@ TEST(Tracking, ThreadDeliversLatestStates) {
   EXPECT_EQ(st[0].frameIndex, 2);
   EXPECT_TRUE(st[0].visible);
   EXPECT_NEAR(st[0].positionMm.z(), 60.0, 6.0);
+}
+
+// view --predict: a state measured at t = 1.0 s moving at (10, 0, -20) mm/s is
+// drawn on the frame of t = 1.1 s at +1 mm in x, -2 mm in z, its pixel the
+// projection of that point; an invisible state and the frame's own stamps stay.
+TEST(TrackingThread, ExtrapolatedToCarriesTheStatesToTheNewerFrame) {
+  const ts::camera::CameraModel cam = ts::testing::scopeCamera();
+  tv::TrackedFrame measured;
+  measured.index = 30;
+  measured.timeMs = 1000;
+  measured.trackedAtMs = 5;
+  tv::ToolState moving;
+  moving.visible = true;
+  moving.positionMm = {4, -2, 60};
+  moving.velocityMmPerS = {10, 0, -20};
+  moving.pixel = cam.project(moving.positionMm);
+  tv::ToolState lost;
+  lost.positionMm = {1, 1, 50};
+  lost.velocityMmPerS = {100, 0, 0};
+  measured.states = {moving, lost};
+  tv::TrackedFrame newer;
+  newer.index = 33;
+  newer.timeMs = 1100;
+  newer.capturedAtMs = 77;
+  newer.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3));
+  const tv::TrackedFrame out = tv::extrapolatedTo(measured, newer, cam);
+  EXPECT_EQ(out.index, 33);
+  EXPECT_EQ(out.capturedAtMs, 77);
+  EXPECT_EQ(out.trackedAtMs, 5);
+  EXPECT_EQ(out.bgr.data, newer.bgr.data);
+  ASSERT_EQ(out.states.size(), 2u);
+  EXPECT_NEAR((out.states[0].positionMm - Eigen::Vector3d(5, -2, 58)).norm(), 0, 1e-12);
+  const Eigen::Vector2d expected{319.5 + 500 * 5 / 58.0, 239.5 + 500 * -2 / 58.0};  // pinhole, fx 500
+  EXPECT_NEAR((out.states[0].pixel - expected).norm(), 0, 1e-9);
+  EXPECT_EQ(out.states[1].positionMm, lost.positionMm);
+  // Δt <= 0: nothing moves.
+  EXPECT_EQ(tv::extrapolatedTo(measured, measured, cam).states[0].positionMm, moving.positionMm);
 }

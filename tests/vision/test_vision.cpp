@@ -6,8 +6,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "analytic_endoscope.hpp"
-#include "app/vision/blob_detector.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob_detector.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace tv = ts::vision;

@@ -7,10 +7,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app/render/scene_render.hpp"
 #include "app/scanview/scan_view.hpp"
+#include "cli_run.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/window_target.hpp"
 #include "scans/phantom.hpp"
@@ -213,6 +216,40 @@ TEST_F(WindowTest, RenderingWhileIconifiedDoesNotFail) {
   }
   glfwRestoreWindow((*win)->window());
   SUCCEED();
+}
+
+// `toolsight view` as the surgeon runs it: both windows (surgeon view and scan
+// view) open under Xvfb and present for 5 s of the simulated scope (150
+// frames at 30 fps, paced in real time), validation on (any message would
+// make the binary exit 3), and the session ends cleanly with its log.
+TEST_F(WindowTest, ViewerRunsFiveSecondsInTwoWindows) {
+  const std::filesystem::path dir = std::filesystem::path(TOOLSIGHT_BINARY_DIR) / "test-window-view";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tools.toml")
+      << "[[tool]]\nname = \"grasper\"\nrole = \"grasper\"\nhue = [200, 250]\nmin_saturation = 0.5\n"
+         "min_value = 0.12\ndiameter_mm = 5.0\nmarker_width_mm = 2.0\n";
+  std::ofstream(dir / "s.toml")
+      << "duration_s = 5.0\nfps = 30\nwidth = 320\nheight = 240\n[[tool]]\nname = \"grasper\"\n"
+         "keyframes = [\n"
+         "  { t = 0.0, tip = [-8.0, 4.0, 80.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 0.0 },\n"
+         "  { t = 5.0, tip = [10.0, -4.0, 60.0], entry = [-80.0, -50.0, 0.0], jaw_deg = 20.0 },\n]\n";
+  const ts::testing::CliResult r = ts::testing::runCli(
+      TOOLSIGHT_EXE, {"view", "sim:s.toml", "--tools", "tools.toml", "--events", "events.jsonl"}, dir);
+  const std::string out = r.out + r.err;
+  ASSERT_EQ(r.status, 0) << out;
+  EXPECT_EQ(out.find("rendering off-screen"), std::string::npos) << out;
+  std::ifstream in(dir / "events.jsonl");
+  nlohmann::json ended;
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json e = nlohmann::json::parse(line);
+    if (e["type"] == "session_ended") ended = e;
+  }
+  ASSERT_FALSE(ended.is_null()) << out;
+  EXPECT_EQ(ended["frames_captured"], 150) << out;
+  EXPECT_GT(ended["frames_shown"].get<int>(), 0) << out;
+  EXPECT_EQ(ended["late_gpu_allocations"], 0) << out;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -17,17 +17,17 @@ std::string sizeText(cv::Size s) { return std::to_string(s.width) + "x" + std::t
 // cornerSubPix's half window: under half the smallest corner spacing, so a
 // window never reaches a neighbouring corner.
 cv::Size subPixWindow(const std::vector<cv::Point2f>& corners, cv::Size pattern) {
-  double min_d = 1e9;
+  double minD = 1e9;
   for (int i = 0; i < pattern.height; ++i) {
     for (int j = 0; j < pattern.width; ++j) {
       const auto& p = corners[static_cast<std::size_t>(i * pattern.width + j)];
       if (j + 1 < pattern.width)
-        min_d = std::min(min_d, cv::norm(p - corners[static_cast<std::size_t>(i * pattern.width + j + 1)]));
+        minD = std::min(minD, cv::norm(p - corners[static_cast<std::size_t>(i * pattern.width + j + 1)]));
       if (i + 1 < pattern.height)
-        min_d = std::min(min_d, cv::norm(p - corners[static_cast<std::size_t>((i + 1) * pattern.width + j)]));
+        minD = std::min(minD, cv::norm(p - corners[static_cast<std::size_t>((i + 1) * pattern.width + j)]));
     }
   }
-  const int half = std::clamp(static_cast<int>(min_d * 0.4), 2, 11);
+  const int half = std::clamp(static_cast<int>(minD * 0.4), 2, 11);
   return {half, half};
 }
 
@@ -123,10 +123,10 @@ Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views,
                      std::to_string(board.cols) + "x" + std::to_string(board.rows) +
                      "; calibration needs at least " + std::to_string(kMinViews));
   const auto object = boardPoints(board);
-  std::vector<std::vector<cv::Point3f>> object_points(static_cast<std::size_t>(n), object);
-  std::vector<std::vector<cv::Point2f>> image_points;
-  image_points.reserve(static_cast<std::size_t>(n));
-  for (const auto& v : views.views()) image_points.push_back(v.image_points);
+  std::vector<std::vector<cv::Point3f>> objectPoints(static_cast<std::size_t>(n), object);
+  std::vector<std::vector<cv::Point2f>> imagePoints;
+  imagePoints.reserve(static_cast<std::size_t>(n));
+  for (const auto& v : views.views()) imagePoints.push_back(v.image_points);
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
   cv::Mat dist;
   std::vector<cv::Mat> rvecs;
@@ -134,7 +134,7 @@ Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views,
   double rms = 0.0;
   try {
     rms = cv::calibrateCamera(
-        object_points, image_points, views.imageSize(), k, dist, rvecs, tvecs, options.flags,
+        objectPoints, imagePoints, views.imageSize(), k, dist, rvecs, tvecs, options.flags,
         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, DBL_EPSILON));
   } catch (const cv::Exception& e) {
     return makeError("calibrateCamera failed: " + e.err);

@@ -93,7 +93,8 @@ int runSim(const SimArgs& a) {
   // The camera the frames are rendered with, as --calibration reads it: track runs on the output as is.
   // The FOV circle is kept unless it covers the whole frame (a rectangular camera has none).
   camera::CameraModel rendered = s.camera();
-  if (rendered.fov && !(rendered.fov->radius < 0.5 * std::hypot(rendered.width, rendered.height))) rendered.fov.reset();
+  if (rendered.fov && !(rendered.fov->radius < 0.5 * std::hypot(rendered.width, rendered.height)))
+    rendered.fov.reset();
   if (auto st = camera::saveCameraModel(rendered, staged.back().tmp()); !st) {
     return fail(st.message());
   }

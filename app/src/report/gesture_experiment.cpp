@@ -47,8 +47,7 @@ sim::MotionScript baseScript(const GestureExperimentOptions& o, std::uint32_t se
 }
 
 interaction::ToolObservation observe(const vision::ToolState& st, const cv::Mat& image,
-                                     const camera::CameraModel& cam,
-                                     const vision::JawSpreadParams& jaw) {
+                                     const camera::CameraModel& cam, const vision::JawSpreadParams& jaw) {
   interaction::ToolObservation o;
   if (!st.trusted() || st.axis.squaredNorm() < 0.5) return o;
   const Eigen::Vector2d d = cam.project(st.positionMm + kAxisProbeMm * st.axis) - st.pixel;

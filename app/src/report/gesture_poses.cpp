@@ -183,8 +183,7 @@ std::vector<vision::ToolSpec> gestureTools() {
   return {g, s};
 }
 
-std::vector<GesturePose> generateGesturePoses(ToolGesture g, int count,
-                                              const camera::CameraModel& camera,
+std::vector<GesturePose> generateGesturePoses(ToolGesture g, int count, const camera::CameraModel& camera,
                                               const GesturePoseRanges& ranges, std::mt19937& rng) {
   const std::vector<vision::ToolSpec> tools = gestureTools();
   std::vector<GesturePose> out;

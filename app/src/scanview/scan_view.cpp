@@ -32,19 +32,32 @@ std::string prettyDate(const std::string& yyyymmdd) {
 std::array<double, 3> negate(const std::array<double, 3>& v) { return {-v[0], -v[1], -v[2]}; }
 }  // namespace
 
-Status ScanView::open(const scans::CatalogueSeries& entry) {
+Result<ScanContent> readScanContent(const scans::CatalogueSeries& entry) {
+  ScanContent content;
+  content.date = entry.date;
   if (entry.category == scans::Category::Ct || entry.category == scans::Category::Mri) {
     auto v = scans::loadSeriesVolume(entry.files);
     if (!v) return v.error();
-    return openVolume(std::move(v).value(), entry.date);
+    content.volume = std::move(v).value();
+    return content;
   }
-  std::vector<scans::ScanImage> images;
   for (const auto& f : entry.files) {
     auto img = scans::readScanImage(f);
     if (!img) return img.error();
-    images.push_back(std::move(img).value());
+    content.images.push_back(std::move(img).value());
   }
-  return openImages(std::move(images));
+  return content;
+}
+
+Status ScanView::open(const scans::CatalogueSeries& entry) {
+  auto content = readScanContent(entry);
+  if (!content) return content.error();
+  return openContent(std::move(content).value());
+}
+
+Status ScanView::openContent(ScanContent content) {
+  if (content.volume) return openVolume(std::move(*content.volume), std::move(content.date));
+  return openImages(std::move(content.images));
 }
 
 Status ScanView::openVolume(scans::SeriesVolume volume, std::string date) {

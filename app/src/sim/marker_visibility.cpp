@@ -33,10 +33,9 @@ bool hides(const Occluder& o, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-double markerVisibleFraction(const camera::CameraModel& camera,
-                             const std::vector<vision::ToolSpec>& specs, const std::vector<Keyframe>& poses,
-                             std::size_t tool, bool jaws, const ToolGeometry& geometry,
-                             const MarkerVisibilityParams& params) {
+double markerVisibleFraction(const camera::CameraModel& camera, const std::vector<vision::ToolSpec>& specs,
+                             const std::vector<Keyframe>& poses, std::size_t tool, bool jaws,
+                             const ToolGeometry& geometry, const MarkerVisibilityParams& params) {
   std::vector<Occluder> occluders;
   for (std::size_t j = 0; j < poses.size() && j < specs.size(); ++j) {
     const Eigen::Matrix3d R = toolFrame(poses[j].tip, poses[j].entry);

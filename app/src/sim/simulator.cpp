@@ -154,7 +154,7 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
   if (!o.distortion) camera.distortion.clear();
   if (!camera.fov) {
     camera.fov = camera::FovCircle{(camera.width - 1) / 2.0, (camera.height - 1) / 2.0,
-                               o.fovRadiusFrac * std::min(camera.width, camera.height)};
+                                   o.fovRadiusFrac * std::min(camera.width, camera.height)};
   }
   sim->camera_ = camera;
   const int w = camera.width, h = camera.height;

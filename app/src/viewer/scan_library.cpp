@@ -1,5 +1,7 @@
 #include "app/viewer/scan_library.hpp"
 
+#include <chrono>
+
 namespace ts::viewer {
 
 std::optional<scans::Category> categoryFromMenuName(const std::string& name) {
@@ -21,15 +23,50 @@ Result<std::string> ScanLibrary::open(const std::string& category, std::size_t i
   const auto list = entries(category);
   if (index >= list.size()) return makeError(category + ": no entry " + std::to_string(index));
   const scans::CatalogueSeries& s = *list[index];
+  const std::string description = s.description.empty() ? s.modality : s.description;
+  ++request_;
+  if (background_) {
+    readings_.push_back(
+        {request_, std::async(std::launch::async, [entry = s] { return scanview::readScanContent(entry); })});
+    return description;
+  }
   auto st = view_.open(s);
   changed_();
   if (!st) return st.error();
-  return s.description.empty() ? s.modality : s.description;
+  return description;
 }
 
 void ScanLibrary::close() {
+  ++request_;
   view_.close();
   changed_();
+}
+
+std::vector<std::string> ScanLibrary::poll() {
+  std::vector<std::string> failures;
+  for (auto it = readings_.begin(); it != readings_.end();) {
+    if (it->content.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      ++it;
+      continue;
+    }
+    auto content = it->content.get();
+    if (it->request == request_) {
+      Status st = content ? view_.openContent(std::move(content).value()) : Status(content.error());
+      if (!st) {
+        view_.close();
+        failures.push_back(st.message());
+      }
+      changed_();
+    }
+    it = readings_.erase(it);
+  }
+  return failures;
+}
+
+bool ScanLibrary::reading() const {
+  for (const Reading& r : readings_)
+    if (r.request == request_) return true;
+  return false;
 }
 
 }  // namespace ts::viewer

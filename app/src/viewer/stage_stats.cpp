@@ -21,6 +21,27 @@ Percentiles percentiles(std::vector<double> samples) {
   return p;
 }
 
+void SampleReservoir::add(double sample) {
+  max_ = seen_ == 0 ? sample : std::max(max_, sample);
+  ++seen_;
+  if (kept_.size() < capacity_) {
+    kept_.push_back(sample);
+    return;
+  }
+  // Keep the new sample with probability capacity / seen, in a uniform slot.
+  const std::size_t slot = std::uniform_int_distribution<std::size_t>(0, seen_ - 1)(pick_);
+  if (slot < capacity_) kept_[slot] = sample;
+}
+
+void SampleReservoir::reserve(std::size_t samples) { kept_.reserve(std::min(samples, capacity_)); }
+
+Percentiles SampleReservoir::percentiles() const {
+  Percentiles p = viewer::percentiles(kept_);
+  p.count = seen_;
+  p.max = max_;
+  return p;
+}
+
 void StageStats::reserve(std::size_t frames) {
   latencyMs.reserve(frames);
   trackMs.reserve(frames);
@@ -29,8 +50,8 @@ void StageStats::reserve(std::size_t frames) {
 }
 
 std::string StageStats::summary() const {
-  const Percentiles l = percentiles(latencyMs), t = percentiles(trackMs), c = percentiles(composeMs),
-                    r = percentiles(renderMs);
+  const Percentiles l = latencyMs.percentiles(), t = trackMs.percentiles(), c = composeMs.percentiles(),
+                    r = renderMs.percentiles();
   char buf[512];
   std::snprintf(
       buf, sizeof buf,

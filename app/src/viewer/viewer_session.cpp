@@ -13,12 +13,12 @@
 #include <mutex>
 #include <thread>
 
+#include "app/camera/camera_file.hpp"
+#include "app/camera/engine_intrinsics.hpp"
 #include "app/input/key_switch.hpp"
 #include "app/input/switch_spec.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
-#include "app/camera/camera_file.hpp"
-#include "app/camera/engine_intrinsics.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -264,6 +264,7 @@ Status ViewerSession::Impl::setUp() {
   source = std::move(*src);
   // Headless, a file or the simulator is played in lock-step (deterministic); a live source never waits.
   lockstep = config.lockstep || (!windowed && !source.frames->live() && !config.realtime);
+  library.setBackground(!lockstep);  // live: DICOM series are read on a worker
   if (!config.calibration.empty()) {
     auto cam = camera::loadCameraModel(config.calibration);
     if (!cam) return cam.error();
@@ -553,6 +554,7 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
     }
     drainPending(tS);
   }
+  for (const std::string& failure : library.poll()) post("warning", "scan unavailable: " + failure);
   if (volumeLoad.valid() && volumeLoad.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     auto v = volumeLoad.get();
     if (!v) {
@@ -619,10 +621,10 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
   const double t2 = frames::steadyNowMs();
   if (!stale) {
     lastLatencyMs = t2 - frame.capturedAtMs;
-    stats.latencyMs.push_back(lastLatencyMs);
-    stats.composeMs.push_back(t1 - t0);
-    stats.renderMs.push_back(t2 - t1);
-    if (frame.trackedAtMs > 0) stats.trackMs.push_back(frame.trackedAtMs - frame.capturedAtMs);
+    stats.latencyMs.add(lastLatencyMs);
+    stats.composeMs.add(t1 - t0);
+    stats.renderMs.add(t2 - t1);
+    if (frame.trackedAtMs > 0) stats.trackMs.add(frame.trackedAtMs - frame.capturedAtMs);
     ++stats.framesShown;
     summary.streamSeconds = tS;
     if (stats.framesShown == 2) {
@@ -675,6 +677,8 @@ Status ViewerSession::Impl::runThreaded() {
   std::atomic<bool> stop{false}, captureDone{false};
   std::atomic<std::int64_t> lastSubmitted{-1}, captured{0};
   const bool live = source.frames->live();
+  std::mutex newestMutex;  // --predict: the newest captured frame, for the overlays to be carried to
+  vision::TrackedFrame newest;
   std::thread capture([&] {
     const auto start = std::chrono::steady_clock::now();
     double firstMs = -1;
@@ -710,6 +714,13 @@ Status ViewerSession::Impl::runThreaded() {
         continue;
       }
       ++captured;
+      if (config.predict) {
+        std::lock_guard lock(newestMutex);
+        newest.bgr = f.bgr;
+        newest.index = f.index;
+        newest.timeMs = f.timeMs;
+        newest.capturedAtMs = f.capturedAtMs;
+      }
       tracking.submit(f.bgr, f.index, f.timeMs, f.capturedAtMs);
       lastSubmitted = f.index;
       if (config.frames > 0 && captured >= config.frames) break;
@@ -727,7 +738,12 @@ Status ViewerSession::Impl::runThreaded() {
     if (tracking.takeNewer(lastIndex, kTiming.takeTimeoutMs, tf)) {
       if (noSignal) post("warning", "video signal back");
       noSignal = false;
-      if (auto st = show(tf, false); !st) {
+      vision::TrackedFrame drawn;
+      if (config.predict) {  // draw on the newest frame, the states carried to it
+        std::lock_guard lock(newestMutex);
+        if (newest.index > tf.index) drawn = vision::extrapolatedTo(tf, newest, camera);
+      }
+      if (auto st = show(drawn.index > tf.index ? drawn : tf, false); !st) {
         result = st;
         break;
       }
@@ -766,7 +782,8 @@ Status ViewerSession::Impl::runThreaded() {
 }
 
 Result<SessionSummary> ViewerSession::Impl::run() {
-  stats.reserve(static_cast<std::size_t>(std::max<std::int64_t>(config.frames, 1024)));
+  stats.reserve(config.frames > 0 ? static_cast<std::size_t>(config.frames)
+                                  : SampleReservoir::kDefaultCapacity);
   {
     Event e{0, "session_started", {}};
     e.fields["source"] = source.loggedSource.empty() ? config.source : source.loggedSource;
@@ -805,7 +822,7 @@ Result<SessionSummary> ViewerSession::Impl::run() {
     e.fields["dropped_at_display"] = stats.droppedAtDisplay;
     // GPU resources the two renderers created after warm-up: 0 when nothing grows per frame.
     e.fields["late_gpu_allocations"] = surgeon->lateAllocations() + scanRenderer->lateAllocations();
-    const Percentiles l = percentiles(stats.latencyMs);
+    const Percentiles l = stats.latencyMs.percentiles();
     nlohmann::ordered_json timing;  // wall clock: differs between runs
     timing["latency_median_ms"] = round3(l.median);
     timing["latency_p99_ms"] = round3(l.p99);

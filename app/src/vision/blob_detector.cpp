@@ -9,7 +9,8 @@ namespace {
 constexpr int kTile = 16;
 }
 
-BlobDetector::BlobDetector(const ColourClassifier& classifier, camera::FovCircle fov, BlobDetectorOptions options)
+BlobDetector::BlobDetector(const ColourClassifier& classifier, camera::FovCircle fov,
+                           BlobDetectorOptions options)
     : classifier_(classifier), fov_(fov), options_(options) {}
 
 void BlobDetector::rowSpan(int y, int& x0, int& x1) const {

@@ -12,8 +12,8 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
-#include "app/vision/blob.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob.hpp"
 #include "app/vision/marker_measure_params.hpp"
 #include "app/vision/marker_measurement.hpp"
 #include "app/vision/tool_spec.hpp"
@@ -31,10 +31,10 @@ struct MarkerContext {
   const ToolSpec& spec;
   const camera::CameraModel& camera;
   const MarkerMeasureParams& params;
-  V2 c0;                 // blob centroid, px
-  camera::FovCircle fov;         // the scope's field of view (or the frame)
-  V3 markerColour;       // mean BGR over the blob's pixels
-  double markerSat = 0;  // its saturation
+  V2 c0;                  // blob centroid, px
+  camera::FovCircle fov;  // the scope's field of view (or the frame)
+  V3 markerColour;        // mean BGR over the blob's pixels
+  double markerSat = 0;   // its saturation
 
   MarkerContext(const cv::Mat& image, const Blob& marker, const ToolSpec& tool,
                 const camera::CameraModel& intrinsics, const MarkerMeasureParams& numbers);

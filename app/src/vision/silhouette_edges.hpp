@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/vision/blob.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob.hpp"
 
 namespace ts::vision::edges {
 

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "app/sim/motion_script.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/sim/motion_script.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::report {

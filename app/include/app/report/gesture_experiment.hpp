@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "app/camera/camera_model.hpp"
 #include "app/interaction/tool_gesture.hpp"
 #include "app/sim/motion_script.hpp"
-#include "app/camera/camera_model.hpp"
 #include "app/vision/jaw_spread.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"

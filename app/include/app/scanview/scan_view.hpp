@@ -27,11 +27,22 @@ std::string orientationLetters(const std::array<double, 3>& direction);
 // What the surgeon (ring menu, keys, pedal) can ask of an open scan view.
 enum class ScanCommand { Next, Previous, WiderWindow, NarrowerWindow, LevelUp, LevelDown, ResetWindow };
 
+// A catalogue entry read into memory, ready to show: the reading part of
+// ScanView::open (DICOM decoding, no drawing), safe on a worker thread.
+struct ScanContent {
+  std::optional<scans::SeriesVolume> volume;  // CT/MR: the series as a volume
+  std::vector<scans::ScanImage> images;       // X-ray: every file of the study
+  std::string date;                           // the study date shown in the title
+};
+Result<ScanContent> readScanContent(const scans::CatalogueSeries& entry);
+
 class ScanView {
  public:
   // CT/MR entries open as a volume (slices in position order), X-ray entries
   // as their images (every frame of every file). The first image/the middle slice is shown.
+  // open(entry) = openContent(readScanContent(entry)).
   Status open(const scans::CatalogueSeries& entry);
+  Status openContent(ScanContent content);
   Status openVolume(scans::SeriesVolume volume, std::string date);
   Status openImages(std::vector<scans::ScanImage> images);
   void close();

@@ -7,9 +7,9 @@
 // the organs lie behind the tools and are not occluders.
 #include <vector>
 
+#include "app/camera/camera_model.hpp"
 #include "app/sim/motion_script.hpp"
 #include "app/sim/scene_meshes.hpp"
-#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::sim {
@@ -21,9 +21,8 @@ struct MarkerVisibilityParams {
 
 // poses[i] is tool specs[i]'s pose; `jaws` as SceneOptions::jaws. 0 when the strip faces away or is behind
 // the lens.
-double markerVisibleFraction(const camera::CameraModel& camera,
-                             const std::vector<vision::ToolSpec>& specs, const std::vector<Keyframe>& poses,
-                             std::size_t tool, bool jaws, const ToolGeometry& geometry = {},
-                             const MarkerVisibilityParams& params = {});
+double markerVisibleFraction(const camera::CameraModel& camera, const std::vector<vision::ToolSpec>& specs,
+                             const std::vector<Keyframe>& poses, std::size_t tool, bool jaws,
+                             const ToolGeometry& geometry = {}, const MarkerVisibilityParams& params = {});
 
 }  // namespace ts::sim

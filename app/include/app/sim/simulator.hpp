@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "app/camera/camera_model.hpp"
 #include "app/frames/frame_source.hpp"
 #include "app/sim/motion_script.hpp"
-#include "app/camera/camera_model.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
@@ -42,8 +42,7 @@ struct SimFrame {
 camera::CameraModel fitCameraToSize(const camera::CameraModel& camera, int width, int height);
 
 // Truth for one tool pose (no rendering).
-ToolTruth computeTruth(const camera::CameraModel& camera, const vision::ToolSpec& tool,
-                       const Keyframe& pose);
+ToolTruth computeTruth(const camera::CameraModel& camera, const vision::ToolSpec& tool, const Keyframe& pose);
 
 class Simulator {
  public:

@@ -15,9 +15,9 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
+#include "app/camera/camera_model.hpp"
 #include "app/interaction/frame_input.hpp"
 #include "app/viewer/viewer_config.hpp"
-#include "app/camera/camera_model.hpp"
 #include "core/atomic_file.hpp"
 
 namespace ts::viewer {

@@ -9,10 +9,10 @@
 #include <optional>
 #include <string>
 
+#include "app/camera/camera_model.hpp"
 #include "app/frames/frame_source.hpp"
 #include "app/interaction/frame_input.hpp"
 #include "app/viewer/viewer_config.hpp"
-#include "app/camera/camera_model.hpp"
 
 namespace ts::viewer {
 
@@ -20,8 +20,7 @@ struct ViewerSource {
   std::shared_ptr<void>
       owner;  // keeps whatever the source needs alive (the simulator and its GPU context); destroyed last
   std::unique_ptr<frames::FrameSource> frames;
-  std::optional<camera::CameraModel>
-      camera;  // the source's own camera (sim:), used without --calibration
+  std::optional<camera::CameraModel> camera;  // the source's own camera (sim:), used without --calibration
   // The source's own switch stream at a stream time (s); empty: none.
   std::function<interaction::SwitchState(double tS)> switchAt;
   // What session_started names as the source when it is not the spec (a replay: the recorded session's).

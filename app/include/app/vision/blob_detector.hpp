@@ -12,8 +12,8 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
-#include "app/vision/blob.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob.hpp"
 #include "app/vision/colour_classifier.hpp"
 
 namespace ts::vision {

@@ -17,8 +17,8 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-#include "app/vision/blob.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob.hpp"
 #include "app/vision/marker_measure_params.hpp"
 #include "app/vision/tool_spec.hpp"
 

@@ -7,8 +7,8 @@
 // blob cut by an occluder does not fill the model (coverage < 1).
 #include <Eigen/Core>
 
-#include "app/vision/blob.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob.hpp"
 #include "app/vision/tool_spec.hpp"
 
 namespace ts::vision {

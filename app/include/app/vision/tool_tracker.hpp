@@ -7,8 +7,8 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
-#include "app/vision/blob_detector.hpp"
 #include "app/camera/camera_model.hpp"
+#include "app/vision/blob_detector.hpp"
 #include "app/vision/colour_classifier.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "app/vision/tool_state.hpp"

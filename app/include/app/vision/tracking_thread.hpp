@@ -26,6 +26,14 @@ struct TrackedFrame {
   std::vector<ToolState> states;
 };
 
+// `view --predict`: the states measured on `measured`, carried to the newer
+// frame `newer` (its image, index and stamps; its states are ignored) with
+// each visible state's filter velocity: position += velocity · Δt, the pixel
+// the camera's projection of the moved position. Flags, confidence and the
+// rest are those of the measurement. Δt <= 0: the states as measured.
+TrackedFrame extrapolatedTo(const TrackedFrame& measured, const TrackedFrame& newer,
+                            const camera::CameraModel& camera);
+
 class TrackingThread {
  public:
   explicit TrackingThread(std::unique_ptr<ToolTracker> tracker);
