@@ -1,4 +1,5 @@
-// toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames]
+// toolsight sim SCRIPT [--calibration cam.yml] --tools tools.toml --out DIR [--frames | --codec
+// mp4v|lossless]
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "app/camera/camera_file.hpp"
 #include "app/cli.hpp"
+#include "app/frames/lossless_video.hpp"
 #include "app/sim/simulator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
@@ -26,6 +28,7 @@ namespace tv = ts::vision;
 struct SimArgs {
   std::string script, calibration, tools, out;
   bool frames = false;
+  std::string codec = "mp4v";  // "mp4v" (video.mp4) or "lossless" (video.mkv in FFV1, else frames/)
 };
 
 std::string fmt(double v, int prec) {
@@ -47,7 +50,8 @@ Status commit(std::vector<StagedFile>& files) {
 Status checkOutputs(const SimArgs& a) {
   const fs::path dir(a.out);
   return refuseOutputsThatAreInputs(
-      {dir, dir / "truth.csv", dir / "switches.csv", dir / "camera.yml", dir / "video.mp4", dir / "frames"},
+      {dir, dir / "truth.csv", dir / "switches.csv", dir / "camera.yml", dir / "video.mp4", dir / "video.mkv",
+       dir / "frames"},
       {{"SCRIPT", a.script}, {"--calibration", a.calibration}, {"--tools", a.tools}});
 }
 
@@ -93,23 +97,39 @@ int runSim(const SimArgs& a) {
   // The camera the frames are rendered with, as --calibration reads it: track runs on the output as is.
   // The FOV circle is kept unless it covers the whole frame (a rectangular camera has none).
   camera::CameraModel rendered = s.camera();
-  if (rendered.fov && !(rendered.fov->radius < 0.5 * std::hypot(rendered.width, rendered.height))) rendered.fov.reset();
+  if (rendered.fov && !(rendered.fov->radius < 0.5 * std::hypot(rendered.width, rendered.height)))
+    rendered.fov.reset();
   if (auto st = camera::saveCameraModel(rendered, staged.back().tmp()); !st) {
     return fail(st.message());
   }
 
   bool frames = a.frames;
+  const bool lossless = a.codec == "lossless";
+  const fs::path videoFile = dir / (lossless ? "video.mkv" : "video.mp4");
   cv::VideoWriter video;
-  const fs::path videoTmp = stagingPath(dir / "video.mp4"), framesTmp = stagingPath(dir / "frames");
-  if (!frames) {
-    video.open(videoTmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), script->fps,
-               cv::Size(script->width, script->height), true);
+  const fs::path videoTmp = stagingPath(videoFile), framesTmp = stagingPath(dir / "frames");
+  const cv::Size size(script->width, script->height);
+  if (!frames && lossless) {
+    // FFV1 only where this FFmpeg gives every frame back bit-exactly (probed in a staged scratch folder).
+    StagedFile probe(dir / "codec-probe");
+    fs::create_directories(probe.tmp(), ec);
+    if (!ec && frames::ffv1IsLossless(probe.tmp()) &&
+        frames::openFfv1Writer(video, videoTmp, script->fps, size)) {
+      std::cout << "sim: lossless: FFV1 in " << videoFile.string() << '\n';
+      staged.emplace_back(videoFile);
+    } else {
+      std::cout << "sim: lossless: FFV1 is not read back bit-exactly here, writing PNG frames to "
+                << (dir / "frames").string() << " instead\n";
+      frames = true;
+    }
+  } else if (!frames) {
+    video.open(videoTmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), script->fps, size, true);
     if (!video.isOpened()) {
       std::cout << "sim: the mp4v codec is unavailable here, writing PNG frames to "
                 << (dir / "frames").string() << " instead\n";
       frames = true;
     } else {
-      staged.emplace_back(dir / "video.mp4");
+      staged.emplace_back(videoFile);
     }
   }
   if (frames) {
@@ -153,9 +173,8 @@ int runSim(const SimArgs& a) {
   switches.close();
   if (!truth || !switches) return fail(a.out + ": write failed");
   if (auto st = commit(staged); !st) return fail(st.message());
-  std::cout << "sim: " << n << " frames -> "
-            << (frames ? (dir / "frames").string() : (dir / "video.mp4").string()) << ", "
-            << (dir / "truth.csv").string() << ", " << (dir / "switches.csv").string() << ", "
+  std::cout << "sim: " << n << " frames -> " << (frames ? (dir / "frames").string() : videoFile.string())
+            << ", " << (dir / "truth.csv").string() << ", " << (dir / "switches.csv").string() << ", "
             << (dir / "camera.yml").string() << '\n';
   return 0;
 }
@@ -171,8 +190,14 @@ void registerSim(CLI::App& app, Outcome& outcome) {
                   "OpenCV FileStorage YAML (default: fx = fy = 500 px per 640 px width, centred)");
   sub->add_option("--tools", args->tools, "tools.toml (colours, diameters)")->required();
   sub->add_option("--out", args->out, "output directory")->required();
-  sub->add_flag("--frames", args->frames,
-                "write PNG frames (DIR/frames/NNNNNN.png) instead of DIR/video.mp4");
+  auto* framesFlag =
+      sub->add_flag("--frames", args->frames, "write PNG frames (DIR/frames/NNNNNN.png) instead of a video");
+  sub->add_option("--codec", args->codec,
+                  "mp4v: DIR/video.mp4 (lossy); lossless: DIR/video.mkv in FFV1 where it reads back "
+                  "bit-exactly, else PNG frames (stdout says which)")
+      ->default_val("mp4v")
+      ->check(CLI::IsMember({"mp4v", "lossless"}))
+      ->excludes(framesFlag);
   sub->callback([&outcome, args] { outcome.status = runSim(*args); });
 }
 

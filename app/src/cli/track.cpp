@@ -1,4 +1,4 @@
-// toolsight track INPUT --calibration cam.yml --tools tools.toml [--out track.csv]
+// toolsight track INPUT --calibration cam.yml --tools tools.toml [--out track.csv] [--overlay video.mp4]
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +9,7 @@
 #include "app/cli.hpp"
 #include "app/cli_flags.hpp"
 #include "app/frames/frame_source.hpp"
+#include "app/viewer/overlay_video.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 namespace tv = ts::vision;
 
 struct TrackArgs {
-  std::string input, calibration, tools, out;
+  std::string input, calibration, tools, out, overlay;
   double fps = 30;
   std::int64_t maxFrames = -1;
   bool stills = false;
@@ -35,15 +36,24 @@ std::string fmt(double v, int prec) {
   return buf;
 }
 
-// --out: a CSV file, never one of the inputs; its folders are created.
+// --out: a CSV file; --overlay: an mp4v video (or, without the codec, the PNG
+// folder of its name less the extension). Never one of the inputs; folders are created.
 Status checkOutput(const TrackArgs& a) {
-  if (a.out.empty()) return {};
-  if (auto st = refuseOutputThatIsInput(
-          a.out, {{"INPUT", a.input}, {"--calibration", a.calibration}, {"--tools", a.tools}});
-      !st)
-    return st;
-  if (auto st = requireOutputExtension(a.out, {".csv"}, "CSV"); !st) return st;
-  return prepareFileOutput(a.out);
+  const std::vector<NamedInput> inputs = {
+      {"INPUT", a.input}, {"--calibration", a.calibration}, {"--tools", a.tools}};
+  if (!a.out.empty()) {
+    if (auto st = refuseOutputThatIsInput(a.out, inputs); !st) return st;
+    if (auto st = requireOutputExtension(a.out, {".csv"}, "CSV"); !st) return st;
+    if (auto st = prepareFileOutput(a.out); !st) return st;
+  }
+  if (!a.overlay.empty()) {
+    if (auto st = refuseOutputsThatAreInputs({a.overlay, viewer::overlayFramesFolder(a.overlay)}, inputs);
+        !st)
+      return st;
+    if (auto st = requireOutputExtension(a.overlay, {".mp4"}, "an MPEG-4 video (mp4v)"); !st) return st;
+    if (auto st = prepareFileOutput(a.overlay); !st) return st;
+  }
+  return {};
 }
 
 int runTrack(const TrackArgs& a) {
@@ -60,6 +70,12 @@ int runTrack(const TrackArgs& a) {
   tv::TrackerConfig config;
   config.stills = a.stills;
   tv::ToolTracker tracker(*cam, *tools, config);
+  std::unique_ptr<viewer::OverlayVideo> overlay;  // removes its temporaries on every early return
+  if (!a.overlay.empty()) {
+    auto o = viewer::OverlayVideo::open(a.overlay, *cam, src.fps() > 0 ? src.fps() : a.fps);
+    if (!o) return fail(o.message());
+    overlay = std::move(*o);
+  }
 
   std::optional<StagedFile> staged;  // removes its temporary on every early return
   if (!a.out.empty()) staged.emplace(a.out);
@@ -96,7 +112,16 @@ int runTrack(const TrackArgs& a) {
                   std::to_string(frame.rows) + ", the calibration is " + std::to_string(cam->width) + "x" +
                   std::to_string(cam->height));
     }
-    for (const tv::ToolState& s : tracker.process(frame, index, t)) {
+    const std::vector<tv::ToolState> states = tracker.process(frame, index, t);
+    if (overlay)
+      if (auto st = overlay->frame(frame, states); !st) {
+        if (!a.out.empty()) {
+          file.close();
+          fs::remove(tmpPath);
+        }
+        return fail(st.message());
+      }
+    for (const tv::ToolState& s : states) {
       // visible: a trusted measurement; a coasting prediction has its fields with the flag `predicted`.
       os << index << ',' << fmt(t, 3) << ',' << s.tool << ',' << (s.trusted() ? 1 : 0) << ',';
       if (s.visible) {
@@ -116,6 +141,10 @@ int runTrack(const TrackArgs& a) {
       fs::remove(tmpPath);
     }
     return fail(a.input + ": no readable frames");
+  }
+  if (overlay) {
+    if (auto st = overlay->finish(); !st) return fail(st.message());
+    log::info("track: overlay -> " + overlay->describe());
   }
   if (!a.out.empty()) {
     file.close();
@@ -140,6 +169,9 @@ void registerTrack(CLI::App& app, Outcome& outcome) {
       ->required();
   sub->add_option("--tools", args->tools, "tools.toml")->required();
   sub->add_option("--out", args->out, "CSV output (default: stdout)");
+  sub->add_option("--overlay", args->overlay,
+                  "also write the frames with the tracked markers, shaft lines, depth and confidence drawn "
+                  "(mp4v video; PNG frames in its name less .mp4 where the codec is missing)");
   sub->add_option("--fps", args->fps, "frame rate for image directories (t_ms)")
       ->default_val(30.0)
       ->check(positiveNumber(1000));

@@ -8,6 +8,7 @@ add_library(toolsight_viewer STATIC
   scan_library.cpp
   surgeon_overlay.cpp
   video_output.cpp
+  overlay_video.cpp
   viewer_config.cpp
   viewer_session.cpp
   session_recorder.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/camera/camera_file.hpp"
+#include "app/frames/lossless_video.hpp"
 #include "app/frames/recording_source.hpp"
 #include "core/number_text.hpp"
 
@@ -16,14 +17,6 @@ namespace fs = std::filesystem;
 using frames::RecordingLayout;
 
 namespace {
-
-// The FFV1 probe: two frames of a pattern no lossy codec keeps exactly.
-struct Ffv1Probe {
-  int width = 64, height = 48, frames = 2;
-  double fps = 30;
-};
-
-int ffv1Fourcc() { return cv::VideoWriter::fourcc('F', 'F', 'V', '1'); }
 
 // A path the replay can open from any folder: schemes ("phantom:ct") are kept.
 std::string absoluteInput(const std::string& p) {
@@ -44,38 +37,6 @@ Result<fs::path> recordingTarget(const fs::path& dirIn) {
   return dir;
 }
 
-bool ffv1IsLossless(const fs::path& scratch) {
-  const Ffv1Probe probe;
-  const fs::path file = scratch / "ffv1-probe.mkv";
-  std::vector<cv::Mat> written;
-  bool same = false;
-  {
-    cv::VideoWriter w;
-    if (w.open(file.string(), cv::CAP_FFMPEG, ffv1Fourcc(), probe.fps, cv::Size(probe.width, probe.height))) {
-      for (int f = 0; f < probe.frames; ++f) {
-        cv::Mat img(probe.height, probe.width, CV_8UC3);
-        cv::randu(img, cv::Scalar::all(0), cv::Scalar::all(256));
-        written.push_back(img);
-        w.write(img);
-      }
-      w.release();
-      cv::VideoCapture r(file.string(), cv::CAP_FFMPEG);
-      same = r.isOpened();
-      for (const cv::Mat& img : written) {
-        cv::Mat back;
-        if (!same || !r.read(back) || back.size() != img.size() || back.type() != img.type()) {
-          same = false;
-          break;
-        }
-        same = cv::norm(back, img, cv::NORM_INF) == 0;
-      }
-    }
-  }
-  std::error_code ec;
-  fs::remove(file, ec);
-  return same;
-}
-
 Result<std::unique_ptr<SessionRecorder>> SessionRecorder::create(const fs::path& dirIn,
                                                                  const ViewerConfig& config,
                                                                  const camera::CameraModel& camera,
@@ -91,7 +52,7 @@ Result<std::unique_ptr<SessionRecorder>> SessionRecorder::create(const fs::path&
     return makeError("--record: " + staged.tmp().string() + ": cannot be created (" + ec.message() + ")");
   auto r = std::unique_ptr<SessionRecorder>(new SessionRecorder(std::move(staged)));
   const fs::path tmp = r->staged_.tmp();
-  r->ffv1_ = ffv1IsLossless(tmp);
+  r->ffv1_ = frames::ffv1IsLossless(tmp);
   if (!r->ffv1_) fs::create_directory(tmp / RecordingLayout::kPngFolder, ec);
   if (ec) return makeError("--record: " + tmp.string() + ": " + ec.message());
   if (!fs::copy_file(config.tools, tmp / RecordingFiles::kTools, ec))
@@ -128,8 +89,8 @@ SessionRecorder::~SessionRecorder() {
 
 Status SessionRecorder::writeFrame(const cv::Mat& bgr) {
   if (ffv1_) {
-    if (!video_.isOpened() && !video_.open((staged_.tmp() / RecordingLayout::kVideo).string(), cv::CAP_FFMPEG,
-                                           ffv1Fourcc(), manifest_.fps, bgr.size()))
+    if (!video_.isOpened() &&
+        !frames::openFfv1Writer(video_, staged_.tmp() / RecordingLayout::kVideo, manifest_.fps, bgr.size()))
       return makeError("--record: " + dir().string() + ": the FFV1 writer cannot be opened");
     video_.write(bgr);
     return {};

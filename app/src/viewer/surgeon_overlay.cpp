@@ -8,7 +8,9 @@ namespace {
 
 constexpr float kTextPx = 14.0f;
 constexpr float kMarkerLineWidthPx = 2.0f;
-const glm::vec4 kMarkerColour{0.3f, 1.0f, 0.4f, 0.9f};
+constexpr double kMarkerMinRadiusPx = 6.0, kMarkerRadiusPerBreadth = 0.6;
+constexpr int kShaftSegments = 8;         // the projected shaft bends under distortion
+constexpr double kShaftNearestZMm = 1.0;  // shaft points nearer the camera are not projected
 const glm::vec4 kStatusColour{0.85f, 0.85f, 0.85f, 0.9f};
 const glm::vec4 kWarningColour{1.0f, 0.75f, 0.2f, 1.0f};
 
@@ -20,15 +22,38 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-void drawToolMarkers(gfx::Overlay& overlay, const std::vector<vision::ToolState>& states) {
+// The shaft's centre line from the marker towards the entry, in pixels, up to
+// the first point too near the camera.
+std::vector<glm::dvec2> shaftLine(const vision::ToolState& s, const camera::CameraModel& camera,
+                                  double lengthMm) {
+  std::vector<glm::dvec2> px;
+  for (int i = 0; i <= kShaftSegments; ++i) {
+    const Eigen::Vector3d p = s.positionMm + s.axis * (lengthMm * i / kShaftSegments);
+    if (p.z() < kShaftNearestZMm) break;
+    const Eigen::Vector2d q = camera.project(p);
+    px.emplace_back(q.x(), q.y());
+  }
+  return px;
+}
+
+void drawToolMarkers(gfx::Overlay& overlay, const std::vector<vision::ToolState>& states,
+                     const ToolMarkerStyle& style) {
   for (const vision::ToolState& s : states) {
-    if (!s.trusted()) continue;  // an untrusted pose is not shown
+    const bool trusted = s.trusted();
+    if (!trusted && !(style.untrusted && s.visible)) continue;  // an untrusted pose is not shown
+    const glm::vec4 colour = trusted ? kToolMarkerColour : kToolDoubtColour;
     const glm::dvec2 at(s.pixel.x(), s.pixel.y());
-    const double r = std::max(6.0, 0.6 * s.breadthPx);
-    overlay.arc(at, r, 0.0, 360.0, kMarkerLineWidthPx, kMarkerColour);
-    const std::string label = s.tool + " " + fixed(s.positionMm.z(), 1) + " mm";
+    const double r = std::max(kMarkerMinRadiusPx, kMarkerRadiusPerBreadth * s.breadthPx);
+    overlay.arc(at, r, 0.0, 360.0, kMarkerLineWidthPx, colour);
+    if (style.shaftCamera && s.axis.squaredNorm() > 0) {
+      const std::vector<glm::dvec2> line = shaftLine(s, *style.shaftCamera, style.shaftLengthMm);
+      if (line.size() > 1) overlay.polyline(line, false, kMarkerLineWidthPx, colour);
+    }
+    std::string label = s.tool + " " + fixed(s.positionMm.z(), 1) + " mm";
+    if (style.confidence) label += " c " + fixed(s.confidence, 2);
+    if (!trusted) label += " " + vision::flagNames(s.flags);
     overlay.text(label, glm::vec2(static_cast<float>(at.x + r + 4), static_cast<float>(at.y - r)), kTextPx,
-                 kMarkerColour);
+                 colour);
   }
 }
 

@@ -7,8 +7,11 @@ namespace ts::viewer {
 
 namespace fs = std::filesystem;
 
-VideoOutput::VideoOutput(fs::path dir, std::string name, double fps)
-    : dir_(std::move(dir)), name_(std::move(name)), fps_(fps > 0 ? fps : 30) {}
+VideoOutput::VideoOutput(fs::path dir, std::string name, double fps, bool lastFrameStill)
+    : dir_(std::move(dir)),
+      name_(std::move(name)),
+      fps_(fps > 0 ? fps : 30),
+      lastFrameStill_(lastFrameStill) {}
 
 VideoOutput::~VideoOutput() {
   if (finished_) return;
@@ -44,7 +47,7 @@ Status VideoOutput::open(const cv::Size& size) {
 Status VideoOutput::write(const cv::Mat& bgr) {
   if (!opened_)
     if (auto st = open(bgr.size()); !st) return st;
-  bgr.copyTo(last_);
+  if (lastFrameStill_) bgr.copyTo(last_);
   if (pngFrames_) {
     char file[32];
     std::snprintf(file, sizeof file, "%06lld.png", static_cast<long long>(count_));
@@ -80,7 +83,8 @@ Status VideoOutput::finish() {
 
 std::string VideoOutput::describe() const {
   if (!opened_) return {};
-  return (pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4") + ", " + name_ + ".png";
+  const std::string video = pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4";
+  return lastFrameStill_ ? video + ", " + name_ + ".png" : video;
 }
 
 }  // namespace ts::viewer

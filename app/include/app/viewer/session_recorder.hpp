@@ -15,9 +15,9 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
+#include "app/camera/camera_model.hpp"
 #include "app/interaction/frame_input.hpp"
 #include "app/viewer/viewer_config.hpp"
-#include "app/camera/camera_model.hpp"
 #include "core/atomic_file.hpp"
 
 namespace ts::viewer {
@@ -78,9 +78,5 @@ class SessionRecorder {
 // The folder a recording would be written to ("rec/" names rec), or an error
 // when it exists: checked by validate() before a session starts, and again by create().
 Result<std::filesystem::path> recordingTarget(const std::filesystem::path& dir);
-
-// True when this OpenCV's FFmpeg backend writes FFV1 in MKV and reads it back
-// bit-exactly (a two-frame probe written in `scratch` and removed).
-bool ffv1IsLossless(const std::filesystem::path& scratch);
 
 }  // namespace ts::viewer
