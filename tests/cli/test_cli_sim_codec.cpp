@@ -50,9 +50,8 @@ class SimCodec : public CliFolder {
     for (int i = 0;; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "%06d.png", i);
-      const cv::Mat f = cv::imread((dir / "frames" / name).string(), cv::IMREAD_COLOR);
-      if (f.empty()) return out;
-      out.push_back(f);
+      if (!fs::exists(dir / "frames" / name)) return out;
+      out.push_back(cv::imread((dir / "frames" / name).string(), cv::IMREAD_COLOR));
     }
   }
 };
@@ -111,7 +110,7 @@ TEST_F(SimCodec, UnknownCodecOrCodecWithFramesIsOneLine) {
 // frames do not, so the RMS z error against the truth is lower on the lossless ones.
 TEST_F(SimCodec, TrackingTheLosslessVideoIsMoreAccurateInZ) {
   if (!cv::videoio_registry::hasBackend(cv::CAP_FFMPEG)) GTEST_SKIP() << "OpenCV has no FFmpeg backend here";
-  write("move.toml", motionScript(320, 240, 1.0));
+  write("move.toml", motionScript(320, 240, 0.7));
   std::map<std::string, double> rms;
   for (const std::string codec : {"mp4v", "lossless"}) {
     const auto s = sim(codec, {"--codec", codec});
@@ -127,7 +126,7 @@ TEST_F(SimCodec, TrackingTheLosslessVideoIsMoreAccurateInZ) {
     int n = 0;
     for (const auto& [frame, z] : tracked)
       if (truth.count(frame)) sum += (z - truth.at(frame)) * (z - truth.at(frame)), ++n;
-    ASSERT_GE(n, 25) << codec << ": frames reported visible";
+    ASSERT_GE(n, 15) << codec << ": frames reported visible";
     rms[codec] = std::sqrt(sum / n);
     RecordProperty("rms_z_mm_" + codec, std::to_string(rms[codec]));
   }

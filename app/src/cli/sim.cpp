@@ -113,8 +113,8 @@ int runSim(const SimArgs& a) {
     // FFV1 only where this FFmpeg gives every frame back bit-exactly (probed in a staged scratch folder).
     StagedFile probe(dir / "codec-probe");
     fs::create_directories(probe.tmp(), ec);
-    if (!ec && frames::ffv1IsLossless(probe.tmp()) &&
-        frames::openFfv1Writer(video, videoTmp, script->fps, size)) {
+    if (!ec && ts::frames::ffv1IsLossless(probe.tmp()) &&
+        ts::frames::openFfv1Writer(video, videoTmp, script->fps, size)) {
       std::cout << "sim: lossless: FFV1 in " << videoFile.string() << '\n';
       staged.emplace_back(videoFile);
     } else {
