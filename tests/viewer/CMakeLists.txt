@@ -10,3 +10,4 @@ toolsight_test(NAME test_session_report SOURCES test_session_report.cpp LIBS too
 toolsight_test(NAME test_viewer_replay SOURCES test_viewer_replay.cpp LIBS toolsight_viewer nlohmann_json::nlohmann_json LABELS render)
 target_compile_definitions(test_viewer_replay PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_viewer_replay toolsight)
+toolsight_test(NAME test_tool_markers SOURCES test_tool_markers.cpp LIBS toolsight_viewer)
