@@ -117,4 +117,15 @@ TEST_F(TrackOverlay, RefusesAnInputAWrongExtensionAndAFolder) {
   EXPECT_EQ(read("v.mp4"), "a video");
 }
 
+// A failure after frames were drawn (a frame of another size) leaves neither the video nor its temporary.
+TEST_F(TrackOverlay, AFailureMidwayLeavesNothing) {
+  cv::imwrite(p("frames/f9.png"), cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 40, 120)));
+  const auto before = entries();
+  const auto r = run(track("overlay.mp4"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "error: frames: frame " + std::to_string(kFrames) + " is 320x240, the calibration is 640x480\n");
+  EXPECT_EQ(entries(), before) << "something was left";
+}
+
 }  // namespace
