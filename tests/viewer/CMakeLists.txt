@@ -11,3 +11,4 @@ toolsight_test(NAME test_viewer_replay SOURCES test_viewer_replay.cpp LIBS tools
 target_compile_definitions(test_viewer_replay PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_viewer_replay toolsight)
 toolsight_test(NAME test_scan_library SOURCES test_scan_library.cpp LIBS toolsight_viewer)
+toolsight_test(NAME test_tool_markers SOURCES test_tool_markers.cpp LIBS toolsight_viewer)
