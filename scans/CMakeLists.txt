@@ -1,5 +1,5 @@
 # scans/: DICOM reading (GDCM), series -> volume, the patient catalogue, the
-# demo phantom. Knows nothing of Vulkan. See docs/SCANS.md.
+# demo phantom, what `scan info` reports (JSON). Knows nothing of Vulkan. See docs/SCANS.md.
 add_library(toolsight_scans STATIC
   src/preflight.cpp
   src/gdcm_support.cpp
@@ -10,8 +10,10 @@ add_library(toolsight_scans STATIC
   src/series_volume.cpp
   src/dicom_writer.cpp
   src/phantom.cpp
-  src/catalogue.cpp)
+  src/catalogue.cpp
+  src/series_images.cpp
+  src/scan_info.cpp)
 target_include_directories(toolsight_scans PUBLIC include PRIVATE src)
 target_link_libraries(toolsight_scans
-  PUBLIC toolsight_core
+  PUBLIC toolsight_core nlohmann_json::nlohmann_json
   PRIVATE toolsight_gdcm toolsight_warnings)

@@ -18,3 +18,9 @@ toolsight_test(NAME test_scans_encoding
   SOURCES test_pixel_encoding.cpp
   LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
   LABELS unit)
+
+# What `scan info` reports (scans/scan_info.hpp), in-process.
+toolsight_test(NAME test_scan_info
+  SOURCES test_scan_info.cpp
+  LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
+  LABELS unit)
