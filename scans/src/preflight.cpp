@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -94,6 +95,10 @@ class Walker {
   // `stopAtMetaEnd`: only group 0002 (the meta header), then return.
   bool walk(Syntax sx, std::uint64_t end, bool undefinedLength, int depth, bool metaOnly) {
     if (depth > kMaxDepth) return fail("sequences nested deeper than " + std::to_string(kMaxDepth));
+    // PS3.5 7.1: the elements of a data set (or of an item) ascend by tag, each
+    // at most once. GDCM assumes it: Debian's GDCM 3.0 aborts in its pixmap
+    // reader on some files that break it (tests/fuzz/corpus/dicom/out_of_order.dcm).
+    std::optional<std::uint32_t> previousTag;
     while (pos < end) {
       const std::uint64_t start = pos;
       std::array<unsigned char, 8> h{};
@@ -116,6 +121,15 @@ class Walker {
         }
         return fail("unexpected item tag " + tagName(g, e) + " at byte " + std::to_string(start));
       }
+      const std::uint32_t tag = (std::uint32_t{g} << 16) | e;
+      if (previousTag && tag <= *previousTag)
+        return fail("element " + tagName(g, e) + " at byte " + std::to_string(start) +
+                    (tag == *previousTag
+                         ? " repeats"
+                         : " follows " + tagName(static_cast<std::uint16_t>(*previousTag >> 16),
+                                                 static_cast<std::uint16_t>(*previousTag & 0xFFFFu))) +
+                    " (data elements must ascend by tag, each at most once: PS3.5 7.1)");
+      previousTag = tag;
       std::uint32_t len = 0;
       bool sequence = false;
       bool unknownVr = false;

@@ -5,6 +5,7 @@
 #include <gdcmWriter.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/log.hpp"
@@ -118,6 +119,42 @@ TEST(BadInput, UnknownVrIsRefusedBeforeGdcm) {
   bytes[at + 5] = 'I';
   test::writeBytes(dir / "vr", bytes);
   expectError(dir / "vr", "element (0008,103e) at byte " + std::to_string(at) + " has the unknown VR 'TI'");
+}
+
+// PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
+// pixmap reader aborts on some files that break it: corpus dicom/out_of_order.dcm),
+// so the pre-flight refuses the first element that does not ascend.
+TEST(BadInput, ElementsOutOfTagOrderAreRefusedBeforeGdcm) {
+  const fs::path dir = test::tempDir("bad-order");
+  const auto bytes = test::readBytes(goodFile(dir));
+  // Rows (0028,0010) and Columns (0028,0011): US, 8-byte header + 2-byte value each.
+  const std::size_t rows = findElement(bytes, 0x0028, 0x0010, "US");
+  ASSERT_NE(rows, std::string::npos);
+  ASSERT_EQ(findElement(bytes, 0x0028, 0x0011, "US"), rows + 10);
+  const std::string rule = " (data elements must ascend by tag, each at most once: PS3.5 7.1)";
+
+  const auto expectRefused = [](const fs::path& f, const std::string& reason) {
+    const auto image = readScanImage(f);
+    ASSERT_FALSE(image.ok()) << f;
+    EXPECT_EQ(image.message(), f.string() + ": " + reason);
+    const auto header = readScanHeader(f);
+    ASSERT_FALSE(header.ok()) << f;
+    EXPECT_EQ(header.message(), f.string() + ": " + reason);
+  };
+
+  auto swapped = bytes;
+  std::rotate(swapped.begin() + static_cast<std::ptrdiff_t>(rows),
+              swapped.begin() + static_cast<std::ptrdiff_t>(rows + 10),
+              swapped.begin() + static_cast<std::ptrdiff_t>(rows + 20));
+  test::writeBytes(dir / "swapped", swapped);
+  expectRefused(dir / "swapped",
+                "element (0028,0010) at byte " + std::to_string(rows + 10) + " follows (0028,0011)" + rule);
+
+  auto repeated = bytes;
+  repeated[rows + 12] = 0x10;  // Columns' element number 0x0011 -> 0x0010
+  test::writeBytes(dir / "repeated", repeated);
+  expectRefused(dir / "repeated",
+                "element (0028,0010) at byte " + std::to_string(rows + 10) + " repeats" + rule);
 }
 
 TEST(BadInput, PixelDataSizeDoesNotMatchRowsColumns) {

@@ -114,6 +114,18 @@ TEST(ScanCli, InfoListsFailedFilesAndFailsOnABadFile) {
                      ": not a DICOM file (no DICM marker and no recognisable first element)\n");
 }
 
+// The fuzz reproducer on which GDCM aborted (elements out of tag order): one
+// error line naming the file and the offending tag, exit 2.
+TEST(ScanCli, InfoRefusesElementsOutOfTagOrderInOneLine) {
+  const fs::path f = fs::path(TOOLSIGHT_SOURCE_DIR) / "tests/fuzz/corpus/dicom/out_of_order.dcm";
+  std::string out;
+  ASSERT_EQ(tool("scan info " + q(f), out), 2) << out;
+  EXPECT_EQ(out,
+            "error: " + f.string() +
+                ": element (0028,0004) at byte 500 follows (ff81,0002) (data elements must ascend by tag, "
+                "each at most once: PS3.5 7.1)\n");
+}
+
 // `scan view --out`: the scan view of the CT series rendered once off-screen
 // (the window path is tested under Xvfb in test_window); bad arguments fail
 // with one line and exit 2, writing nothing.
