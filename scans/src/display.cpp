@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace ts::scans {
 
@@ -14,6 +15,23 @@ std::uint8_t applyWindow(double x, const Window& w) {
   if (width <= 1.0) return 255;
   const double y = ((x - (w.centre - 0.5)) / (width - 1.0) + 0.5) * 255.0;
   return static_cast<std::uint8_t>(std::clamp(std::lround(y), 0L, 255L));
+}
+
+Result<Window> parseWindow(const std::string& text) {
+  const auto bad = [&] {
+    return makeError("expected CENTRE,WIDTH, two finite numbers with WIDTH >= 1 (got " + text + ")");
+  };
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) return bad();
+  double v[2] = {0, 0};
+  const std::string part[2] = {text.substr(0, comma), text.substr(comma + 1)};
+  for (int i = 0; i < 2; ++i) {
+    char* end = nullptr;
+    v[i] = std::strtod(part[i].c_str(), &end);
+    if (part[i].empty() || end != part[i].c_str() + part[i].size() || !std::isfinite(v[i])) return bad();
+  }
+  if (v[1] < 1.0) return bad();
+  return Window{v[0], v[1]};
 }
 
 Image8 renderGrey(const float* values, unsigned width, unsigned height, const Window& window, bool invert,

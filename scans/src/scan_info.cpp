@@ -129,6 +129,10 @@ InfoJson seriesInfo(const CatalogueSeries& se, std::vector<LoadError>& errors) {
 
 InfoJson catalogueInfo(const Catalogue& cat) {
   std::vector<LoadError> errors = cat.errors;
+  const std::vector<const CatalogueSeries*> all = cat.allSeries();
+  const auto indexOf = [&all](const CatalogueSeries* se) {
+    return static_cast<std::size_t>(std::find(all.begin(), all.end(), se) - all.begin());
+  };
   InfoJson studies = InfoJson::array();
   for (const auto& st : cat.studies) {
     InfoJson js;
@@ -136,7 +140,11 @@ InfoJson catalogueInfo(const Catalogue& cat) {
     js["description"] = st.description;
     js["date"] = st.date;
     InfoJson series = InfoJson::array();
-    for (const auto& se : st.series) series.push_back(seriesInfo(se, errors));
+    for (const auto& se : st.series) {
+      InfoJson numbered{{"index", indexOf(&se)}};
+      numbered.update(seriesInfo(se, errors));
+      series.push_back(std::move(numbered));
+    }
     js["series"] = std::move(series);
     studies.push_back(std::move(js));
   }
@@ -148,7 +156,8 @@ InfoJson catalogueInfo(const Catalogue& cat) {
     jc["name"] = categoryName(c);
     InfoJson list = InfoJson::array();
     for (const auto* e : entries)
-      list.push_back(InfoJson{{"series_instance_uid", e->seriesInstanceUid},
+      list.push_back(InfoJson{{"index", indexOf(e)},
+                              {"series_instance_uid", e->seriesInstanceUid},
                               {"modality", e->modality},
                               {"description", e->description},
                               {"date", e->date},
@@ -183,10 +192,10 @@ std::string catalogueInfoText(const InfoJson& catalogue) {
       << ", " << errors << " error" << (errors == 1 ? "" : "s") << '\n';
   for (const auto& st : catalogue["studies"]) {
     for (const auto& se : st["series"]) {
-      out << "  " << std::left << std::setw(6) << se["category"].get<std::string>() << ' '
-          << prettyDate(se["date"].get<std::string>()) << "  " << std::setw(3)
-          << se["modality"].get<std::string>() << "  " << se["description"].get<std::string>() << "  ("
-          << se["images"].get<std::size_t>() << " images";
+      out << "  [" << se["index"].get<std::size_t>() << "] " << std::left << std::setw(6)
+          << se["category"].get<std::string>() << ' ' << prettyDate(se["date"].get<std::string>()) << "  "
+          << std::setw(3) << se["modality"].get<std::string>() << "  " << se["description"].get<std::string>()
+          << "  (" << se["images"].get<std::size_t>() << " images";
       if (se.contains("size"))
         out << ", " << se["size"].dump() << " voxels of " << se["spacing"].dump() << " mm";
       out << ")\n";

@@ -337,5 +337,23 @@ TEST(PixelFormats, VoiLutWhenNoWindow) {
   EXPECT_EQ(shown->pixels[3], 255);  // beyond the LUT: last entry
 }
 
+// --window C,W of scan export and scan view: exactly two finite numbers, width >= 1.
+TEST(ParseWindow, TwoFiniteNumbersWidthAtLeastOne) {
+  const auto w = parseWindow("40,400");
+  ASSERT_TRUE(w.ok());
+  EXPECT_EQ(w->centre, 40.0);
+  EXPECT_EQ(w->width, 400.0);
+  const auto v = parseWindow("-1e3,1");
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(v->centre, -1000.0);
+  EXPECT_EQ(v->width, 1.0);
+  for (const char* bad : {"nan,400", "40,inf", "40,400,3", "40,0.5", "40", ",400", "40,", "40;400", ""}) {
+    const auto r = parseWindow(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.message(),
+              std::string("expected CENTRE,WIDTH, two finite numbers with WIDTH >= 1 (got ") + bad + ")");
+  }
+}
+
 }  // namespace
 }  // namespace ts::scans

@@ -154,6 +154,34 @@ TEST(ScanCli, ViewRendersTheScanViewOffscreen) {
   EXPECT_FALSE(fs::exists(none));
 }
 
+// `scan view --slice N --window C,W`: the view opens on slice N with that
+// window. The phantom CT opens on its middle slice (index 48) with its file's
+// window (40, 400), so asking for those renders the same pixels as asking for
+// nothing; another slice or window renders different ones.
+TEST(ScanCli, ViewTakesTheSliceAndTheWindow) {
+  const fs::path dir = test::tempDir("cli-view-slice");
+  const std::string ct = q(test::phantomDir() / "CT") + " --size 256x192 --out ";
+  std::string out;
+  const auto render = [&](const std::string& flags, const std::string& name) {
+    EXPECT_EQ(tool("scan view " + ct + q(dir / name) + flags, out), 0) << out;
+    cv::Mat img = cv::imread((dir / name).string(), cv::IMREAD_UNCHANGED);
+    EXPECT_FALSE(img.empty()) << name;
+    return img;
+  };
+  const auto same = [](const cv::Mat& a, const cv::Mat& b) {
+    return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0.0;
+  };
+  const cv::Mat opened = render("", "default.png");
+  EXPECT_TRUE(same(render(" --slice 48 --window 40,400", "asked.png"), opened));
+  EXPECT_FALSE(same(render(" --slice 0", "first.png"), opened));
+  EXPECT_FALSE(same(render(" --window 300,1500", "wide.png"), opened));
+
+  EXPECT_EQ(tool("scan view " + ct + q(dir / "none.png") + " --slice 96", out), 2);
+  EXPECT_EQ(out, "error: " + (test::phantomDir() / "CT").string() +
+                     ": slice 96 out of range (the series has 96 slices)\n");
+  EXPECT_FALSE(fs::exists(dir / "none.png"));
+}
+
 TEST(ScanCli, ExportWritesTheWindowedSliceInPositionOrder) {
   const fs::path dir = test::tempDir("cli-export");
   std::string out;

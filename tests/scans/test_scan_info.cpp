@@ -179,7 +179,8 @@ TEST(ScanInfo, CatalogueInfoListsCategoriesStudiesAndErrors) {
   EXPECT_EQ(j["dicomdir"], false);
   const InfoJson categories = {{{"name", "CT"},
                                 {"entries",
-                                 {{{"series_instance_uid", "1.2.3.4.1"},
+                                 {{{"index", 0},
+                                   {"series_instance_uid", "1.2.3.4.1"},
                                    {"modality", "CT"},
                                    {"description", "synthetic"},
                                    {"date", "20260101"},
@@ -191,7 +192,13 @@ TEST(ScanInfo, CatalogueInfoListsCategoriesStudiesAndErrors) {
   EXPECT_EQ(study["study_instance_uid"], "1.2.3.4");
   EXPECT_EQ(study["date"], "20260101");
   ASSERT_EQ(study["series"].size(), 1u);
-  EXPECT_EQ(study["series"][0]["size"], InfoJson::array({4, 3, 3}));
+  const InfoJson& series = study["series"][0];
+  EXPECT_EQ(keysOf(series).front(), "index");
+  EXPECT_EQ(series["index"], 0);
+  std::vector<LoadError> errors;
+  InfoJson rest = series;
+  rest.erase("index");
+  EXPECT_EQ(rest, seriesInfo(*cat->allSeries().front(), errors));  // then the series' own keys
   ASSERT_EQ(j["errors"].size(), 1u);
   EXPECT_EQ(j["errors"][0]["file"], (dir / "notes.txt").string());
   EXPECT_EQ(j["errors"][0]["reason"], "not a DICOM file (too short, no DICM marker)");
@@ -221,6 +228,20 @@ TEST(ScanInfo, CatalogueInfoOfThePhantom) {
   const InfoJson& mr = j["studies"][2]["series"][0];
   EXPECT_EQ(mr["size"], InfoJson::array({phantom::kMrSize, phantom::kMrSize, phantom::kMrSlices}));
   // AP (320×224) and lateral (224×224), 1.25 mm pixels: two images, not a volume.
+  // Every series is numbered as `--series N` picks it: its place in allSeries().
+  const auto all = cat->allSeries();
+  std::vector<bool> numbered(all.size(), false);
+  for (const auto& st : j["studies"])
+    for (const auto& se : st["series"]) {
+      const std::size_t n = se["index"];
+      ASSERT_LT(n, all.size());
+      EXPECT_EQ(se["series_instance_uid"], all[n]->seriesInstanceUid);
+      numbered[n] = true;
+    }
+  EXPECT_EQ(numbered, std::vector<bool>(all.size(), true));
+  for (const auto& c : j["categories"])
+    for (const auto& e : c["entries"])
+      EXPECT_EQ(e["series_instance_uid"], all[e["index"].get<std::size_t>()]->seriesInstanceUid);
   const InfoJson& dx = j["studies"][0]["series"][0];
   EXPECT_EQ(dx["images"], 2);
   EXPECT_EQ(dx["slices"], 2);
@@ -238,8 +259,10 @@ TEST(ScanInfo, ImageInfoTextIsOneKeyValueLineEach) {
             "signed                 false\n");
 }
 
+// Each series line leads with the N of `--series N`.
 TEST(ScanInfo, CatalogueInfoTextListsSeriesThenErrors) {
-  const InfoJson series = {{{"category", "CT"},
+  const InfoJson series = {{{"index", 1},
+                            {"category", "CT"},
                             {"date", "20261102"},
                             {"modality", "CT"},
                             {"description", "Abdomen"},
@@ -247,7 +270,8 @@ TEST(ScanInfo, CatalogueInfoTextListsSeriesThenErrors) {
                             {"size", {256, 256, 96}},
                             {"spacing", {1.5, 1.5, 1.5}},
                             {"warnings", {"gantry tilt"}}},
-                           {{"category", "X-ray"},
+                           {{"index", 0},
+                            {"category", "X-ray"},
                             {"date", ""},
                             {"modality", "DX"},
                             {"description", "AP"},
@@ -258,9 +282,9 @@ TEST(ScanInfo, CatalogueInfoTextListsSeriesThenErrors) {
                       {"errors", {{{"file", "/p/x"}, {"reason", "not a DICOM file"}}}}};
   EXPECT_EQ(catalogueInfoText(j),
             "/p: 1 study, 1 error\n"
-            "  CT     2026-11-02  CT   Abdomen  (96 images, [256,256,96] voxels of [1.5,1.5,1.5] mm)\n"
+            "  [1] CT     2026-11-02  CT   Abdomen  (96 images, [256,256,96] voxels of [1.5,1.5,1.5] mm)\n"
             "         warning: gantry tilt\n"
-            "  X-ray  (no date)  DX   AP  (2 images)\n"
+            "  [0] X-ray  (no date)  DX   AP  (2 images)\n"
             "         volume: 1 of 2 images could not be read; no volume built\n"
             "  error: /p/x: not a DICOM file\n");
 }

@@ -83,6 +83,28 @@ TEST(ScanView, XRayImagesAreCountedAsImages) {
   EXPECT_FALSE(view.currentImage().empty());
 }
 
+// `scan view --slice N`: any slice or image by its 0-based index; past the
+// last is an error that leaves the view where it was.
+TEST(ScanView, ShowsTheSliceOrImageAsked) {
+  ScanView view;
+  ASSERT_TRUE(view.openVolume(ts::scans::phantom::ctVolume(), "20261201").ok());
+  ASSERT_TRUE(view.show(0).ok());
+  EXPECT_EQ(view.positionLabel(), "slice 1/96");
+  ASSERT_TRUE(view.show(95).ok());
+  EXPECT_EQ(view.positionLabel(), "slice 96/96");
+  const ts::Status past = view.show(96);
+  ASSERT_FALSE(past.ok());
+  EXPECT_EQ(past.message(), "slice 96 out of range (the series has 96 slices)");
+  EXPECT_EQ(view.positionLabel(), "slice 96/96");
+
+  ASSERT_TRUE(view.openImages(ts::scans::phantom::dxImages()).ok());
+  ASSERT_TRUE(view.show(2).ok());
+  EXPECT_EQ(view.positionLabel(), "image 3/3");
+  const ts::Status none = view.show(3);
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.message(), "image 3 out of range (the series has 3 images)");
+}
+
 class ScanViewRender : public ts::testing::VulkanTest {
  protected:
   cv::Mat draw(const ScanView& view) {

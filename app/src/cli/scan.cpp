@@ -1,9 +1,7 @@
 // `toolsight scan info|export|phantom`: DICOM files, series and patient
 // folders from the command line (issue 4 §2; library in scans/).
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cctype>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,25 +69,6 @@ Status writeImage8(const sc::Image8& img, const fs::path& out) {
                              std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
-// CENTRE,WIDTH: exactly two finite numbers, the width >= 1.
-Result<sc::Window> parseWindow(const std::string& text) {
-  const auto bad = [&] {
-    return makeError("--window: expected CENTRE,WIDTH, two finite numbers with WIDTH >= 1 (got " + text +
-                     ")");
-  };
-  const auto comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) return bad();
-  double v[2] = {0, 0};
-  const std::string part[2] = {text.substr(0, comma), text.substr(comma + 1)};
-  for (int i = 0; i < 2; ++i) {
-    char* end = nullptr;
-    v[i] = std::strtod(part[i].c_str(), &end);
-    if (part[i].empty() || end != part[i].c_str() + part[i].size() || !std::isfinite(v[i])) return bad();
-  }
-  if (v[1] < 1.0) return bad();
-  return sc::Window{v[0], v[1]};
-}
-
 int runExport(const fs::path& path, int slice, int frame, bool frameGiven, int seriesIndex,
               const std::string& windowText, const fs::path& out) {
   if (auto st = refuseOutputThatIsInput(out, {{"PATH", path, true}}); !st) return fail(st.message());
@@ -97,8 +76,8 @@ int runExport(const fs::path& path, int slice, int frame, bool frameGiven, int s
     return fail(st.message());
   std::optional<sc::Window> window;
   if (!windowText.empty()) {
-    auto w = parseWindow(windowText);
-    if (!w) return fail(w.message());
+    auto w = sc::parseWindow(windowText);
+    if (!w) return fail("--window: " + w.message());
     window = *w;
   }
   if (!isFolderLike(path)) {
@@ -193,7 +172,10 @@ void registerScan(CLI::App& app, Outcome& outcome) {
   };
   auto args = std::make_shared<Args>();
 
-  auto* info = scan->add_subcommand("info", "Describe a DICOM file, a series folder or a patient folder");
+  auto* info = scan->add_subcommand(
+      "info",
+      "Describe a DICOM file, a series folder or a patient folder (each series numbered [N], the N "
+      "that --series N of scan export and scan view picks)");
   info->add_option("path", args->path, "File, folder or DICOMDIR")->required();
   info->add_flag("--json", args->json, "Print JSON");
   info->callback([&outcome, args] { outcome.status = runInfo(args->path, args->json); });

@@ -1,4 +1,5 @@
-// `toolsight scan view PATH [--series N] [--out view.png] [--frames N] [--size WxH]`:
+// `toolsight scan view PATH [--series N] [--slice N] [--window C,W] [--out view.png] [--frames N]
+// [--size WxH]`:
 // the scan view (thesis §4.1–4.3) in its own window, on the second monitor when
 // there is one, or rendered once off-screen with --out. Keys: Right/Down/Page
 // Down/Space next, Left/Up/Page Up previous, +/- window wider/narrower,
@@ -19,6 +20,7 @@
 #include "engine/offscreen_target.hpp"
 #include "engine/window_target.hpp"
 #include "scans/catalogue.hpp"
+#include "scans/display.hpp"
 
 namespace ts::cli {
 namespace {
@@ -76,10 +78,22 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
   return std::pair{w, h};
 }
 
+// What the view shows first; unset: the middle slice / the first image and the file's window.
+struct FirstView {
+  std::optional<std::size_t> slice;
+  std::string windowText;
+};
+
 int runView(const std::string& path, int seriesIndex, const std::string& out, int frames,
-            const std::string& sizeText) {
+            const std::string& sizeText, const FirstView& first) {
   auto size = parseSize(sizeText);
   if (!size) return fail(size.message());
+  std::optional<scans::Window> firstWindow;
+  if (!first.windowText.empty()) {
+    auto w = scans::parseWindow(first.windowText);
+    if (!w) return fail("--window: " + w.message());
+    firstWindow = *w;
+  }
   if (auto st = refuseOutputThatIsInput(out, {{"path", path, true}}); !st) return fail(st.message());
   auto cat = scans::scanFolder(path);
   if (!cat) return fail(cat.message());
@@ -94,6 +108,9 @@ int runView(const std::string& path, int seriesIndex, const std::string& out, in
                 std::to_string(all.size()) + " series)");
   scanview::ScanView view;
   if (auto st = view.open(*all[static_cast<std::size_t>(seriesIndex)]); !st) return fail(st.message());
+  if (first.slice)
+    if (auto st = view.show(*first.slice); !st) return fail(path + ": " + st.message());
+  if (firstWindow) view.setWindow(*firstWindow);
   const auto [width, height] = *size;
 
   gfx::ContextOptions opts;
@@ -153,8 +170,8 @@ int runView(const std::string& path, int seriesIndex, const std::string& out, in
 
 void registerScanView(CLI::App* scan, Outcome& outcome) {
   struct Args {
-    std::string path, out, size = "1024x768";
-    int series = 0, frames = 0;
+    std::string path, out, size = "1024x768", window;
+    int series = 0, frames = 0, slice = 0;
   };
   auto args = std::make_shared<Args>();
   auto* v =
@@ -168,8 +185,16 @@ void registerScanView(CLI::App* scan, Outcome& outcome) {
   v->add_option("--frames", args->frames, "Close the window after N frames (0: when the user closes it)")
       ->check(wholeNumber(0, 1000000000));
   v->add_option("--size", args->size, "Window or image size WxH (default 1024x768)");
-  v->callback([&outcome, args] {
-    outcome.status = runView(args->path, args->series, args->out, args->frames, args->size);
+  v->add_option("--slice", args->slice,
+                "Slice (in position order) or image to show first, 0-based (default: the middle slice, "
+                "the first image)")
+      ->check(wholeNumber(0, 1000000));
+  v->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
+  v->callback([&outcome, args, v] {
+    FirstView first;
+    if (v->count("--slice") > 0) first.slice = static_cast<std::size_t>(args->slice);
+    first.windowText = args->window;
+    outcome.status = runView(args->path, args->series, args->out, args->frames, args->size, first);
   });
 }
 

@@ -98,6 +98,15 @@ void ScanView::previous() {
   if (index_ > 0) --index_;
 }
 
+Status ScanView::show(std::size_t index) {
+  if (index >= count())
+    return makeError(std::string(volume_ ? "slice " : "image ") + std::to_string(index) +
+                     " out of range (the series has " + std::to_string(count()) +
+                     (volume_ ? " slices)" : " images)"));
+  index_ = index;
+  return {};
+}
+
 void ScanView::setWindow(const scans::Window& w) { window_ = {w.centre, std::max(w.width, 1e-6)}; }
 
 void ScanView::apply(ScanCommand command) {

@@ -2,6 +2,7 @@
 // Windowed 8-bit rendering of one frame / slice for display and export.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/result.hpp"
@@ -19,6 +20,11 @@ struct Image8 {
 
 // DICOM linear VOI function (PS3.3 C.11.2.1.2.1) to 0..255.
 std::uint8_t applyWindow(double value, const Window& window);
+
+// A window given as text, "CENTRE,WIDTH" in modality units (e.g. "40,400"):
+// exactly two finite numbers, the width >= 1. The error is the reason alone
+// (the caller names the flag or field).
+Result<Window> parseWindow(const std::string& text);
 
 // Renders frame `frame` of `image`. Grey: `window` if given, else the file's
 // window, else its VOI LUT, else min..max; MONOCHROME1 is inverted so that

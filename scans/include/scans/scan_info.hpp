@@ -32,15 +32,17 @@ InfoJson seriesInfo(const CatalogueSeries& series, std::vector<LoadError>& error
 
 // A catalogue: path, dicomdir, the menu's categories (X-ray, CT, MRI, Other;
 // empty ones left out), the studies with their series (seriesInfo), and
-// every file that could not be read, the catalogue's own errors first.
+// every file that could not be read, the catalogue's own errors first. Every
+// series (in a study and in a category) leads with "index", its place in
+// Catalogue::allSeries(): the N that `--series N` of scan export/view picks.
 InfoJson catalogueInfo(const Catalogue& catalogue);
 
 // imageInfo as "key value" lines, keys padded to 22 columns; strings bare,
 // other values as JSON.
 std::string imageInfoText(const InfoJson& image);
 
-// catalogueInfo as a summary line, one line per series (category, date,
-// modality, description, image count, voxels), its volume error and
+// catalogueInfo as a summary line, one line per series ([index], category,
+// date, modality, description, image count, voxels), its volume error and
 // warnings indented below, then one "error:" line per unreadable file.
 std::string catalogueInfoText(const InfoJson& catalogue);
 

@@ -39,6 +39,9 @@ class ScanView {
 
   void next();
   void previous();
+  // Shows slice or image `index` (0-based; positionLabel counts from 1). An
+  // index past the last is an error and changes nothing.
+  Status show(std::size_t index);
   void setWindow(const scans::Window& window);
   // Applies a command: next/previous image or slice (stopping at the ends), the
   // window width ×/÷ 1.25, the level ± 1/10 of the width, or back to the window
