@@ -174,8 +174,8 @@ void registerScan(CLI::App& app, Outcome& outcome) {
 
   auto* info = scan->add_subcommand(
       "info",
-      "Describe a DICOM file, a series folder or a patient folder (each series numbered [N], the N "
-      "that --series N of scan export and scan view picks)");
+      "Describe a DICOM file, a series folder or a patient folder (series numbered [N] as --series N "
+      "picks them)");
   info->add_option("path", args->path, "File, folder or DICOMDIR")->required();
   info->add_flag("--json", args->json, "Print JSON");
   info->callback([&outcome, args] { outcome.status = runInfo(args->path, args->json); });
@@ -186,8 +186,9 @@ void registerScan(CLI::App& app, Outcome& outcome) {
       ->check(wholeNumber(0, kMaxIndex));
   exp->add_option("--frame", args->frame, "Frame of a multi-frame image (not of a volume series)")
       ->check(wholeNumber(0, kMaxIndex));
-  exp->add_option("--series", args->series,
-                  "Folder with several series: which one, 0 = newest (series date, then time)")
+  exp->add_option(
+         "--series", args->series,
+         "Folder with several series: which one, [N] in scan info (0 = newest: series date, then time)")
       ->check(wholeNumber(0, kMaxIndex));
   exp->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
   exp->add_option("--out", args->out, "Output image: .png, .jpg, .tif or .bmp (the format follows the name)")

@@ -177,8 +177,7 @@ void registerScanView(CLI::App* scan, Outcome& outcome) {
   auto* v =
       scan->add_subcommand("view", "Show a series in the scan view window (the second monitor when present)");
   v->add_option("path", args->path, "File, folder or DICOMDIR")->required();
-  v->add_option("--series", args->series,
-                "Which series of the catalogue, 0 = the first (newest of its category)")
+  v->add_option("--series", args->series, "Which series of the catalogue: [N] in scan info (0 = newest)")
       ->check(wholeNumber(0, 1000000));
   v->add_option("--out", args->out,
                 "Render the view once off-screen to this PNG instead of opening a window");
