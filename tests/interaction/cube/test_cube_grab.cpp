@@ -6,12 +6,12 @@
 #include <optional>
 
 #include "app/interaction/cube_grab.hpp"
+#include "cube_driver.hpp"
 
 namespace ts::interaction {
 namespace {
 
 constexpr double kMm = 1e-9;
-constexpr double kFrameS = 0.04;
 const PinholeProjection kCamera{800, 800, 320, 240};
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol = kMm) {
@@ -20,28 +20,8 @@ void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, 
   EXPECT_NEAR(actual.z(), expected.z(), tol);
 }
 
-// Feeds frames at 25 fps with the pointer tool's tip and the switch.
-struct Driver {
-  CubeGrab grab{"pointer", kCamera};
-  std::int64_t frame = 0;
-
-  EventList step(const std::optional<Eigen::Vector3d>& tipMm, bool button1, bool trusted = true,
-                 bool linkOk = true) {
-    FrameInput in;
-    in.frameIndex = ++frame;
-    in.tS = static_cast<double>(frame) * kFrameS;
-    if (tipMm) {
-      ToolSample s;
-      s.name = "pointer";
-      s.role = "other";
-      s.trusted = trusted;
-      s.tipMm = *tipMm;
-      in.tools.push_back(s);
-    }
-    in.buttons.button1 = button1;
-    in.buttons.linkOk = linkOk;
-    return grab.update(in);
-  }
+struct Driver : testing::CubeDriver {
+  Driver() : CubeDriver(kCamera) {}
 };
 
 const CubePoint kCorner2{CubePoint::Kind::Corner, 2};

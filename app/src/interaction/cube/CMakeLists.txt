@@ -3,4 +3,5 @@ target_sources(toolsight_interaction PRIVATE
   virtual_cube.cpp
   cube_manipulation.cpp
   cube_grab.cpp
-  cube_draw.cpp)
+  cube_draw.cpp
+  attached_contour.cpp)
