@@ -32,3 +32,6 @@ target_include_directories(test_gesture_report PRIVATE ${PROJECT_SOURCE_DIR}/tes
 # Issue 14 §1's crossing targets: the script generator as numbers and a few scripts tracked.
 toolsight_test(NAME test_sim_crossings SOURCES test_crossings.cpp LIBS toolsight_report LABELS render)
 target_include_directories(test_sim_crossings PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Thesis table 3.4 (issue 12 §3): the cube measuring 30 mm of ruler, geometry and a short tracked run.
+toolsight_test(NAME test_cube_ruler SOURCES test_cube_ruler.cpp LIBS toolsight_report LABELS render)
+target_include_directories(test_cube_ruler PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -9,6 +9,8 @@ toolsight_app_module(NAME report
     session_report.cpp
     gesture_poses.cpp
     gesture_experiment.cpp
+    cube_ruler.cpp
+    cube_ruler_report.cpp
   PUBLIC toolsight_camera toolsight_sim toolsight_vision toolsight_interaction toolsight_engine toolsight_core Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
 target_sources(toolsight PRIVATE ../cli/report.cpp)
