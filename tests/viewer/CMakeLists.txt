@@ -10,3 +10,8 @@ toolsight_test(NAME test_session_report SOURCES test_session_report.cpp LIBS too
 toolsight_test(NAME test_viewer_replay SOURCES test_viewer_replay.cpp LIBS toolsight_viewer nlohmann_json::nlohmann_json LABELS render)
 target_compile_definitions(test_viewer_replay PRIVATE TOOLSIGHT_EXE="$<TARGET_FILE:toolsight>")
 add_dependencies(test_viewer_replay toolsight)
+# The cube carries the scan (issue 12 §3): the volume's model matrix follows the cube; pixels and a golden frame.
+toolsight_test(NAME test_volume_in_cube SOURCES test_volume_in_cube.cpp ${PROJECT_SOURCE_DIR}/tests/render/golden_compare.cpp
+  LIBS toolsight_interaction toolsight_engine nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO LABELS render)
+target_include_directories(test_volume_in_cube PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/render
+  ${PROJECT_SOURCE_DIR}/tests/interaction/cube)

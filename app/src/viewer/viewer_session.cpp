@@ -26,6 +26,7 @@
 #include "app/viewer/surgeon_overlay.hpp"
 #include "app/viewer/video_output.hpp"
 #include "app/viewer/viewer_source.hpp"
+#include "app/viewer/volume_in_cube.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
 #include "core/log.hpp"
@@ -63,13 +64,6 @@ const std::vector<std::string> kKeyHelp = {"Esc  quit",
                                            "M  tool markers on/off",
                                            "V  volume on/off",
                                            "P  screenshot (PNG)"};
-
-glm::mat4 toGlm(const Eigen::Matrix4d& m) {
-  glm::mat4 g(1.0f);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) g[c][r] = static_cast<float>(m(r, c));
-  return g;
-}
 
 // The switch's name for a key (input::KeyBindings: "Space", "Backspace", "Enter", "F1".."F12", "A".."Z").
 std::string switchKeyName(int key) {
@@ -582,7 +576,7 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
   if (!stale && config.overlays.markers) drawToolMarkers(content.overlay, frame.states);
   if (volume && config.overlays.volume) {
     content.volumes.push_back(*volume);
-    content.volumes.back().boxToCamera = toGlm(layer->cube().boxToCamera());
+    content.volumes.back().boxToCamera = volumeBoxToCamera(layer->cube());
   }
   if (!stale) layer->draw(content.overlay);
   if (config.overlays.status) {
