@@ -3,6 +3,7 @@
 // toolsight report contour [--out DIR] [--quick] [--seed N]
 // toolsight report session DIR|events.jsonl
 // toolsight report gestures [--quick] [--seed N]
+// toolsight report cube [--out DIR] [--quick] [--jaws] [--seed N] [--subpixel-passes N]
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "app/cli_flags.hpp"
 #include "app/interaction/contour_experiment.hpp"
 #include "app/report/crossing_report.hpp"
+#include "app/report/cube_ruler.hpp"
 #include "app/report/gesture_experiment.hpp"
 #include "app/report/session_report.hpp"
 #include "app/report/tracking_report.hpp"
@@ -67,6 +69,24 @@ int runCrossingReport(const gfx::Context& ctx, const ReportArgs& a) {
   return 0;
 }
 
+// Table 3.4: the 30 mm cube carried onto a ruler at 50-100 mm.
+int runCubeReport(const gfx::Context& ctx, const ReportArgs& a) {
+  report::CubeRulerOptions o = a.quick ? report::CubeRulerOptions::quick() : report::CubeRulerOptions{};
+  o.jaws = a.jaws;
+  o.seed = a.seed;
+  o.subpixelPasses = a.subpixelPasses;
+  auto r = report::runCubeRulerReport(ctx, o);
+  if (!r) return fail(r.message());
+  std::cout << report::formatCubeRulerReport(*r);
+  if (a.out.empty()) return 0;
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) return fail(a.out + ": " + ec.message());
+  if (auto st = report::writeCubeRulerCsv(*r, a.out); !st) return fail(st.message());
+  std::cout << "\nreport: " << (fs::path(a.out) / "cube_ruler.csv").string() << '\n';
+  return 0;
+}
+
 int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   if (a.name == "session") {  // per-trial figures of a recorded session's event log
     if (extras.size() != 1) return fail("report session: expected one DIR or events.jsonl");
@@ -77,9 +97,10 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   }
   if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
   if (a.name.empty())
-    return fail("report: name the report to run (known: tracking, contour, gestures, session)");
-  if (a.name != "tracking" && a.name != "contour" && a.name != "gestures")
-    return fail("report: unknown report '" + a.name + "' (known: tracking, contour, gestures, session)");
+    return fail("report: name the report to run (known: tracking, contour, gestures, cube, session)");
+  if (a.name != "tracking" && a.name != "contour" && a.name != "gestures" && a.name != "cube")
+    return fail("report: unknown report '" + a.name +
+                "' (known: tracking, contour, gestures, cube, session)");
   if (!sim::isSubpixelPassCount(a.subpixelPasses))
     return fail("report: --subpixel-passes: value " + std::to_string(a.subpixelPasses) +
                 " is not 1, 2, 4 or 8");
@@ -101,6 +122,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
     std::cout << report::formatGestureReport(*r);
     return 0;
   }
+  if (a.name == "cube") return runCubeReport(**ctx, a);
   if (a.crossings) return runCrossingReport(**ctx, a);
   report::ProtocolOptions o;
   o.quick = a.quick;
@@ -127,10 +149,10 @@ void registerReport(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<ReportArgs>();
   auto* sub = app.add_subcommand("report",
                                  "Reproduce the thesis's experiments in the simulator and print the tables");
-  sub->add_option(
-      "NAME", args->name,
-      "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3), "
-      "gestures (table 4.1), session DIR|events.jsonl (a recorded session's trials, tables 3.2-4.4)");
+  sub->add_option("NAME", args->name,
+                  "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3), "
+                  "gestures (table 4.1), cube (table 3.4), session DIR|events.jsonl (a recorded session's "
+                  "trials, tables 3.2-4.4)");
   sub->add_option("--out", args->out, "also write CSV files into this directory");
   sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
   sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");
