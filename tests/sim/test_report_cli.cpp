@@ -59,7 +59,8 @@ TEST_F(ReportCli, SubpixelPassesReachTheRender) {
 TEST_F(ReportCli, MissingNameIsOneLine) {
   const auto r = run({"report"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: report: name the report to run (known: tracking, contour, gestures, cube, session)\n");
+  EXPECT_EQ(r.err,
+            "error: report: name the report to run (known: tracking, contour, gestures, cube, session)\n");
 }
 
 TEST_F(ReportCli, OutputThatIsAFileIsOneLineAndUntouched) {
