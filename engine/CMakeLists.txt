@@ -15,6 +15,7 @@ add_library(toolsight_engine STATIC
   src/pipelines.cpp
   src/video_layer.cpp
   src/volume_layer.cpp
+  src/transfer_function.cpp
   src/renderer.cpp
   src/image_io.cpp)
 target_include_directories(toolsight_engine PUBLIC include)

@@ -10,7 +10,8 @@ add_library(toolsight_scans STATIC
   src/series_volume.cpp
   src/dicom_writer.cpp
   src/phantom.cpp
-  src/catalogue.cpp)
+  src/catalogue.cpp
+  src/transfer_presets.cpp)
 target_include_directories(toolsight_scans PUBLIC include PRIVATE src)
 target_link_libraries(toolsight_scans
   PUBLIC toolsight_core

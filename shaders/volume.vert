@@ -4,9 +4,9 @@
 layout(push_constant) uniform Push {
   mat4 cameraToBox;   // camera (mm) -> unit box; inverted once per draw on the CPU
   vec4 intrinsics;    // fx, fy, cx, cy
-  vec4 params;        // mode, steps, opacity, iso
-  vec4 values;        // value scale (per unit of normalised texel), offset, window centre, window width
-  vec4 extra;         // unused, viewport w, viewport h (mode and preset are specialization constants)
+  vec4 params;        // mode, steps, opacity, threshold (see volume_march.glsl)
+  vec4 values;        // value scale (per unit of normalised texel), offset, window low, window width
+  vec4 extra;         // unused, viewport w, viewport h (the mode is a specialization constant)
 } pc;
 const int kFaces[36] = int[36](0,1,3, 0,3,2, 4,6,7, 4,7,5, 0,4,5, 0,5,1, 2,3,7, 2,7,6, 0,2,6, 0,6,4, 1,5,7, 1,7,3);
 void main() {

@@ -1,22 +1,24 @@
 // Ray marching in the volume's box, shared by the full-resolution, the
-// half-resolution and the upsampling fragment shaders: MIP, direct volume
-// rendering with presets, or an iso-surface with gradient shading. Early ray
-// termination and empty-space skipping through the coarse min/max grid.
+// half-resolution and the upsampling fragment shaders: MIP through a grey
+// window, direct volume rendering through a transfer function (a lookup table
+// spread over a window of values), or an iso-surface with gradient shading.
+// Early ray termination and empty-space skipping through the coarse min/max grid.
 layout(set = 0, binding = 0) uniform sampler3D uVolume;  // R16 unorm
 layout(set = 0, binding = 1) uniform sampler3D uBlocks;  // RG16 unorm: min, max per block (nearest)
+// Direct volume rendering: straight colour and opacity (RGBA32F), entry 0 at the window's low
+// end, the last at its high end. Bound (unused) in the other modes too.
+layout(set = 1, binding = 0) uniform sampler1D uTransfer;
 layout(push_constant) uniform Push {
   mat4 cameraToBox;  // inverse of the box's pose, computed on the CPU
   vec4 intrinsics;   // fx, fy, cx, cy of the full-resolution target
-  vec4 params;       // mode, steps, opacity, iso
-  vec4 values;       // scale, offset, window centre, window width
+  vec4 params;       // mode, steps, opacity, threshold (iso: the iso value; dvr: values below it are transparent)
+  vec4 values;       // scale, offset, window low, window width (high - low)
   vec4 extra;        // unused, full viewport w, h; w: pixels per fragment (half pass) or agreement (upsampling)
 } pc;
 
 // The mode (0 MIP, 1 direct volume rendering, 2 iso-surface) is a
 // specialization constant: each pipeline holds only its own mode's code.
 layout(constant_id = 0) const int kMode = 0;
-// The transfer-function preset of direct volume rendering, likewise.
-layout(constant_id = 1) const int kPreset = 0;
 // Voxels per edge of a block of the min/max grid (the engine's kBlock).
 layout(constant_id = 2) const int kBlockVoxels = 16;
 
@@ -26,26 +28,14 @@ float toValue(float s) { return s * pc.values.x + pc.values.y; }
 // ray's non-uniform control flow, and costly on lavapipe).
 float sampleVolume(vec3 uvw) { return textureLod(uVolume, uvw, 0.0).r; }
 
-// Opacity and colour of the presets (values in volume units, e.g. HU).
-vec4 transfer(float v, int preset) {
-  if (preset == 0) {  // CT bone
-    float a = smoothstep(180.0, 700.0, v);
-    return vec4(mix(vec3(0.85, 0.75, 0.6), vec3(1.0, 0.98, 0.92), smoothstep(500.0, 1200.0, v)), a * 0.35);
-  } else if (preset == 1) {  // CT soft tissue and contrast vessels
-    float tissue = smoothstep(20.0, 60.0, v) * (1.0 - smoothstep(90.0, 130.0, v));
-    float vessel = smoothstep(150.0, 220.0, v) * (1.0 - smoothstep(450.0, 600.0, v));
-    vec3 c = tissue * vec3(0.8, 0.35, 0.3) + vessel * vec3(1.0, 0.15, 0.1);
-    float a = tissue * 0.04 + vessel * 0.4;
-    return vec4(c / max(tissue + vessel, 1e-3), a);
-  }
-  // MR has no absolute units: intensity relative to the window (0 at its lower end, 1 at its upper end).
-  float n = (v - (pc.values.z - 0.5 * pc.values.w)) / max(pc.values.w, 1e-6);
-  float a = smoothstep(0.25, 0.6, n);
-  return vec4(vec3(0.9, 0.85, 0.8), a * 0.12);
-}
-// Lowest value at which the preset becomes visible: blocks below it are empty.
-float visibleFrom(int preset) {
-  return preset == 0 ? 180.0 : (preset == 1 ? 20.0 : pc.values.z - 0.25 * pc.values.w);
+// Colour and opacity of value v: its place in the window (0 at the low end, 1 at the high end,
+// clamped) between the table's entries, interpolated here from two texel fetches (cheaper on
+// lavapipe than a filtered sample).
+vec4 transfer(float v, float invWidth, float lastEntry) {
+  float x = clamp((v - pc.values.z) * invWidth, 0.0, 1.0) * lastEntry;
+  float i0 = min(floor(x), lastEntry - 1.0);
+  vec4 a = texelFetch(uTransfer, int(i0), 0), b = texelFetch(uTransfer, int(i0) + 1, 0);
+  return mix(a, b, x - i0);
 }
 
 // The colour (straight, not premultiplied) and opacity of the ray through
@@ -66,18 +56,19 @@ vec4 marchRay(vec2 px) {
   const int mode = kMode;
   int steps = max(int(pc.params.y), 1);
   float opacity = pc.params.z;
-  float iso = pc.params.w;
+  float iso = pc.params.w;  // iso mode
   // Step: the box diagonal in `steps` samples (in box units along the ray).
   float dt = 1.7320508 / (float(steps) * length(d));
   vec3 blocks = vec3(textureSize(uBlocks, 0));
   // Box coordinates (uvw) to block coordinates: block b covers voxels b·kBlockVoxels onwards,
   // so the last block may reach past the volume when a size is not a multiple of it.
   vec3 blockScale = vec3(textureSize(uVolume, 0)) / float(kBlockVoxels);
-  const int preset = kPreset;
-  float threshold = mode == 1 ? visibleFrom(preset) : iso;
+  float threshold = pc.params.w;
   // MIP: values below the window's lower end all show black (transparent), so
   // blocks whose maximum lies below it are skipped like those below the best so far.
-  float mipFloor = pc.values.z - 0.5 * pc.values.w;
+  float mipFloor = pc.values.z;
+  float invWidth = 1.0 / max(pc.values.w, 1e-6);
+  float lastEntry = float(textureSize(uTransfer, 0) - 1);
   float alphaExponent = 128.0 / float(steps);  // opacity per unit of 1/128 diagonal
 
   float best = -1e30;
@@ -118,7 +109,7 @@ vec4 marchRay(vec2 px) {
     if (mode == 0) {
       best = max(best, v);
     } else if (mode == 1) {
-      vec4 s = transfer(v, preset);
+      vec4 s = transfer(v, invWidth, lastEntry);
       s.a = 1.0 - pow(1.0 - clamp(s.a, 0.0, 1.0), alphaExponent);
       acc.rgb += (1.0 - acc.a) * s.a * s.rgb;
       acc.a += (1.0 - acc.a) * s.a;
@@ -135,7 +126,7 @@ vec4 marchRay(vec2 px) {
 
   if (mode == 0) {
     if (best < -1e29) return vec4(0.0);
-    float g = clamp((best - (pc.values.z - 0.5 * pc.values.w)) / max(pc.values.w, 1e-6), 0.0, 1.0);
+    float g = clamp((best - pc.values.z) / max(pc.values.w, 1e-6), 0.0, 1.0);
     return vec4(vec3(g), g * opacity);
   } else if (mode == 1) {
     if (acc.a <= 0.0) return vec4(0.0);

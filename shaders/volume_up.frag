@@ -7,7 +7,7 @@
 // pixel (the box's silhouette, the edge of an organ or of an iso-surface, a
 // vessel) marches its own ray. Smooth regions cost a quarter, edges stay sharp.
 #include "volume_march.glsl"
-layout(set = 1, binding = 0) uniform sampler2D uHalf;  // RGBA16F premultiplied, alpha -1 outside the box
+layout(set = 2, binding = 0) uniform sampler2D uHalf;  // RGBA16F premultiplied, alpha -1 outside the box
 layout(location = 0) out vec4 outColor;
 
 void main() {

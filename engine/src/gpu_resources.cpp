@@ -69,6 +69,12 @@ Result<GpuImage> createImage(const Context& ctx, vk::ImageType type, vk::ImageVi
 }
 }  // namespace
 
+Result<GpuImage> GpuImage::create1D(const Context& ctx, std::uint32_t width, vk::Format format,
+                                    vk::ImageUsageFlags usage) {
+  return createImage(ctx, vk::ImageType::e1D, vk::ImageViewType::e1D, {width, 1, 1}, format, usage,
+                     vk::ImageAspectFlagBits::eColor);
+}
+
 Result<GpuImage> GpuImage::create2D(const Context& ctx, vk::Extent2D extent, vk::Format format,
                                     vk::ImageUsageFlags usage, vk::ImageAspectFlags aspect) {
   return createImage(ctx, vk::ImageType::e2D, vk::ImageViewType::e2D, {extent.width, extent.height, 1},

@@ -130,9 +130,11 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
   p.meshLayout = pipelineLayout(dev, nullptr, sizeof(MeshPush), SS::eVertex | SS::eFragment);
   p.overlayLayout = pipelineLayout(dev, nullptr, sizeof(ViewportPush), SS::eVertex);
   p.textLayout = pipelineLayout(dev, &atlasSet, sizeof(ViewportPush), SS::eVertex);
-  p.volumeLayout = pipelineLayout(dev, &videoSet, sizeof(VolumePush), SS::eVertex | SS::eFragment);
-  const std::array upSets{videoSet, atlasSet};  // the volume's samplers, then the half-resolution image
-  p.volumeUpLayout = pipelineLayout(dev, upSets.data(), sizeof(VolumePush), SS::eVertex | SS::eFragment, 2);
+  // The volume's two samplers, then one sampler each: the transfer function, the half-resolution image.
+  const std::array volumeSets{videoSet, atlasSet, atlasSet};
+  p.volumeLayout = pipelineLayout(dev, volumeSets.data(), sizeof(VolumePush), SS::eVertex | SS::eFragment, 2);
+  p.volumeUpLayout =
+      pipelineLayout(dev, volumeSets.data(), sizeof(VolumePush), SS::eVertex | SS::eFragment, 3);
   p.colorFormat = colorFormat;
 
   const auto videoVs = module(dev, spv_video_vert), videoFs = module(dev, spv_video_frag);
@@ -178,27 +180,22 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
   return p;
 }
 
-std::array<vk::raii::Pipeline, 27> Pipelines::nullVolumePipelines() {
-  return {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
+std::array<vk::raii::Pipeline, 9> Pipelines::nullVolumePipelines() {
+  return {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
 }
 
-const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePass pass, int mode,
-                                                    int preset) {
+const vk::raii::Pipeline& Pipelines::volumePipeline(const Context& ctx, VolumePass pass, int mode) {
   // Volumes: the box's far faces (front-facing in Vulkan's terms for the box's inward winding, see
-  // volume.vert), so rays are found with the camera outside or inside the box. The mode and
-  // preset are specialization constants: the compiler drops the other modes' and presets' code (lavapipe runs
-  // both sides of every branch under a mask, so that code would cost every pixel).
-  if (mode != 1) preset = 0;
-  auto& slot = volumePipelines[volumePipelineIndex(pass, mode, preset)];
+  // volume.vert), so rays are found with the camera outside or inside the box. The mode is a
+  // specialization constant: the compiler drops the other modes' code (lavapipe runs both sides
+  // of every branch under a mask, so that code would cost every pixel).
+  auto& slot = volumePipelines[volumePipelineIndex(pass, mode)];
   if (*slot) return slot;
   const auto& dev = ctx.device();
-  const std::array<int, 3> constants{mode, preset, kVolumeBlock};
+  const std::array<int, 2> constants{mode, kVolumeBlock};
   const std::array entries{
       vk::SpecializationMapEntry{.constantID = 0, .offset = 0, .size = sizeof(int)},
-      vk::SpecializationMapEntry{.constantID = 1, .offset = sizeof(int), .size = sizeof(int)},
-      vk::SpecializationMapEntry{.constantID = 2, .offset = 2 * sizeof(int), .size = sizeof(int)}};
+      vk::SpecializationMapEntry{.constantID = 2, .offset = sizeof(int), .size = sizeof(int)}};
   const vk::SpecializationInfo spec{.mapEntryCount = 2,
                                     .pMapEntries = entries.data(),
                                     .dataSize = sizeof(constants),

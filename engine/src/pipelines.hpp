@@ -22,8 +22,8 @@ struct Pipelines {
   vk::raii::PipelineLayout meshLayout{nullptr};
   vk::raii::PipelineLayout overlayLayout{nullptr};
   vk::raii::PipelineLayout textLayout{nullptr};
-  vk::raii::PipelineLayout volumeLayout{nullptr};
-  vk::raii::PipelineLayout volumeUpLayout{nullptr};  // volume set + half-resolution image set
+  vk::raii::PipelineLayout volumeLayout{nullptr};    // volume set, transfer-function set
+  vk::raii::PipelineLayout volumeUpLayout{nullptr};  // the same + half-resolution image set
   vk::raii::Pipeline video{nullptr};
   vk::raii::Pipeline meshOpaque{nullptr};
   vk::raii::Pipeline meshTranslucent{nullptr};
@@ -31,20 +31,19 @@ struct Pipelines {
   vk::raii::Pipeline overlayDepth{nullptr};
   vk::raii::Pipeline text{nullptr};
   vk::Format colorFormat = vk::Format::eUndefined;
-  // Volume pipelines per pass, mode and (direct volume rendering) preset, built on first use
-  // (lavapipe compiles each at creation); index volumePipelineIndex(pass, mode, preset).
+  // Volume pipelines per pass and mode, built on first use (lavapipe compiles each at
+  // creation); index volumePipelineIndex(pass, mode).
   enum class VolumePass { Full = 0, Half = 1, Up = 2 };
-  std::array<vk::raii::Pipeline, 27> volumePipelines = nullVolumePipelines();
-  static std::array<vk::raii::Pipeline, 27> nullVolumePipelines();
-  static std::size_t volumePipelineIndex(VolumePass pass, int mode, int preset) {
-    return static_cast<std::size_t>(pass) * 9 + static_cast<std::size_t>(mode) * 3 +
-           static_cast<std::size_t>(mode == 1 ? preset : 0);
+  std::array<vk::raii::Pipeline, 9> volumePipelines = nullVolumePipelines();
+  static std::array<vk::raii::Pipeline, 9> nullVolumePipelines();
+  static std::size_t volumePipelineIndex(VolumePass pass, int mode) {
+    return static_cast<std::size_t>(pass) * 3 + static_cast<std::size_t>(mode);
   }
 
   static Pipelines create(const Context& ctx, vk::Format colorFormat);  // throws vk::SystemError
   // Full: one ray per pixel; Half: half resolution into kVolumeHalfFormat; Up: the
   // edge-aware upsampling over the target. Throws vk::SystemError.
-  const vk::raii::Pipeline& volumePipeline(const Context& ctx, VolumePass pass, int mode, int preset);
+  const vk::raii::Pipeline& volumePipeline(const Context& ctx, VolumePass pass, int mode);
 };
 
 struct VideoPush {
@@ -65,8 +64,8 @@ struct MeshPush {
 struct VolumePush {
   float cameraToBox[16];  // inverse of VolumeDraw::boxToCamera
   float intrinsics[4];    // fx, fy, cx, cy
-  float params[4];        // mode, steps, opacity, iso
-  float values[4];        // value scale, offset, window centre, width
+  float params[4];        // mode, steps, opacity, threshold (iso value; direct: transparent below)
+  float values[4];        // value scale, offset, window low, window width
   float extra[4];  // unused, viewport w, h (full resolution), half pass: pixels per fragment; upsampling:
                    // agreement
 };

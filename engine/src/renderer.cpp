@@ -113,6 +113,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTar
   } catch (const vk::SystemError& e) {
     return makeError(std::string("renderer set-up failed: ") + e.what());
   }
+  auto none = r->uploadTransfer(TransferFunction{{glm::vec4(0.0f), glm::vec4(0.0f)}});
+  if (!none) return none.error();
+  r->noTransfer_ = std::move(none).value();
   auto font = FontAtlas::load(FontAtlas::defaultFont());
   if (!font) return font.error();
   r->font_ = std::move(font).value();
@@ -192,6 +195,10 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
   for (const auto& v : frame.volumes) {
     if (v.volume >= volumes_.size())
       return makeError("volume handle " + std::to_string(v.volume) + " is not known");
+    if (v.transfer && *v.transfer >= transfers_.size())
+      return makeError("transfer function handle " + std::to_string(*v.transfer) + " is not known");
+    if (v.mode == VolumeMode::Direct && !v.transfer)
+      return makeError("volume: direct volume rendering needs a transfer function");
   }
   if (auto st = ensureVolumeResources(slot, frame); !st) return st;
   auto& sc = *scratch_;

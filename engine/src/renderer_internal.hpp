@@ -59,6 +59,15 @@ struct Renderer::VolumeGpu {
   float valueScale = 1.0f, valueOffset = 0.0f;
 };
 
+struct Renderer::TransferGpu {
+  GpuImage table;  // RGBA32F 1D: straight colour and opacity
+  vk::raii::DescriptorPool pool{nullptr};
+  vk::raii::DescriptorSet set{nullptr};
+  // Places in the window (0 low end, 1 high end) up to which the table is transparent:
+  // the march skips blocks whose values all lie below. -inf when entry 0 is visible.
+  float transparentUpTo = 0.0f;
+};
+
 struct Renderer::SharedImages {
   vk::raii::Sampler linear{nullptr};
   GpuImage dummy;  // 1x1, bound where no video / no remap table exists

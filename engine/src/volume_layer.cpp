@@ -105,16 +105,20 @@ namespace {
 using S = vk::PipelineStageFlagBits2;
 using A = vk::AccessFlagBits2;
 
-VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, const Intrinsics& camera,
-                      vk::Extent2D ext, float extraW) {
+VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, float transparentUpTo,
+                      const Intrinsics& camera, vk::Extent2D ext, float extraW) {
   VolumePush push{};
   const glm::mat4 cameraToBox = glm::inverse(d.boxToCamera);  // once per draw, not per pixel
   std::memcpy(push.cameraToBox, &cameraToBox, sizeof(push.cameraToBox));
   const float intr[4] = {static_cast<float>(camera.fx), static_cast<float>(camera.fy),
                          static_cast<float>(camera.cx), static_cast<float>(camera.cy)};
+  const float width = d.window.high - d.window.low;
+  // The skipping threshold: the iso value, or (direct) the value up to which the table is transparent.
+  const float threshold =
+      d.mode == VolumeMode::Direct ? d.window.low + transparentUpTo * std::max(width, 0.0f) : d.isoValue;
   const float params[4] = {static_cast<float>(d.mode), static_cast<float>(std::clamp(d.steps, 1, 2048)),
-                           std::clamp(d.opacity, 0.0f, 1.0f), d.isoValue};
-  const float values[4] = {valueScale, valueOffset, d.windowCenter, d.windowWidth};
+                           std::clamp(d.opacity, 0.0f, 1.0f), threshold};
+  const float values[4] = {valueScale, valueOffset, d.window.low, width};
   const float extra[4] = {0.0f, static_cast<float>(ext.width), static_cast<float>(ext.height),
                           extraW};  // half pass: pixels per fragment; upsampling: agreement threshold
   std::memcpy(push.intrinsics, intr, sizeof(intr));
@@ -124,15 +128,18 @@ VolumePush volumePush(const VolumeDraw& d, float valueScale, float valueOffset, 
   return push;
 }
 
-// The draw's pipeline among those built in ensureVolumeResources (mode and preset are constants).
+// The draw's pipeline among those built in ensureVolumeResources (the mode is a constant).
 std::size_t pipelineIndex(Pipelines::VolumePass pass, const VolumeDraw& d) {
-  return Pipelines::volumePipelineIndex(pass, std::clamp(static_cast<int>(d.mode), 0, 2),
-                                        std::clamp(static_cast<int>(d.preset), 0, 2));
+  return Pipelines::volumePipelineIndex(pass, std::clamp(static_cast<int>(d.mode), 0, 2));
 }
 
 vk::Extent2D halfExtent(vk::Extent2D ext) { return {(ext.width + 1) / 2, (ext.height + 1) / 2}; }
 
 }  // namespace
+
+const Renderer::TransferGpu& Renderer::transferOf(const VolumeDraw& d) const {
+  return d.transfer ? *transfers_[*d.transfer] : *noTransfer_;  // handles checked in prepareSlot
+}
 
 Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& frame) {
   const std::size_t needed = static_cast<std::size_t>(std::count_if(
@@ -140,12 +147,11 @@ Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& fram
   try {
     for (const auto& d : frame.volumes) {
       const int mode = std::clamp(static_cast<int>(d.mode), 0, 2);
-      const int preset = std::clamp(static_cast<int>(d.preset), 0, 2);
       if (d.halfResolution) {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode, preset);
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode, preset);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode);
       } else {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode, preset);
+        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode);
       }
     }
   } catch (const vk::SystemError& e) {
@@ -205,6 +211,7 @@ void Renderer::recordVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
   for (const auto& d : frame.volumes) {
     if (!d.halfResolution) continue;
     const VolumeGpu& v = *volumes_[d.volume];
+    const TransferGpu& tf = transferOf(d);
     const FrameSlot::VolumeHalf& h = slot.volumeHalf[next++];
     // The previous frame of this slot read the image in its fragment shader.
     transition(cb, *h.image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
@@ -227,10 +234,10 @@ void Renderer::recordVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
     cb.setScissor(0, vk::Rect2D{{0, 0}, half});
     cb.bindPipeline(vk::PipelineBindPoint::eGraphics,
                     *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Half, d)]);
-    cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
-    cb.pushConstants<VolumePush>(*pl.volumeLayout,
-                                 vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
-                                 volumePush(d, v.valueScale, v.valueOffset, camera_, ext, 2.0f));
+    cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, {*v.set, *tf.set}, {});
+    cb.pushConstants<VolumePush>(
+        *pl.volumeLayout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
+        volumePush(d, v.valueScale, v.valueOffset, tf.transparentUpTo, camera_, ext, 2.0f));
     cb.draw(36, 1, 0, 0);
     cb.endRendering();
     transition(cb, *h.image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eColorAttachmentOptimal,
@@ -248,18 +255,19 @@ void Renderer::recordVolumes(const FrameSlot& slot, const FrameContent& frame) {
   std::size_t next = 0;
   for (const auto& d : frame.volumes) {
     const VolumeGpu& v = *volumes_[d.volume];  // handles checked in prepareSlot
-    const VolumePush push =
-        volumePush(d, v.valueScale, v.valueOffset, camera_, ext, std::max(d.upsampleTolerance, 0.0f));
+    const TransferGpu& tf = transferOf(d);
+    const VolumePush push = volumePush(d, v.valueScale, v.valueOffset, tf.transparentUpTo, camera_, ext,
+                                       std::max(d.upsampleTolerance, 0.0f));
     if (d.halfResolution) {
       cb.bindPipeline(vk::PipelineBindPoint::eGraphics,
                       *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Up, d)]);
       cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeUpLayout, 0,
-                            {*v.set, *slot.volumeHalf[next++].set}, {});
+                            {*v.set, *tf.set, *slot.volumeHalf[next++].set}, {});
       cb.pushConstants<VolumePush>(*pl.volumeUpLayout, stages, 0, push);
     } else {
       cb.bindPipeline(vk::PipelineBindPoint::eGraphics,
                       *pl.volumePipelines[pipelineIndex(Pipelines::VolumePass::Full, d)]);
-      cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, *v.set, {});
+      cb.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pl.volumeLayout, 0, {*v.set, *tf.set}, {});
       cb.pushConstants<VolumePush>(*pl.volumeLayout, stages, 0, push);
     }
     cb.draw(36, 1, 0, 0);

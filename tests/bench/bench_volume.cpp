@@ -43,10 +43,20 @@ void BM_VolumeFrame(benchmark::State& state) {
   cv::Mat video(h, w, CV_8UC3, cv::Scalar(60, 70, 160));
   ts::gfx::FrameContent f;
   f.video = &video;
+  const ts::scans::TransferTable bone = ts::scans::transferPreset(ts::scans::TransferPreset::CtBone);
+  auto transfer = renderer->addTransferFunction(ts::render::toTransferFunction(bone));
+  if (!transfer) {
+    state.SkipWithError(transfer.message().c_str());
+    return;
+  }
   ts::gfx::VolumeDraw d;
   d.volume = *handle;
   d.mode = mode;
-  d.preset = ts::gfx::VolumePreset::CtBone;
+  d.transfer = *transfer;
+  // MIP: the grey window [-500, 1300] HU; DVR: the CT bone table's own.
+  d.window = ts::render::toValueWindow(mode == ts::gfx::VolumeMode::Direct
+                                           ? *bone.window
+                                           : ts::scans::valueRange(ts::scans::Window{400, 1800}));
   d.isoValue = 250;
   d.steps = 128;
   d.halfResolution = half;

@@ -1,5 +1,6 @@
 // Volume ray marching: a bright sphere in a synthetic volume renders its
-// disc centred on the sphere's projection, for several box poses and modes.
+// disc centred on the sphere's projection, for several box poses and modes;
+// the transfer function's window picks (and interpolates) its table's entries.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,7 +12,12 @@
 
 namespace {
 
+using ts::gfx::TransferFunction;
 using ts::gfx::VolumeData;
+
+// White, transparent below 180 and opacity 0.35 from 700 (the sphere's 1000 is opaque).
+TransferFunction whiteRamp() { return {{glm::vec4(1, 1, 1, 0), glm::vec4(1, 1, 1, 0.35f)}}; }
+constexpr ts::gfx::ValueWindow kRampWindow{180.0f, 700.0f};
 
 // 64³ volume, background 0, a sphere of radius 6 voxels of value 1000 at voxel (40, 24, 30).
 VolumeData sphereVolume() {
@@ -50,6 +56,9 @@ class VolumeTest : public ts::testing::VulkanTest {
     auto h = renderer_->addVolume(sphereVolume());
     ASSERT_TRUE(h.ok()) << h.message();
     volume_ = *h;
+    auto ramp = renderer_->addTransferFunction(whiteRamp());
+    ASSERT_TRUE(ramp.ok()) << ramp.message();
+    ramp_ = *ramp;
   }
   cv::Mat draw(const glm::mat4& box, ts::gfx::VolumeMode mode, bool half = true) {
     ts::gfx::FrameContent f;
@@ -58,10 +67,9 @@ class VolumeTest : public ts::testing::VulkanTest {
     d.halfResolution = half;
     d.boxToCamera = box;
     d.mode = mode;
-    d.windowCenter = 500;
-    d.windowWidth = 1000;
+    d.window = mode == ts::gfx::VolumeMode::Direct ? kRampWindow : ts::gfx::ValueWindow{0, 1000};
+    d.transfer = ramp_;
     d.isoValue = 500;
-    d.preset = ts::gfx::VolumePreset::CtBone;
     f.volumes.push_back(d);
     auto img = renderer_->renderAndRead(f);
     EXPECT_TRUE(img.ok()) << (img.ok() ? "" : img.message());
@@ -71,6 +79,7 @@ class VolumeTest : public ts::testing::VulkanTest {
   std::unique_ptr<ts::gfx::OffscreenTarget> target_;
   std::unique_ptr<ts::gfx::Renderer> renderer_;
   ts::gfx::VolumeHandle volume_ = 0;
+  ts::gfx::TransferHandle ramp_ = 0;
 };
 
 glm::mat4 boxPose(glm::vec3 t, glm::vec3 axis, float angle, glm::vec3 size) {
@@ -162,6 +171,91 @@ TEST_F(VolumeTest, RejectsInconsistentVolumes) {
   huge.nx = huge.ny = 1 << 11;
   huge.nz = 1 << 9;  // 2^31 voxels = 4 GiB
   EXPECT_FALSE(renderer_->addVolume(huge).ok());
+}
+
+// A uniform volume of value 600 drawn with an opaque red, green, blue table: the window
+// places 600 in the table, so the centre pixel shows that entry or the blend of two.
+TEST_F(VolumeTest, TransferWindowPicksTheTableEntry) {
+  VolumeData v;
+  v.nx = v.ny = v.nz = 16;
+  v.voxels.assign(16 * 16 * 16, 600);
+  auto h = renderer_->addVolume(v);
+  ASSERT_TRUE(h.ok()) << h.message();
+  auto t =
+      renderer_->addTransferFunction({{glm::vec4(1, 0, 0, 1), glm::vec4(0, 1, 0, 1), glm::vec4(0, 0, 1, 1)}});
+  ASSERT_TRUE(t.ok()) << t.message();
+  struct Case {
+    ts::gfx::ValueWindow window;
+    cv::Vec3b bgr;
+  };
+  const Case cases[] = {{{200, 1000}, {0, 255, 0}},     // 600 at the middle entry
+                        {{600, 1400}, {0, 0, 255}},     // at the low end: the first entry
+                        {{-200, 600}, {255, 0, 0}},     // at the high end: the last entry
+                        {{700, 900}, {0, 0, 255}},      // below the window: the first entry
+                        {{0, 500}, {255, 0, 0}},        // above it: the last entry
+                        {{200, 1800}, {0, 128, 128}}};  // a quarter: red and green half each
+  for (const Case& c : cases) {
+    ts::gfx::FrameContent f;
+    ts::gfx::VolumeDraw d;
+    d.volume = *h;
+    d.mode = ts::gfx::VolumeMode::Direct;
+    d.transfer = *t;
+    d.window = c.window;
+    d.halfResolution = false;
+    d.boxToCamera = boxPose({0, 0, 150}, {0, 1, 0}, 0.3f, {60, 60, 60});
+    f.volumes.push_back(d);
+    auto img = renderer_->renderAndRead(f);
+    ASSERT_TRUE(img.ok()) << img.message();
+    const cv::Vec3b px = img->at<cv::Vec3b>(120, 160);
+    for (int ch = 0; ch < 3; ++ch) {
+      EXPECT_NEAR(px[ch], c.bgr[ch], 1)
+          << "window [" << c.window.low << ", " << c.window.high << "] channel " << ch;
+    }
+  }
+  // Tables and volumes are uploaded once: drawing creates nothing more.
+  renderer_->markWarm();
+  ts::gfx::FrameContent f;
+  ts::gfx::VolumeDraw d;
+  d.volume = *h;
+  d.mode = ts::gfx::VolumeMode::Direct;
+  d.transfer = *t;
+  d.boxToCamera = boxPose({0, 0, 150}, {0, 1, 0}, 0.3f, {60, 60, 60});
+  f.volumes.push_back(d);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(renderer_->render(f).ok());
+  renderer_->waitIdle();
+  EXPECT_EQ(renderer_->lateAllocations(), 0u);
+}
+
+TEST_F(VolumeTest, DirectRenderingNeedsAKnownTransferFunction) {
+  ts::gfx::FrameContent f;
+  ts::gfx::VolumeDraw d;
+  d.volume = volume_;
+  d.mode = ts::gfx::VolumeMode::Direct;
+  f.volumes.push_back(d);
+  auto st = renderer_->render(f);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.message(), "volume: direct volume rendering needs a transfer function");
+  f.volumes.back().transfer = ramp_ + 7;
+  st = renderer_->render(f);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.message(), "transfer function handle " + std::to_string(ramp_ + 7) + " is not known");
+  // MIP and iso need none.
+  f.volumes.back().transfer.reset();
+  f.volumes.back().mode = ts::gfx::VolumeMode::Mip;
+  EXPECT_TRUE(renderer_->render(f).ok());
+  renderer_->waitIdle();
+}
+
+TEST_F(VolumeTest, RejectsBadTransferFunctions) {
+  auto one = renderer_->addTransferFunction({{glm::vec4(1)}});
+  ASSERT_FALSE(one.ok());
+  EXPECT_EQ(one.message(), "transfer function: 1 entries, expected 2 to 4096");
+  auto over = renderer_->addTransferFunction({{glm::vec4(0), glm::vec4(0.5f, 0.5f, 1.5f, 1)}});
+  ASSERT_FALSE(over.ok());
+  EXPECT_EQ(over.message(), "transfer function: entry 1 has a channel outside [0, 1]");
+  auto nan = renderer_->addTransferFunction({{glm::vec4(0), glm::vec4(0, 0, 0, std::nanf(""))}});
+  ASSERT_FALSE(nan.ok());
+  EXPECT_EQ(nan.message(), "transfer function: entry 1 has a channel outside [0, 1]");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The half-resolution volume march with edge-aware upsampling (the default)
 // against the reference, one ray per pixel, on the phantom CT and MR at
-// 320x240 over video: every mode and preset, three box poses. What "no
+// 320x240 over video: every mode and transfer-function preset, three box poses. What "no
 // artefacts" means here: the two frames agree to within a few grey levels
 // nearly everywhere (the blend smooths noise finer than two pixels), and a
 // visible difference is at most an isolated pixel, never an edge or a patch.
@@ -19,7 +19,7 @@
 namespace {
 
 using ts::gfx::VolumeMode;
-using ts::gfx::VolumePreset;
+using ts::scans::TransferPreset;
 
 class VolumeHalfResolution : public ts::testing::VulkanTest {
  protected:
@@ -73,29 +73,34 @@ TEST_F(VolumeHalfResolution, MatchesOneRayPerPixel) {
     const char* name;
     bool mr;
     VolumeMode mode;
-    VolumePreset preset;
+    TransferPreset preset;  // direct volume rendering
     float iso, centre, width;
   };
   const Case cases[] = {
-      {"CT MIP", false, VolumeMode::Mip, VolumePreset::CtBone, 0, 300, 1400},
-      {"CT DVR bone", false, VolumeMode::Direct, VolumePreset::CtBone, 0, 0, 1},
-      {"CT DVR soft tissue", false, VolumeMode::Direct, VolumePreset::CtSoftTissue, 0, 0, 1},
-      {"CT iso 250 HU", false, VolumeMode::Iso, VolumePreset::CtBone, 250, 0, 1},
-      {"MR DVR", true, VolumeMode::Direct, VolumePreset::Mr, 0, 900, 1400},
-      {"MR MIP", true, VolumeMode::Mip, VolumePreset::Mr, 0, 900, 1400}};
+      {"CT MIP", false, VolumeMode::Mip, TransferPreset::CtBone, 0, 300, 1400},
+      {"CT DVR bone", false, VolumeMode::Direct, TransferPreset::CtBone, 0, 0, 1},
+      {"CT DVR soft tissue", false, VolumeMode::Direct, TransferPreset::CtSoftTissue, 0, 0, 1},
+      {"CT iso 250 HU", false, VolumeMode::Iso, TransferPreset::CtBone, 250, 0, 1},
+      {"MR DVR", true, VolumeMode::Direct, TransferPreset::Mr, 0, 900, 1400},
+      {"MR MIP", true, VolumeMode::Mip, TransferPreset::Mr, 0, 900, 1400}};
   const glm::mat4 poses[] = {boxPose({0, 0, 300}, {-70, 20, 0}, {190, 190, 72}),
                              boxPose({10, -5, 260}, {-100, -35, 15}, {190, 190, 72}),
                              boxPose({-10, 5, 240}, {0, 0, 0}, {190, 190, 72})};
   for (const Case& c : cases) {
+    const ts::scans::TransferTable table = ts::scans::transferPreset(c.preset);
+    auto transfer = renderer_->addTransferFunction(ts::render::toTransferFunction(table));
+    ASSERT_TRUE(transfer.ok()) << transfer.message();
     for (std::size_t p = 0; p < std::size(poses); ++p) {
       ts::gfx::VolumeDraw d;
       d.volume = c.mr ? mr_ : ct_;
       d.boxToCamera = poses[p];
       d.mode = c.mode;
-      d.preset = c.preset;
+      d.transfer = *transfer;
+      const ts::scans::Window display{c.centre, c.width};
+      d.window =
+          ts::render::toValueWindow(c.mode == VolumeMode::Direct ? ts::scans::transferWindow(table, display)
+                                                                 : ts::scans::valueRange(display));
       d.isoValue = c.iso;
-      d.windowCenter = c.centre;
-      d.windowWidth = c.width;
       const cv::Mat half = draw(d, true), full = draw(d, false);
       ASSERT_FALSE(half.empty());
       ASSERT_FALSE(full.empty());

@@ -18,3 +18,6 @@ toolsight_test(NAME test_scans_encoding
   SOURCES test_pixel_encoding.cpp
   LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
   LABELS unit)
+
+# Transfer-function presets: data only.
+toolsight_test(NAME test_transfer_presets SOURCES test_transfer_presets.cpp LIBS toolsight_scans LABELS unit)

@@ -11,6 +11,18 @@ namespace {
 
 glm::vec4 rgba(const scene::Rgba& c) { return glm::vec4(c[0], c[1], c[2], c[3]) / 255.0f; }
 
+scans::TransferPreset transferPreset(scene::VolumeLayer::Preset p) {
+  switch (p) {
+    case scene::VolumeLayer::Preset::CtSoftTissue:
+      return scans::TransferPreset::CtSoftTissue;
+    case scene::VolumeLayer::Preset::Mr:
+      return scans::TransferPreset::Mr;
+    case scene::VolumeLayer::Preset::CtBone:
+      break;
+  }
+  return scans::TransferPreset::CtBone;
+}
+
 // Scene pixels -> output pixels when the output size differs from the scene's
 // (positions scale, pixel-centre convention kept; widths and text sizes do not).
 struct PixelScale {
@@ -159,11 +171,20 @@ Status buildFrame(gfx::Renderer& renderer, const scene::Scene& s, gfx::FrameCont
                                       glm::dmat4(glm::dvec4(size.x, 0, 0, 0), glm::dvec4(0, size.y, 0, 0),
                                                  glm::dvec4(0, 0, size.z, 0), glm::dvec4(0, 0, 0, 1)));
             d.mode = static_cast<gfx::VolumeMode>(static_cast<int>(l.mode));
-            d.preset = static_cast<gfx::VolumePreset>(static_cast<int>(l.preset));
+            const scans::Window display{l.windowCenter, l.windowWidth};
+            d.window = toValueWindow(scans::valueRange(display));
+            if (l.mode == scene::VolumeLayer::Mode::Direct) {
+              const scans::TransferTable table = scans::transferPreset(transferPreset(l.preset));
+              auto transfer = renderer.addTransferFunction(toTransferFunction(table));
+              if (!transfer) {
+                st = transfer.error();
+                return;
+              }
+              d.transfer = *transfer;
+              d.window = toValueWindow(scans::transferWindow(table, display));
+            }
             d.opacity = static_cast<float>(l.opacity);
             d.isoValue = static_cast<float>(l.iso);
-            d.windowCenter = static_cast<float>(l.windowCenter);
-            d.windowWidth = static_cast<float>(l.windowWidth);
             d.steps = l.steps;
             d.halfResolution = l.halfResolution;
             frame.volumes.push_back(d);

@@ -19,6 +19,17 @@ gfx::VolumeData toVolumeData(const scans::SeriesVolume& volume) {
   return d;
 }
 
+gfx::TransferFunction toTransferFunction(const scans::TransferTable& table) {
+  gfx::TransferFunction t;
+  t.entries.reserve(table.entries.size());
+  for (const auto& e : table.entries) t.entries.emplace_back(e[0], e[1], e[2], e[3]);
+  return t;
+}
+
+gfx::ValueWindow toValueWindow(const scans::ValueRange& range) {
+  return {static_cast<float>(range.low), static_cast<float>(range.high)};
+}
+
 glm::dvec3 physicalExtent(const scans::SeriesVolume& volume) {
   return {volume.columns * volume.spacing[0], volume.rows * volume.spacing[1],
           volume.slices * volume.spacing[2]};

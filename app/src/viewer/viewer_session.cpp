@@ -567,9 +567,15 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
           interaction::VirtualCube::boxOfExtent(layer->cube().centre(), layer->cube().rotation(),
                                                 Eigen::Vector3d(ext.x, ext.y, ext.z) * scale),
           tS));
+      // The overlay shows bone: the CT bone preset's table over its own window.
+      const scans::TransferTable bone = scans::transferPreset(scans::TransferPreset::CtBone);
+      auto transfer = surgeon->addTransferFunction(render::toTransferFunction(bone));
+      if (!transfer) return transfer.error();
       gfx::VolumeDraw d;
       d.volume = *handle;
       d.mode = gfx::VolumeMode::Direct;
+      d.transfer = *transfer;
+      d.window = render::toValueWindow(*bone.window);
       d.opacity = 0.6f;
       volume = d;
     }

@@ -28,6 +28,8 @@ struct GpuImage {
   vk::Format format = vk::Format::eUndefined;
   vk::Extent3D extent{};
 
+  static Result<GpuImage> create1D(const Context& ctx, std::uint32_t width, vk::Format format,
+                                   vk::ImageUsageFlags usage);
   static Result<GpuImage> create2D(const Context& ctx, vk::Extent2D extent, vk::Format format,
                                    vk::ImageUsageFlags usage, vk::ImageAspectFlags aspect);
   static Result<GpuImage> create3D(const Context& ctx, vk::Extent3D extent, vk::Format format,

@@ -75,6 +75,9 @@ class Renderer {
   Result<MeshHandle> addMesh(const MeshData& mesh);
   // Uploads a volume once (3D texture + min/max block grid); refuses > 2 GiB or beyond the device's 3D limit.
   Result<VolumeHandle> addVolume(const VolumeData& volume);
+  // Uploads a transfer function once (a small 1D texture) for VolumeDraw::transfer; refuses
+  // fewer than kMinEntries or more than kMaxEntries entries, or a channel outside [0, 1].
+  Result<TransferHandle> addTransferFunction(const TransferFunction& transfer);
   // Builds the undistortion table for video of the camera's size (computed once).
   Status setUndistortion(const Intrinsics& cameraWithDistortion);
 
@@ -116,6 +119,11 @@ class Renderer {
   std::vector<std::unique_ptr<MeshGpu>> meshes_;
   struct VolumeGpu;
   std::vector<std::unique_ptr<VolumeGpu>> volumes_;
+  struct TransferGpu;
+  Result<std::unique_ptr<TransferGpu>> uploadTransfer(const TransferFunction& transfer);
+  std::vector<std::unique_ptr<TransferGpu>> transfers_;
+  std::unique_ptr<TransferGpu> noTransfer_;  // fully transparent: bound where a draw has none
+  const TransferGpu& transferOf(const VolumeDraw& draw) const;
   std::unique_ptr<FontAtlas> font_;
   struct SharedImages;
   std::unique_ptr<SharedImages> shared_;

@@ -5,20 +5,21 @@
 // VolumeData; the app maps it into the cube's box.
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <vector>
+
+#include "engine/transfer_function.hpp"
 
 namespace ts::gfx {
 
 struct VolumeData {
   int nx = 0, ny = 0, nz = 0;         // voxels; x fastest, then y, then z
   std::vector<std::uint16_t> voxels;  // nx*ny*nz stored values
-  float valueScale = 1.0f;            // value = stored * valueScale + valueOffset (e.g. Hounsfield units)
+  float valueScale = 1.0f;            // value = stored * valueScale + valueOffset (the volume's units)
   float valueOffset = 0.0f;
 };
 
 enum class VolumeMode : int { Mip = 0, Direct = 1, Iso = 2 };
-// Transfer-function presets for direct volume rendering (values in the volume's units).
-enum class VolumePreset : int { CtBone = 0, CtSoftTissue = 1, Mr = 2 };
 
 using VolumeHandle = std::uint32_t;
 
@@ -28,12 +29,15 @@ struct VolumeDraw {
   // its columns carry the box's physical edge lengths.
   glm::mat4 boxToCamera{1.0f};
   VolumeMode mode = VolumeMode::Mip;
-  VolumePreset preset = VolumePreset::CtBone;
-  float opacity = 1.0f;         // overall opacity multiplier, 0..1
-  float isoValue = 300.0f;      // iso-surface threshold (volume units)
-  float windowCenter = 400.0f;  // MIP grey window (volume units); the MR preset's intensity scale
-  float windowWidth = 1800.0f;
-  int steps = 128;  // samples along the box diagonal
+  // Volume values (the volume's units) mapped to [0, 1]. Mip: the grey of the largest value
+  // along the ray, black at `low` (transparent), white at `high`. Direct: the span of the
+  // transfer function's table. Iso: unused.
+  ValueWindow window;
+  // Direct: the transfer function (Renderer::addTransferFunction); the draw fails without one.
+  std::optional<TransferHandle> transfer;
+  float opacity = 1.0f;   // overall opacity multiplier, 0..1
+  float isoValue = 0.5f;  // iso-surface threshold (volume units)
+  int steps = 128;        // samples along the box diagonal
   // March at half resolution and upsample where the result is smooth, re-marching the
   // pixels at edges (the box's silhouette, organ and iso-surface edges) at full resolution.
   // Pays on smooth content (4x fewer rays at best); on noisy CT filling the view most
