@@ -12,7 +12,8 @@ add_library(toolsight_scans STATIC
   src/phantom.cpp
   src/catalogue.cpp
   src/series_images.cpp
-  src/scan_info.cpp)
+  src/scan_info.cpp
+  src/transfer_presets.cpp)
 target_include_directories(toolsight_scans PUBLIC include PRIVATE src)
 target_link_libraries(toolsight_scans
   PUBLIC toolsight_core nlohmann_json::nlohmann_json
