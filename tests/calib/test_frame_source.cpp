@@ -6,6 +6,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/calib/frame_source.hpp"
+#include "app/frames/frame_pool.hpp"
 #include "synthetic_views.hpp"
 
 namespace ts::calib {
@@ -78,3 +79,23 @@ TEST(FrameSource, SinkErrorStopsTheWalk) {
 
 }  // namespace
 }  // namespace ts::calib
+
+// The viewer's capture loop: a buffer comes back only when the tracker and the
+// display have let go of it, so reading in place never overwrites a frame in use.
+TEST(FramePool, HandsOutOnlyBuffersNobodyElseHolds) {
+  ts::frames::FramePool pool;
+  EXPECT_TRUE(pool.take().empty());  // nothing kept yet: the source allocates
+  cv::Mat a(4, 4, CV_8UC3, cv::Scalar(1, 2, 3));
+  pool.keep(a);
+  EXPECT_TRUE(pool.take().empty());  // `a` is still held here
+  const uchar* data = a.data;
+  a.release();
+  cv::Mat again = pool.take();
+  EXPECT_EQ(again.data, data);  // reused, not allocated
+  pool.keep(again);             // the same buffer is not kept twice
+  cv::Mat held = again;         // e.g. the tracker's copy
+  again.release();
+  EXPECT_TRUE(pool.take().empty());
+  held.release();
+  EXPECT_EQ(pool.take().data, data);
+}

@@ -14,6 +14,6 @@ toolsight_test(NAME test_scan_library SOURCES test_scan_library.cpp LIBS toolsig
 toolsight_test(NAME test_tool_markers SOURCES test_tool_markers.cpp LIBS toolsight_viewer)
 # The cube carries the scan (issue 12 §3): the volume's model matrix follows the cube; pixels and a golden frame.
 toolsight_test(NAME test_volume_in_cube SOURCES test_volume_in_cube.cpp ${PROJECT_SOURCE_DIR}/tests/render/golden_compare.cpp
-  LIBS toolsight_interaction toolsight_engine nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO LABELS render)
+  LIBS toolsight_interaction toolsight_render toolsight_engine nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO LABELS render)
 target_include_directories(test_volume_in_cube PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/render
   ${PROJECT_SOURCE_DIR}/tests/interaction/cube)

@@ -9,12 +9,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/interaction/cube_grab.hpp"
+#include "app/render/volume_source.hpp"
 #include "app/viewer/volume_in_cube.hpp"
 #include "cube_driver.hpp"
 #include "engine/camera.hpp"
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
 #include "golden_compare.hpp"
+#include "scans/transfer_presets.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace ts::viewer {
@@ -132,6 +134,9 @@ class VolumeInCubeRender : public ts::testing::VulkanTest {
     auto h = renderer_->addVolume(sphereAndBar());
     ASSERT_TRUE(h.ok()) << h.message();
     volume_ = *h;
+    auto t2 = renderer_->addTransferFunction(render::toTransferFunction(bone_));
+    ASSERT_TRUE(t2.ok()) << t2.message();
+    transfer_ = *t2;
   }
   // The viewer's frame: the volume in the cube's box (direct rendering, 0.6 opacity) and,
   // when asked, the cube's edges over it.
@@ -141,10 +146,9 @@ class VolumeInCubeRender : public ts::testing::VulkanTest {
     d.volume = volume_;
     d.boxToCamera = volumeBoxToCamera(cube);
     d.mode = gfx::VolumeMode::Direct;
-    d.preset = gfx::VolumePreset::CtBone;
+    d.transfer = transfer_;
+    d.window = render::toValueWindow(*bone_.window);
     d.opacity = 0.6f;
-    d.windowCenter = 500;
-    d.windowWidth = 1000;
     f.volumes.push_back(d);
     f.overlay.setCamera(engineCamera());
     if (edges) {
@@ -172,6 +176,9 @@ class VolumeInCubeRender : public ts::testing::VulkanTest {
   std::unique_ptr<gfx::OffscreenTarget> target_;
   std::unique_ptr<gfx::Renderer> renderer_;
   gfx::VolumeHandle volume_ = 0;
+  // The viewer's overlay: the CT bone preset's table over its own window (voxels in HU).
+  const scans::TransferTable bone_ = scans::transferPreset(scans::TransferPreset::CtBone);
+  gfx::TransferHandle transfer_{};
 };
 
 TEST_F(VolumeInCubeRender, TheDrawnSphereFollowsTheCube) {

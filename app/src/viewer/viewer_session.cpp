@@ -15,6 +15,7 @@
 
 #include "app/camera/camera_file.hpp"
 #include "app/camera/engine_intrinsics.hpp"
+#include "app/frames/frame_pool.hpp"
 #include "app/input/key_switch.hpp"
 #include "app/input/switch_spec.hpp"
 #include "app/render/volume_source.hpp"
@@ -680,11 +681,13 @@ Status ViewerSession::Impl::runThreaded() {
   std::mutex newestMutex;  // --predict: the newest captured frame, for the overlays to be carried to
   vision::TrackedFrame newest;
   std::thread capture([&] {
+    frames::FramePool pool;  // no image allocation per frame once warmed up (sources that read in place)
     const auto start = std::chrono::steady_clock::now();
     double firstMs = -1;
     double reopenMs = kTiming.reopenFirstMs;
     while (!stop) {
-      frames::Frame f;  // a fresh image each frame: the tracker and the display still hold the previous ones
+      frames::Frame f;
+      f.bgr = pool.take();  // a buffer the tracker and the display no longer hold, or none
       auto more = source.frames->next(f);
       if (!more || !*more) {
         if (!live) {
@@ -713,6 +716,7 @@ Status ViewerSession::Impl::runThreaded() {
         post("fault", config.source + ": frame " + std::to_string(f.index) + " has the wrong size, skipped");
         continue;
       }
+      pool.keep(f.bgr);
       ++captured;
       if (config.predict) {
         std::lock_guard lock(newestMutex);
