@@ -32,3 +32,6 @@ target_include_directories(test_gesture_report PRIVATE ${PROJECT_SOURCE_DIR}/tes
 # Issue 14 §1's crossing targets: the script generator as numbers and a few scripts tracked.
 toolsight_test(NAME test_sim_crossings SOURCES test_crossings.cpp LIBS toolsight_report LABELS render)
 target_include_directories(test_sim_crossings PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Issue 13 §4's timing study: the operator model as numbers, one trial per target through the tracker.
+toolsight_test(NAME test_menu_timing SOURCES test_menu_timing.cpp LIBS toolsight_report LABELS render)
+target_include_directories(test_menu_timing PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

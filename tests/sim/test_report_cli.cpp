@@ -29,7 +29,7 @@ TEST_F(ReportCli, UnknownReportIsOneLine) {
   const auto r = run({"report", "accuracy"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
-            "error: report: unknown report 'accuracy' (known: tracking, contour, gestures, session)\n");
+            "error: report: unknown report 'accuracy' (known: tracking, contour, gestures, menus, session)\n");
 }
 
 TEST_F(ReportCli, UnknownOptionIsOneLine) {
@@ -59,7 +59,7 @@ TEST_F(ReportCli, SubpixelPassesReachTheRender) {
 TEST_F(ReportCli, MissingNameIsOneLine) {
   const auto r = run({"report"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: report: name the report to run (known: tracking, contour, gestures, session)\n");
+  EXPECT_EQ(r.err, "error: report: name the report to run (known: tracking, contour, gestures, menus, session)\n");
 }
 
 TEST_F(ReportCli, OutputThatIsAFileIsOneLineAndUntouched) {

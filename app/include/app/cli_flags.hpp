@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/result.hpp"
+
 namespace ts::cli {
 
 namespace detail {
@@ -68,6 +70,19 @@ inline CLI::Validator wholeNumber(long long lo, long long hi = std::numeric_limi
         return {};
       },
       range);
+}
+
+// --size WxH of frames: sides 16-16384.
+inline Status parseFrameSize(const std::string& text, int& w, int& h) {
+  const auto x = text.find('x');
+  auto whole = [](const std::string& s, int& v) {
+    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    v = std::stoi(s);
+    return v >= 16 && v <= 16384;
+  };
+  if (x == std::string::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h))
+    return makeError("--size: expected WxH with sides 16-16384, got '" + text + "'");
+  return {};
 }
 
 }  // namespace ts::cli

@@ -3,6 +3,8 @@
 // toolsight report contour [--out DIR] [--quick] [--seed N]
 // toolsight report session DIR|events.jsonl
 // toolsight report gestures [--quick] [--seed N]
+// toolsight report menus [--quick] [--seed N] [--subjects N] [--trials N] [--size WxH] [--fps F]
+// [--ordinary-s S]
 #include <filesystem>
 #include <iostream>
 
@@ -11,6 +13,7 @@
 #include "app/interaction/contour_experiment.hpp"
 #include "app/report/crossing_report.hpp"
 #include "app/report/gesture_experiment.hpp"
+#include "app/report/menu_timing.hpp"
 #include "app/report/session_report.hpp"
 #include "app/report/tracking_report.hpp"
 #include "core/atomic_file.hpp"
@@ -28,7 +31,26 @@ struct ReportArgs {
   bool seedGiven = false;
   int scripts = report::CrossingOptions{}.scripts;
   int subpixelPasses = report::ProtocolOptions{}.subpixelPasses;
+  int subjects = 0, trials = 0;  // report menus: 0 = the default (or --quick's)
+  std::string size;
+  double fps = 0, ordinaryS = -1;
 };
+
+// Thesis tables 4.2-4.4: simulated operators through the simulator, the tracker and the menus.
+int runMenusReport(const gfx::Context& ctx, const ReportArgs& a) {
+  report::MenuTimingOptions o = a.quick ? report::MenuTimingOptions::quick() : report::MenuTimingOptions{};
+  if (a.seedGiven) o.seed = a.seed;
+  if (a.subjects > 0) o.subjects = a.subjects;
+  if (a.trials > 0) o.trials = a.trials;
+  if (!a.size.empty())
+    if (auto st = parseFrameSize(a.size, o.width, o.height); !st) return fail(st.message());
+  if (a.fps > 0) o.fps = a.fps;
+  if (a.ordinaryS >= 0) o.ordinaryS = a.ordinaryS;
+  auto r = report::runMenuTiming(ctx, o);
+  if (!r) return fail(r.message());
+  std::cout << report::formatMenuTimingReport(*r);
+  return 0;
+}
 
 // Tables 3.1.a-c, 3.2, 3.3 on generated organ shapes (no renderer needed).
 int runContourReport(const ReportArgs& a) {
@@ -77,9 +99,10 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
   }
   if (!extras.empty()) return fail("report: unexpected argument '" + extras.front() + "'");
   if (a.name.empty())
-    return fail("report: name the report to run (known: tracking, contour, gestures, session)");
-  if (a.name != "tracking" && a.name != "contour" && a.name != "gestures")
-    return fail("report: unknown report '" + a.name + "' (known: tracking, contour, gestures, session)");
+    return fail("report: name the report to run (known: tracking, contour, gestures, menus, session)");
+  if (a.name != "tracking" && a.name != "contour" && a.name != "gestures" && a.name != "menus")
+    return fail("report: unknown report '" + a.name +
+                "' (known: tracking, contour, gestures, menus, session)");
   if (!sim::isSubpixelPassCount(a.subpixelPasses))
     return fail("report: --subpixel-passes: value " + std::to_string(a.subpixelPasses) +
                 " is not 1, 2, 4 or 8");
@@ -101,6 +124,7 @@ int runReport(const ReportArgs& a, const std::vector<std::string>& extras) {
     std::cout << report::formatGestureReport(*r);
     return 0;
   }
+  if (a.name == "menus") return runMenusReport(**ctx, a);
   if (a.crossings) return runCrossingReport(**ctx, a);
   report::ProtocolOptions o;
   o.quick = a.quick;
@@ -127,10 +151,10 @@ void registerReport(CLI::App& app, Outcome& outcome) {
   auto args = std::make_shared<ReportArgs>();
   auto* sub = app.add_subcommand("report",
                                  "Reproduce the thesis's experiments in the simulator and print the tables");
-  sub->add_option(
-      "NAME", args->name,
-      "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3), "
-      "gestures (table 4.1), session DIR|events.jsonl (a recorded session's trials, tables 3.2-4.4)");
+  sub->add_option("NAME", args->name,
+                  "which report: tracking (thesis table 2.1, figs 2.12/2.13), contour (tables 3.1-3.3), "
+                  "gestures (table 4.1), menus (tables 4.2-4.4), session DIR|events.jsonl (a recorded "
+                  "session's trials, tables 3.2-4.4)");
   sub->add_option("--out", args->out, "also write CSV files into this directory");
   sub->add_flag("--quick", args->quick, "fewer depths and poses (about a third of the work)");
   sub->add_flag("--jaws", args->jaws, "render the tool's jaw blades");
@@ -145,6 +169,16 @@ void registerReport(CLI::App& app, Outcome& outcome) {
   sub->add_option(
       "--subpixel-passes", args->subpixelPasses,
       "renders per frame at rotated-grid offsets: 1, 2, 4 or 8 (default 4; 1 = the simulator's default)");
+  sub->add_option("--subjects", args->subjects, "menus: simulated subjects (default 6)")
+      ->check(wholeNumber(1, 100));
+  sub->add_option("--trials", args->trials, "menus: trials per subject, each over the 4 targets (default 6)")
+      ->check(wholeNumber(1, 100));
+  sub->add_option("--size", args->size, "menus: frame size WxH (default 320x240)");
+  sub->add_option("--fps", args->fps, "menus: frame rate (default 30)")->check(positiveNumber(240));
+  sub->add_option(
+         "--ordinary-s", args->ordinaryS,
+         "menus: seconds of ordinary two-handed motion for the accidental activations (default 60; 0: none)")
+      ->check(finiteNumber(0, false, 3600));
   sub->allow_extras();
   sub->callback([&outcome, args, sub] { outcome.status = runReport(*args, sub->remaining()); });
 }

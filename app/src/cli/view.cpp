@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/cli.hpp"
+#include "app/cli_flags.hpp"
 #include "app/viewer/replay_source.hpp"
 #include "app/viewer/viewer_session.hpp"
 #include "core/output_guard.hpp"
@@ -19,18 +20,6 @@ struct ViewArgs {
   bool headless = false, lockstep = false, realtime = false, noVideo = false, loop = false, predict = false,
        printConfig = false;
 };
-
-Status parseSize(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  auto whole = [](const std::string& s, int& v) {
-    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    v = std::stoi(s);
-    return v >= 16 && v <= 16384;
-  };
-  if (x == std::string::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h))
-    return makeError("--size: expected WxH with sides 16-16384, got '" + text + "'");
-  return {};
-}
 
 // --events and the files --headless writes into --out (app/src/viewer/video_output.cpp) against every file
 // the session reads.
@@ -86,7 +75,7 @@ int runView(const ViewArgs& a, const CLI::App& sub) {
     c.fps = a.fps;
   }
   if (given("--size"))
-    if (auto st = parseSize(a.size, c.width, c.height); !st) return fail(st.message());
+    if (auto st = parseFrameSize(a.size, c.width, c.height); !st) return fail(st.message());
   if (given("--record")) c.record = a.record;
   if (a.headless) c.headless = true;
   if (a.lockstep) c.lockstep = true;

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <sstream>
 
 #include "app/interaction/gesture_mode.hpp"
+#include "app/report/ordinary_motion.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
 
@@ -47,8 +47,7 @@ sim::MotionScript baseScript(const GestureExperimentOptions& o, std::uint32_t se
 }
 
 interaction::ToolObservation observe(const vision::ToolState& st, const cv::Mat& image,
-                                     const camera::CameraModel& cam,
-                                     const vision::JawSpreadParams& jaw) {
+                                     const camera::CameraModel& cam, const vision::JawSpreadParams& jaw) {
   interaction::ToolObservation o;
   if (!st.trusted() || st.axis.squaredNorm() < 0.5) return o;
   const Eigen::Vector2d d = cam.project(st.positionMm + kAxisProbeMm * st.axis) - st.pixel;
@@ -115,38 +114,6 @@ interaction::ToolSample sampleOf(const vision::ToolState& st, const interaction:
   t.shaftDirPx = ob.shaftDirPx;
   t.shaftPxPerMm = ob.pxPerMm;
   return t;
-}
-
-// Tips wandering smoothly from two fixed trocars (left and right, above the view),
-// jaws opening and closing: what two hands do between gestures.
-struct Wander {
-  Eigen::Vector3d centre, amplitude;
-  std::array<Eigen::Vector3d, 2> hz, phase;
-  double jawHz, jawPhase;
-};
-Wander drawWander(const Eigen::Vector3d& centre, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  Wander w{centre, Eigen::Vector3d(14, 12, 15), {}, {}, 0.1 + 0.3 * u(rng), 2 * std::numbers::pi * u(rng)};
-  for (int k = 0; k < 2; ++k)
-    for (int a = 0; a < 3; ++a) {
-      w.hz[static_cast<std::size_t>(k)][a] = 0.02 + 0.15 * u(rng);
-      w.phase[static_cast<std::size_t>(k)][a] = 2 * std::numbers::pi * u(rng);
-    }
-  return w;
-}
-sim::Keyframe wanderAt(const Wander& w, const Eigen::Vector3d& entry, double t) {
-  sim::Keyframe k;
-  k.t = t;
-  for (int a = 0; a < 3; ++a) {
-    double s = 0;
-    for (std::size_t c = 0; c < 2; ++c)
-      s += 0.5 * std::sin(2 * std::numbers::pi * w.hz[c][a] * t + w.phase[c][a]);
-    k.tip[a] = w.centre[a] + w.amplitude[a] * s;
-  }
-  k.entry = entry;
-  constexpr double kMaxJawDeg = 50;
-  k.jawDeg = kMaxJawDeg * std::max(0.0, std::sin(2 * std::numbers::pi * w.jawHz * t + w.jawPhase));
-  return k;
 }
 
 std::string describeMiss(const ObservedGesture& s, ToolGesture got) {
@@ -258,15 +225,13 @@ Result<GestureReport> runGestureExperiment(const gfx::Context& ctx, const Gestur
   // Ordinary two-handed motion.
   const double durationS = 60.0 * options.ordinaryMinutes;
   const int frames = std::max(1, static_cast<int>(std::lround(durationS * options.ordinarySampleHz)));
-  std::mt19937 rng(options.testSeed + 1);
-  const Wander wg = drawWander({-12, 4, 75}, rng), ws = drawWander({12, 4, 75}, rng);
-  const Eigen::Vector3d entryG(-120, -70, -30), entryS(120, -70, -30);
+  const OrdinaryMotion motion = OrdinaryMotion::draw(options.testSeed + 1);
   sim::MotionScript script = baseScript(options, options.testSeed + 1, durationS);
   std::vector<double> times;
   for (int i = 0; i < frames; ++i) {
     const double t = i / options.ordinarySampleHz;
-    script.tools[0].keyframes.push_back(wanderAt(wg, entryG, t));
-    script.tools[1].keyframes.push_back(wanderAt(ws, entryS, t));
+    script.tools[0].keyframes.push_back(motion.grasperAt(t));
+    script.tools[1].keyframes.push_back(motion.scissorsAt(t));
     times.push_back(t);
   }
   auto observed = renderAndObserve(ctx, std::move(script), times, options);
