@@ -45,6 +45,7 @@ sim::MotionScript studyScript(const MenuTimingOptions& o, std::uint32_t seed, do
   s.fps = o.fps;
   s.durationS = durationS;
   s.scene.noiseSigma = o.noiseSigma;
+  s.scene.supersample = o.supersample;
   s.scene.seed = seed;
   for (const vision::ToolSpec& t : studyTools()) s.tools.push_back(sim::ToolTrack{t.name, {}});
   return s;

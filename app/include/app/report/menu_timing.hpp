@@ -27,6 +27,7 @@
 #include "app/interaction/menu_config.hpp"
 #include "app/report/ordinary_motion.hpp"
 #include "app/report/simulated_operator.hpp"
+#include "app/sim/motion_script.hpp"
 #include "core/result.hpp"
 #include "engine/context.hpp"
 
@@ -53,6 +54,7 @@ struct MenuTimingOptions {
   OrdinaryMotionParams ordinary;      // amplitudeScale 1: the gesture report's script
   std::uint32_t ordinarySeed = 1014;  // report gestures' default held-out seed + 1: the same script
   double noiseSigma = 2.0;            // sensor noise, levels of 255
+  int supersample = sim::SceneOptions{}.supersample;  // render n x n per pixel (anti-aliasing)
   OperatorParams operatorModel;
   // One subject, one trial over the 4 targets, dwell and switch, 10 s of ordinary motion.
   static MenuTimingOptions quick();
