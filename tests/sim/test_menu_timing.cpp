@@ -123,7 +123,9 @@ TEST_F(MenuTimingTest, DISABLED_AllThreeSystemsOneTrial) {
   ASSERT_TRUE(r) << r.message();
   std::cout << formatMenuTimingReport(*r);
   for (const TimingTrial& t : r->trials)
-    if (t.system == MenuMode::Gesture) EXPECT_TRUE(t.correct()) << "gesture " << t.target;
+    if (t.system == MenuMode::Gesture) {
+      EXPECT_TRUE(t.correct()) << "gesture " << t.target;
+    }
 }
 
 }  // namespace
