@@ -9,6 +9,8 @@ toolsight_app_module(NAME report
     session_report.cpp
     gesture_poses.cpp
     gesture_experiment.cpp
+    cube_ruler.cpp
+    cube_ruler_report.cpp
     ordinary_motion.cpp
     simulated_operator.cpp
     tracked_input.cpp
