@@ -33,7 +33,7 @@ target_link_libraries(toolsight PRIVATE toolsight_app CLI11::CLI11 toolsight_war
 # Module folders, in dependency order (a module links only those before it).
 # Each owns its CMakeLists.txt, which defines toolsight_<name> and adds its
 # src/cli/<name>.cpp to toolsight.
-set(TOOLSIGHT_APP_MODULES camera frames calib vision scene render scanview sim interaction report input viewer)
+set(TOOLSIGHT_APP_MODULES camera frames calib vision scene render scanview sim interaction tracked report input viewer)
 set(TOOLSIGHT_APP_MODULES ${TOOLSIGHT_APP_MODULES} PARENT_SCOPE)  # tests/layering reads it
 foreach(module ${TOOLSIGHT_APP_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)

@@ -13,10 +13,9 @@ toolsight_app_module(NAME report
     cube_ruler_report.cpp
     ordinary_motion.cpp
     simulated_operator.cpp
-    tracked_input.cpp
     menu_trials.cpp
     menu_timing.cpp
-  PUBLIC toolsight_camera toolsight_sim toolsight_vision toolsight_interaction toolsight_engine toolsight_core Eigen3::Eigen
+  PUBLIC toolsight_tracked toolsight_camera toolsight_sim toolsight_vision toolsight_interaction toolsight_engine toolsight_core Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
 target_sources(toolsight PRIVATE ../cli/report.cpp)
 

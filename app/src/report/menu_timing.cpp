@@ -9,8 +9,8 @@
 
 #include "app/interaction/menu.hpp"
 #include "app/report/gesture_experiment.hpp"
-#include "app/report/tracked_input.hpp"
 #include "app/sim/simulator.hpp"
+#include "app/tracked/tracked_input.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "core/progress.hpp"
 #include "menu_study.hpp"
@@ -103,7 +103,8 @@ Result<AccidentalTally> runOrdinaryMotion(const gfx::Context& ctx, const MenuTim
     if (!f) return makeError("report menus: " + f.message());
     const double t = sim.script().frameTime(i);
     const auto& states = tracker.process(f->image, i, t * 1000.0);
-    const interaction::FrameInput in = trackedFrameInput(states, studyTools(), sim.camera(), t, i, {});
+    const interaction::FrameInput in =
+        tracked::trackedFrameInput(states, studyTools(), sim.camera(), t, i, {});
     if (const interaction::ToolSample* g = in.toolWithRole("grasper"); g && g->trusted) {
       ++tally.grasperTrusted;
       const double r = interaction::toPolar(fov, g->tipPx).r;

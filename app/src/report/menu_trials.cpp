@@ -11,8 +11,8 @@
 #include "app/interaction/menu.hpp"
 #include "app/report/gesture_experiment.hpp"
 #include "app/report/session_report.hpp"
-#include "app/report/tracked_input.hpp"
 #include "app/sim/simulator.hpp"
+#include "app/tracked/tracked_input.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "menu_study.hpp"
 
@@ -265,7 +265,7 @@ Result<std::vector<TimingTrial>> runSubjectTrials(const gfx::Context& ctx, const
       interaction::SwitchState buttons;
       buttons.button1 = t >= opState.pressAtS - kTimeEpsilonS && t < opState.pressAtS + op.pressHoldS;
       const interaction::EventList events =
-          menu->update(trackedFrameInput(states, studyTools(), sim.camera(), t, k, buttons));
+          menu->update(tracked::trackedFrameInput(states, studyTools(), sim.camera(), t, k, buttons));
       ++trial.frames;
       bool done = false;
       for (const interaction::Event& e : events) {

@@ -16,7 +16,7 @@ add_library(toolsight_viewer STATIC
   viewer_source.cpp)
 target_include_directories(toolsight_viewer PUBLIC ${PROJECT_SOURCE_DIR}/app/include)
 target_link_libraries(toolsight_viewer
-  PUBLIC toolsight_camera toolsight_frames toolsight_input toolsight_interaction toolsight_vision toolsight_render toolsight_scanview
+  PUBLIC toolsight_camera toolsight_frames toolsight_input toolsight_interaction toolsight_tracked toolsight_vision toolsight_render toolsight_scanview
          toolsight_engine toolsight_scans toolsight_core
   PRIVATE toolsight_toml toolsight_warnings glfw)
 target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/view.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli/view_sim_source.cpp)

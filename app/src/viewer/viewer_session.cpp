@@ -20,6 +20,7 @@
 #include "app/input/switch_spec.hpp"
 #include "app/render/volume_source.hpp"
 #include "app/scanview/scan_view.hpp"
+#include "app/tracked/tracked_input.hpp"
 #include "app/viewer/event_log.hpp"
 #include "app/viewer/interaction_layer.hpp"
 #include "app/viewer/scan_library.hpp"
@@ -475,28 +476,7 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
 
 interaction::FrameInput ViewerSession::Impl::frameInput(const vision::TrackedFrame& frame, double tS,
                                                         const interaction::SwitchState& sw) const {
-  interaction::FrameInput in;
-  in.tS = tS;
-  in.frameIndex = frame.index;
-  in.buttons = sw;
-  for (const vision::ToolState& s : frame.states) {
-    interaction::ToolSample t;
-    t.name = s.tool;
-    if (s.toolIndex >= 0 && static_cast<std::size_t>(s.toolIndex) < tools.size())
-      t.role = std::string(vision::roleName(tools[static_cast<std::size_t>(s.toolIndex)].role));
-    t.trusted = s.trusted();
-    t.tipPx = s.pixel;
-    t.tipMm = s.positionMm;
-    if (t.trusted && s.axis.squaredNorm() > 0.5) {  // the shaft's image direction, tip towards the entry
-      const Eigen::Vector2d d = camera.project(s.positionMm + 20.0 * s.axis) - s.pixel;
-      if (d.norm() > 1e-6) t.shaftDirPx = d.normalized();
-      // Image px per mm along the shaft over the jaws (13 mm behind the strip): the gesture classifier's
-      // scale.
-      t.shaftPxPerMm = (camera.project(s.positionMm - 13.0 * s.axis) - s.pixel).norm() / 13.0;
-    }
-    in.tools.push_back(t);
-  }
-  return in;
+  return tracked::trackedFrameInput(frame.states, tools, camera, tS, frame.index, sw);
 }
 
 Status ViewerSession::Impl::drawScanView() {

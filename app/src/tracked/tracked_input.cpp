@@ -1,8 +1,8 @@
-#include "app/report/tracked_input.hpp"
+#include "app/tracked/tracked_input.hpp"
 
 #include <string>
 
-namespace ts::report {
+namespace ts::tracked {
 
 interaction::FrameInput trackedFrameInput(const std::vector<vision::ToolState>& states,
                                           const std::vector<vision::ToolSpec>& tools,
@@ -31,4 +31,4 @@ interaction::FrameInput trackedFrameInput(const std::vector<vision::ToolState>& 
   return in;
 }
 
-}  // namespace ts::report
+}  // namespace ts::tracked

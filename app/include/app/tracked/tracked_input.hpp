@@ -1,7 +1,8 @@
 #pragma once
-// The menus' FrameInput from the tracker's states of one frame, as the viewer
-// builds it (ViewerSession: frameInput): role from the tools file, trust, tip,
-// and for trusted tools with a shaft axis its image direction and scale.
+// The state machines' FrameInput from the tracker's states of one frame: role
+// from the tools file, trust, tip, and for trusted tools with a shaft axis its
+// image direction and scale. The one conversion, used by the viewer and by the
+// reports that run the menus on tracked simulator frames.
 #include <cstdint>
 #include <vector>
 
@@ -10,7 +11,7 @@
 #include "app/vision/tool_spec.hpp"
 #include "app/vision/tool_state.hpp"
 
-namespace ts::report {
+namespace ts::tracked {
 
 // The shaft's image direction: from the tip to the point this far up the axis.
 inline constexpr double kShaftDirectionProbeMm = 20.0;
@@ -22,4 +23,4 @@ interaction::FrameInput trackedFrameInput(const std::vector<vision::ToolState>& 
                                           const camera::CameraModel& camera, double tS,
                                           std::int64_t frameIndex, const interaction::SwitchState& buttons);
 
-}  // namespace ts::report
+}  // namespace ts::tracked
