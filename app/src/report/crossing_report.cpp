@@ -8,6 +8,7 @@
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "core/atomic_file.hpp"
+#include "core/progress.hpp"
 #include "printf_format.hpp"
 
 namespace ts::report {
@@ -107,7 +108,10 @@ Result<CrossingScriptResult> runCrossingScript(const gfx::Context& ctx, const Cr
 Result<CrossingReport> runCrossingReport(const gfx::Context& ctx, const CrossingOptions& options) {
   CrossingReport report;
   report.options = options;
-  for (const CrossingScript& script : crossingScripts(options)) {
+  const std::vector<CrossingScript> scripts = crossingScripts(options);
+  Progress progress("report tracking --crossings: scripts", static_cast<std::int64_t>(scripts.size()));
+  for (const CrossingScript& script : scripts) {
+    progress.update(static_cast<std::int64_t>(report.scripts.size()));
     auto r = runCrossingScript(ctx, script);
     if (!r) return r.error();
     report.total.add(r->tally);

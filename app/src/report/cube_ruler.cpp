@@ -7,6 +7,7 @@
 #include "app/report/tracking_protocol.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
+#include "core/progress.hpp"
 
 namespace ts::report {
 
@@ -201,7 +202,9 @@ Result<CubeRulerRow> runCubeRulerDepth(const gfx::Context& ctx, const CubeRulerO
 Result<CubeRulerReport> runCubeRulerReport(const gfx::Context& ctx, const CubeRulerOptions& options) {
   CubeRulerReport report;
   report.options = options;
+  Progress progress("report cube: depths", static_cast<std::int64_t>(options.depthsMm.size()));
   for (std::size_t k = 0; k < options.depthsMm.size(); ++k) {
+    progress.update(static_cast<std::int64_t>(k));
     auto row =
         runCubeRulerDepth(ctx, options, options.depthsMm[k], options.seed + static_cast<std::uint32_t>(k));
     if (!row) return row.error();

@@ -11,6 +11,7 @@
 #include "app/report/ordinary_motion.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
+#include "core/progress.hpp"
 
 namespace ts::report {
 
@@ -83,7 +84,9 @@ Result<std::vector<Observed>> renderAndObserve(const gfx::Context& ctx, sim::Mot
     trackers.push_back(
         std::make_unique<vision::ToolTracker>(s.camera(), std::vector<vision::ToolSpec>{t}, tc));
   std::vector<Observed> out;
+  Progress progress("report gestures: frames", static_cast<std::int64_t>(times.size()));
   for (std::size_t i = 0; i < times.size(); ++i) {
+    progress.update(static_cast<std::int64_t>(i));
     auto radiance = s.renderRadiance(times[i]);
     if (!radiance) return makeError("report gestures: " + radiance.message());
     const cv::Mat image = s.expose(*radiance, static_cast<int>(i));

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "app/vision/tool_tracker.hpp"
+#include "core/progress.hpp"
 
 namespace ts::report {
 
@@ -72,7 +73,9 @@ Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera
   sim::Simulator& s = **sim;
   std::vector<PoseResult> out;
   int frame = 0;
+  Progress progress("report tracking: poses", static_cast<std::int64_t>(poses.size()));
   for (std::size_t i = 0; i < poses.size(); ++i) {
+    progress.update(static_cast<std::int64_t>(i));
     const double t = kHoldS * static_cast<double>(i) + kSampleS;
     auto radiance = s.renderRadiance(t);
     if (!radiance) return makeError("report tracking: " + radiance.message());
