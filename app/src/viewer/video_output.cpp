@@ -15,10 +15,12 @@ fs::path keyframeTemp(const fs::path& dir, const std::string& name, std::int64_t
 }
 }  // namespace
 
-VideoOutput::VideoOutput(fs::path dir, std::string name, double fps, std::vector<std::int64_t> keyframes)
+VideoOutput::VideoOutput(fs::path dir, std::string name, double fps, bool lastFrameStill,
+                         std::vector<std::int64_t> keyframes)
     : dir_(std::move(dir)),
       name_(std::move(name)),
       fps_(fps > 0 ? fps : 30),
+      lastFrameStill_(lastFrameStill),
       keyframes_(std::move(keyframes)) {}
 
 fs::path VideoOutput::keyframePath(const fs::path& dir, const std::string& name, std::int64_t frame) {
@@ -63,7 +65,7 @@ Status VideoOutput::open(const cv::Size& size) {
 Status VideoOutput::write(const cv::Mat& bgr) {
   if (!opened_)
     if (auto st = open(bgr.size()); !st) return st;
-  bgr.copyTo(last_);
+  if (lastFrameStill_) bgr.copyTo(last_);
   if (keyframesWritten_ < keyframes_.size() && keyframes_[keyframesWritten_] == count_) {
     if (!cv::imwrite(keyframeTemp(dir_, name_, count_).string(), bgr))
       return makeError(keyframePath(dir_, name_, count_).string() + ": cannot be written");
@@ -111,7 +113,8 @@ Status VideoOutput::finish() {
 
 std::string VideoOutput::describe() const {
   if (!opened_) return {};
-  std::string d = (pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4") + ", " + name_ + ".png";
+  const std::string video = pngFrames_ ? name_ + "/ (PNG frames)" : name_ + ".mp4";
+  std::string d = lastFrameStill_ ? video + ", " + name_ + ".png" : video;
   if (!keyframes_.empty())
     d += ", " + std::to_string(keyframes_.size()) + " key frames " + name_ + "_NNNNNN.png";
   return d;
