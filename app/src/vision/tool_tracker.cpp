@@ -225,10 +225,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     if (!meas) search(frame);
 
     // Update with gating. A measurement far outside the gate restarts the track at once
-    // when the model explains it well and its own solve is confident (a fast move or a jump is
-    // not a reason to lose the tool; a strip tilt solved wrong moves the strip centre along the
-    // axis in depth while the projected band still explains the blob, but costs the solve's
-    // confidence, marker_measure_params.hpp).
+    // when the model explains it well (a fast move or a jump is not a reason to lose the tool).
     bool accepted = false, restarted = false;
     auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
       tr.x.head<3>() = z;
@@ -254,8 +251,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
           tr.rejects = 0;
           accepted = true;
-        } else if (measFit.score() * meas->confidence >= config_.restartScore ||
-                   ++tr.rejects >= config_.rejectsToReset) {
+        } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
           restartAt(z, R);
           accepted = restarted = true;
         }

@@ -18,9 +18,7 @@ namespace ts::vision {
 struct TrackerConfig {
   int minArea = 12;             // px, blob area gate
   double maxElongation = 12.0;  // blob shape gate
-  // Measurement gate on the solve's own confidence (strip width against the spec, edge support, edge
-  // residual): below it the strip tilt, hence the depth along the axis, is not to be believed.
-  double minConfidence = 0.75;
+  double minConfidence = 0.15;  // measurement gate
   int hitsToAcquire = 2;        // consecutive accepted frames before "visible"
   int missesToLose = 2;         // consecutive frames without one before "lost"
   double gateChi2 = 16.27;      // innovation gate, chi-square 3 dof, p = 0.001
@@ -42,8 +40,7 @@ struct TrackerConfig {
   double minExplained = 0.8;  // below: the pose contradicts its own blob (depth, tilt, tip outside)
   double minCoverage = 0.7;   // below: the blob is cut (an occluder, the jaws): flagged Partial
   // A measurement outside the innovation gate restarts the track at once when its model score
-  // (coverage x explained) times the solve's own confidence reaches this; below, it takes
-  // rejectsToReset such frames.
+  // (coverage x explained) reaches this; below, it takes rejectsToReset such frames.
   double restartScore = 0.8;
   // Occlusion by another tracked tool: its shaft (a cylinder from occluderTipMm before its strip,
   // for the jaws, to occluderLengthMm behind it, sampled every occluderStepMm) nearer than the
