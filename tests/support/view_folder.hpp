@@ -1,7 +1,8 @@
 #pragma once
 // A fresh folder per test, under the build tree, holding the one-grasper
 // tools.toml that the `toolsight view` tests share; `view(args)` runs the
-// binary with that folder as its working directory.
+// binary with its stdout and stderr captured in that folder (paths in args
+// are given in full).
 #include <gtest/gtest.h>
 
 #include <filesystem>
