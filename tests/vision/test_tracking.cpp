@@ -201,7 +201,7 @@ TEST(Tracking, ThreadDeliversLatestStates) {
 // view --predict: a state measured at t = 1.0 s moving at (10, 0, -20) mm/s is
 // drawn on the frame of t = 1.1 s at +1 mm in x, -2 mm in z, its pixel the
 // projection of that point; an invisible state and the frame's own stamps stay.
-TEST(TrackingThread, ExtrapolatedToCarriesTheStatesToTheNewerFrame) {
+TEST(TrackingThread, ExtrapolateToCarriesTheStatesToTheNewerFrame) {
   const ts::camera::CameraModel cam = ts::testing::scopeCamera();
   tv::TrackedFrame measured;
   measured.index = 30;
@@ -221,7 +221,8 @@ TEST(TrackingThread, ExtrapolatedToCarriesTheStatesToTheNewerFrame) {
   newer.timeMs = 1100;
   newer.capturedAtMs = 77;
   newer.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3));
-  const tv::TrackedFrame out = tv::extrapolatedTo(measured, newer, cam);
+  tv::TrackedFrame out;
+  tv::extrapolateTo(measured, newer, cam, out);
   EXPECT_EQ(out.index, 33);
   EXPECT_EQ(out.capturedAtMs, 77);
   EXPECT_EQ(out.trackedAtMs, 5);
@@ -232,5 +233,7 @@ TEST(TrackingThread, ExtrapolatedToCarriesTheStatesToTheNewerFrame) {
   EXPECT_NEAR((out.states[0].pixel - expected).norm(), 0, 1e-9);
   EXPECT_EQ(out.states[1].positionMm, lost.positionMm);
   // Δt <= 0: nothing moves.
-  EXPECT_EQ(tv::extrapolatedTo(measured, measured, cam).states[0].positionMm, moving.positionMm);
+  tv::TrackedFrame same;
+  tv::extrapolateTo(measured, measured, cam, same);
+  EXPECT_EQ(same.states[0].positionMm, moving.positionMm);
 }

@@ -716,16 +716,16 @@ Status ViewerSession::Impl::runThreaded() {
   double lastArrival = frames::steadyNowMs();
   bool noSignal = false;
   Status result;
+  vision::TrackedFrame tf, drawn;  // reused every frame (their state vectors keep their capacity)
   while (!quit) {
     pollWindow();
-    vision::TrackedFrame tf;
     if (tracking.takeNewer(lastIndex, kTiming.takeTimeoutMs, tf)) {
       if (noSignal) post("warning", "video signal back");
       noSignal = false;
-      vision::TrackedFrame drawn;
+      drawn.index = -1;
       if (config.predict) {  // draw on the newest frame, the states carried to it
         std::lock_guard lock(newestMutex);
-        if (newest.index > tf.index) drawn = vision::extrapolatedTo(tf, newest, camera);
+        if (newest.index > tf.index) vision::extrapolateTo(tf, newest, camera, drawn);
       }
       if (auto st = show(drawn.index > tf.index ? drawn : tf, false); !st) {
         result = st;

@@ -4,19 +4,21 @@
 
 namespace ts::vision {
 
-TrackedFrame extrapolatedTo(const TrackedFrame& measured, const TrackedFrame& newer,
-                            const camera::CameraModel& camera) {
-  TrackedFrame out = newer;
+void extrapolateTo(const TrackedFrame& measured, const TrackedFrame& newer, const camera::CameraModel& camera,
+                   TrackedFrame& out) {
+  out.bgr = newer.bgr;
+  out.index = newer.index;
+  out.timeMs = newer.timeMs;
+  out.capturedAtMs = newer.capturedAtMs;
   out.trackedAtMs = measured.trackedAtMs;
   out.states = measured.states;
   const double dtS = (newer.timeMs - measured.timeMs) / 1000.0;
-  if (dtS <= 0) return out;
+  if (dtS <= 0) return;
   for (ToolState& s : out.states) {
     if (!s.visible) continue;
     s.positionMm += s.velocityMmPerS * dtS;
     if (s.positionMm.z() > 0) s.pixel = camera.project(s.positionMm);
   }
-  return out;
 }
 
 TrackingThread::TrackingThread(std::unique_ptr<ToolTracker> tracker)

@@ -31,8 +31,9 @@ struct TrackedFrame {
 // each visible state's filter velocity: position += velocity · Δt, the pixel
 // the camera's projection of the moved position. Flags, confidence and the
 // rest are those of the measurement. Δt <= 0: the states as measured.
-TrackedFrame extrapolatedTo(const TrackedFrame& measured, const TrackedFrame& newer,
-                            const camera::CameraModel& camera);
+// Written into `out`, whose storage is reused (the display calls it per frame).
+void extrapolateTo(const TrackedFrame& measured, const TrackedFrame& newer, const camera::CameraModel& camera,
+                   TrackedFrame& out);
 
 class TrackingThread {
  public:
