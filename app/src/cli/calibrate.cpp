@@ -200,15 +200,24 @@ void registerCalibrate(CLI::App& app, Outcome& outcome) {
   sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")
       ->required()
       ->check(positiveNumber(1000));
-  sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)");
+  sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)")
+      ->capture_default_str();
   sub->add_option("--depths", args->depths,
-                  "thesis method: depth in mm of the grid in each image, e.g. 30,40,50");
-  sub->add_option("--white", args->white, "thesis method: image of a white background for the image centre");
-  sub->add_option("--every", args->every, "videos: use every n-th frame")->check(wholeNumber(1, 1000000));
+                  "thesis method: depth in mm of the grid in each image, e.g. 30,40,50 (default: none; "
+                  "needed by --method thesis)");
+  sub->add_option("--white", args->white,
+                  "thesis method: image of a white background for the image centre (default: the mean of the "
+                  "grid images)");
+  sub->add_option("--every", args->every, "videos: use every n-th frame")
+      ->check(wholeNumber(1, 1000000))
+      ->capture_default_str();
   sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
   sub->add_option("--out", args->out, "output calibration file (OpenCV YAML)")->required();
-  sub->add_option("images", args->inputs, "image files, directories (sorted by name) or video files")
+  sub->add_option("INPUT", args->inputs, "image files, directories (sorted by name) or video files")
       ->required();
+  sub->footer(
+      "Example: toolsight calibrate board_images/ --pattern chessboard --board 9x6 --square 5 --out "
+      "camera.yml");
   sub->callback([&outcome, args] { outcome.status = run(*args); });
 }
 

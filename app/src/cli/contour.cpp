@@ -60,14 +60,17 @@ void registerContour(CLI::App& app, Outcome& outcome) {
   sub->add_option("--seeds", args->seeds, "CSV with a header line, then u,v or u,v,x,y,z per row")
       ->required();
   sub->add_option("--size", args->size, "WxH of the image the seeds belong to")->required();
-  sub->add_option("--image", args->image, "frame of that size, for --refine");
-  sub->add_option("--refine", args->refine, "refine the contour on --image: snake (active contour)");
+  sub->add_option("--image", args->image, "frame of that size, for --refine (default: none)");
+  sub->add_option("--refine", args->refine,
+                  "refine the contour on --image: snake (active contour; default: none, the spline)");
   sub->add_flag("--polygon", args->polygon,
                 "join the seeds by straight lines instead of the spline (fig. 3.3.b)");
   sub->add_option("--truth", args->truth,
-                  "true mask of that size (non-zero inside): adds IoU, Dice, distances");
-  sub->add_option("--mask-out", args->maskOut, "write the filled contour: 8-bit PNG, 255 inside");
+                  "true mask of that size (non-zero inside): adds IoU, Dice, distances (default: none)");
+  sub->add_option("--mask-out", args->maskOut,
+                  "write the filled contour: 8-bit PNG, 255 inside (default: not written)");
   sub->add_flag("--json", args->json, "print one JSON object");
+  sub->footer("Example: toolsight contour --seeds seeds.csv --size 640x480 --mask-out mask.png --json");
   sub->callback([&outcome, args] { outcome.status = runContour(*args); });
 }
 

@@ -21,6 +21,7 @@ void registerDemo(CLI::App& app, Outcome& outcome) {
   sub->add_option("--height", args->height, "Height in px")
       ->check(wholeNumber(16, 8192))
       ->capture_default_str();
+  sub->footer("Example: toolsight demo --out demo.png");
   sub->callback([&outcome, args] {
     auto ctx = gfx::Context::create({});
     if (!ctx) {

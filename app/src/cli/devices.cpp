@@ -8,6 +8,7 @@ namespace ts::cli {
 
 void registerDevices(CLI::App& app, Outcome& outcome) {
   auto* sub = app.add_subcommand("devices", "List the Vulkan devices and say which one is used");
+  sub->footer("Example: toolsight devices");
   sub->callback([&outcome] {
     gfx::ContextOptions opts;
     auto ctx = gfx::Context::create(opts);

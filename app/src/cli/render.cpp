@@ -33,12 +33,13 @@ void registerRender(CLI::App& app, Outcome& outcome) {
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("render", "Render a scene file off-screen to an image (see docs/SCENE.md)");
-  sub->add_option("scene", args->scene, "Scene file (JSON)")->required();
+  sub->add_option("SCENE", args->scene, "Scene file (JSON, docs/SCENE.md)")->required();
   sub->add_option("--out,-o", args->out, "Output image (PNG)")->required();
   sub->add_option("--width", args->width, "Output width in px (default: the scene's)")
       ->check(wholeNumber(1, 8192));
   sub->add_option("--height", args->height, "Output height in px (default: the scene's)")
       ->check(wholeNumber(1, 8192));
+  sub->footer("Example: toolsight render examples/scene.json --out scene.png");
   sub->callback([&outcome, args] {
     auto s = scene::loadScene(args->scene);
     if (!s) {

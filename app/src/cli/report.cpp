@@ -202,6 +202,7 @@ void registerReport(CLI::App& app, Outcome& outcome) {
          "menus: seconds of ordinary two-handed motion for the accidental activations (default 60; 0: none)")
       ->check(finiteNumber(0, false, 3600));
   sub->allow_extras();
+  sub->footer("Example: toolsight report tracking --quick --out report");
   sub->callback([&outcome, args, sub] { outcome.status = runReport(*args, sub->remaining()); });
 }
 

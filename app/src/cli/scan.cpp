@@ -176,23 +176,28 @@ void registerScan(CLI::App& app, Outcome& outcome) {
       "info",
       "Describe a DICOM file, a series folder or a patient folder (series numbered [N] as --series N "
       "picks them)");
-  info->add_option("path", args->path, "File, folder or DICOMDIR")->required();
+  info->add_option("PATH", args->path, "File, folder or DICOMDIR")->required();
   info->add_flag("--json", args->json, "Print JSON");
+  info->footer("Example: toolsight scan info patient/ --json");
   info->callback([&outcome, args] { outcome.status = runInfo(args->path, args->json); });
 
   auto* exp = scan->add_subcommand("export", "Write one windowed 8-bit slice as PNG");
-  exp->add_option("path", args->path, "File or series folder")->required();
+  exp->add_option("PATH", args->path, "File or series folder")->required();
   exp->add_option("--slice", args->slice, "Slice index (series: in increasing position along the normal)")
-      ->check(wholeNumber(0, kMaxIndex));
+      ->check(wholeNumber(0, kMaxIndex))
+      ->capture_default_str();
   exp->add_option("--frame", args->frame, "Frame of a multi-frame image (not of a volume series)")
-      ->check(wholeNumber(0, kMaxIndex));
+      ->check(wholeNumber(0, kMaxIndex))
+      ->capture_default_str();
   exp->add_option(
          "--series", args->series,
-         "Folder with several series: which one, [N] in scan info (0 = newest: series date, then time)")
+         "Folder with several series: which one, [N] in scan info (0 = newest: series date, then time; "
+         "default: the only series, refused when there are several)")
       ->check(wholeNumber(0, kMaxIndex));
   exp->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
   exp->add_option("--out", args->out, "Output image: .png, .jpg, .tif or .bmp (the format follows the name)")
       ->required();
+  exp->footer("Example: toolsight scan export patient/CT --slice 40 --window 40,400 --out slice.png");
   exp->callback([&outcome, args, exp] {
     outcome.status = runExport(args->path, args->slice, args->frame, exp->count("--frame") > 0, args->series,
                                args->window, args->out);
@@ -202,6 +207,7 @@ void registerScan(CLI::App& app, Outcome& outcome) {
 
   auto* ph = scan->add_subcommand("phantom", "Write the demo patient (CT, MR, 3 DX) as DICOM");
   ph->add_option("--out", args->out, "Output folder")->required();
+  ph->footer("Example: toolsight scan phantom --out patient");
   ph->callback([&outcome, args] { outcome.status = runPhantom(args->out); });
 }
 

@@ -94,7 +94,7 @@ int runView(const std::string& path, int seriesIndex, const std::string& out, in
     if (!w) return fail("--window: " + w.message());
     firstWindow = *w;
   }
-  if (auto st = refuseOutputThatIsInput(out, {{"path", path, true}}); !st) return fail(st.message());
+  if (auto st = refuseOutputThatIsInput(out, {{"PATH", path, true}}); !st) return fail(st.message());
   auto cat = scans::scanFolder(path);
   if (!cat) return fail(cat.message());
   const auto all = cat->allSeries();
@@ -176,19 +176,23 @@ void registerScanView(CLI::App* scan, Outcome& outcome) {
   auto args = std::make_shared<Args>();
   auto* v =
       scan->add_subcommand("view", "Show a series in the scan view window (the second monitor when present)");
-  v->add_option("path", args->path, "File, folder or DICOMDIR")->required();
+  v->add_option("PATH", args->path, "File, folder or DICOMDIR")->required();
   v->add_option("--series", args->series, "Which series of the catalogue: [N] in scan info (0 = newest)")
-      ->check(wholeNumber(0, 1000000));
-  v->add_option("--out", args->out,
-                "Render the view once off-screen to this PNG instead of opening a window");
+      ->check(wholeNumber(0, 1000000))
+      ->capture_default_str();
+  v->add_option(
+      "--out", args->out,
+      "Render the view once off-screen to this PNG instead of opening a window (default: the window)");
   v->add_option("--frames", args->frames, "Close the window after N frames (0: when the user closes it)")
-      ->check(wholeNumber(0, 1000000000));
+      ->check(wholeNumber(0, 1000000000))
+      ->capture_default_str();
   v->add_option("--size", args->size, "Window or image size WxH (default 1024x768)");
   v->add_option("--slice", args->slice,
                 "Slice (in position order) or image to show first, 0-based (default: the middle slice, "
                 "the first image)")
       ->check(wholeNumber(0, 1000000));
   v->add_option("--window", args->window, "CENTRE,WIDTH in modality units (default: from the file)");
+  v->footer("Example: toolsight scan view patient/ --series 0 --slice 40 --out view.png");
   v->callback([&outcome, args, v] {
     FirstView first;
     if (v->count("--slice") > 0) first.slice = static_cast<std::size_t>(args->slice);

@@ -198,6 +198,7 @@ void registerSim(CLI::App& app, Outcome& outcome) {
       ->default_val("mp4v")
       ->check(CLI::IsMember({"mp4v", "lossless"}))
       ->excludes(framesFlag);
+  sub->footer("Example: toolsight sim examples/demo/session.toml --tools examples/demo/tools.toml --out out");
   sub->callback([&outcome, args] { outcome.status = runSim(*args); });
 }
 

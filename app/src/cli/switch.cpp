@@ -44,6 +44,7 @@ void registerSwitch(CLI::App& app, Outcome& outcome) {
       app.add_subcommand("switch", "Print the handle switch's changes as JSON lines (check the hardware)");
   sub->add_option("SOURCE", args->source, "serial:DEVICE[,BAUD] (raw 8N1, default 9600 baud)")->required();
   sub->add_option("--seconds", args->seconds, "stop after N seconds (default: until interrupted)");
+  sub->footer("Example: toolsight switch serial:/dev/ttyUSB0,9600 --seconds 10");
   sub->callback([args, &outcome] { outcome.status = runSwitch(*args); });
 }
 

@@ -175,10 +175,13 @@ void registerTrack(CLI::App& app, Outcome& outcome) {
   sub->add_option("--fps", args->fps, "frame rate for image directories (t_ms)")
       ->default_val(30.0)
       ->check(positiveNumber(1000));
-  sub->add_option("--max-frames", args->maxFrames, "stop after this many frames (cameras)")
+  sub->add_option("--max-frames", args->maxFrames, "stop after this many frames (default: all)")
       ->check(wholeNumber(1));  // an int64
   sub->add_flag("--stills", args->stills,
                 "measure every frame on its own (no filter, no hysteresis): still-image protocols");
+  sub->footer(
+      "Example: toolsight track out/video.mp4 --calibration examples/calibration.yml --tools "
+      "examples/demo/tools.toml --out track.csv");
   sub->callback([&outcome, args] { outcome.status = runTrack(*args); });
 }
 

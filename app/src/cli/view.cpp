@@ -142,23 +142,29 @@ void registerView(CLI::App& app, Outcome& outcome) {
       "view", "The live augmented view: track the tools on the endoscope feed and draw the overlays");
   sub->add_option("SOURCE", a->source,
                   "cam:N, /dev/videoN, a video file, a directory of images, gst:PIPELINE or sim:SCRIPT.toml");
-  sub->add_option("--config", a->config, "toolsight.toml (docs/VIEWER.md); flags override it");
-  sub->add_option("--calibration", a->calibration, "camera YAML (optional with sim:)");
-  sub->add_option("--tools", a->tools, "tools.toml");
-  sub->add_option("--scans", a->scans, "scans folder for the scan view");
+  sub->add_option(
+      "--config", a->config,
+      "toolsight.toml (docs/VIEWER.md); flags override it (default: none, every key at its default)");
+  sub->add_option("--calibration", a->calibration,
+                  "camera YAML (default: the config's; with sim: the simulator's own camera)");
+  sub->add_option("--tools", a->tools, "tools.toml (default: the config's; required)");
+  sub->add_option("--scans", a->scans, "scans folder for the scan view (default: the config's, else none)");
   sub->add_option("--volume", a->volume,
-                  "volume in the cube's box: phantom:ct, phantom:mr or a series folder");
+                  "volume in the cube's box: phantom:ct, phantom:mr or a series folder (default: the "
+                  "config's, else none)");
   sub->add_option("--switch", a->switchSource,
                   "auto (sim: its scripted presses, else keyboard), serial:/dev/ttyUSB0[,BAUD], "
-                  "keyboard[:K1,K2] or none");
+                  "keyboard[:K1,K2] or none (default: the config's, else auto)");
   sub->add_option("--pointer-tool", a->pointerTool, "the tool that points (default: the grasper)");
   sub->add_option("--menu", a->menu, "dwell, switch or gesture")->default_str("dwell");
-  sub->add_option("--out", a->out, "output folder for --headless");
-  sub->add_option("--events", a->events, "session log, JSON lines (docs/EVENTS.md)");
+  sub->add_option("--out", a->out,
+                  "output folder for --headless (default: the config's; needed unless --no-video)");
+  sub->add_option("--events", a->events,
+                  "session log, JSON lines (docs/EVENTS.md; default: the config's, else none)");
   sub->add_option("--frames", a->frames, "stop after this many frames (default: the source's length)");
   sub->add_option("--fps", a->fps, "image directories: frame rate; cameras: requested rate")
       ->default_str("30");
-  sub->add_option("--size", a->size, "cameras: requested size WxH");
+  sub->add_option("--size", a->size, "cameras: requested size WxH (default: the camera's own)");
   sub->add_flag("--headless", a->headless, "render off-screen to OUT/surgeon.mp4 and OUT/scans.mp4");
   sub->add_flag("--lockstep", a->lockstep,
                 "capture, track and render every frame in order (implied by --headless with a file or sim:)");
@@ -168,12 +174,12 @@ void registerView(CLI::App& app, Outcome& outcome) {
                 "headless: no surgeon/scans videos, only --events and the statistics");
   sub->add_flag("--loop", a->loop, "video files and image directories: start again at the end");
   sub->add_flag("--predict", a->predict, "extrapolate the overlays to the newest frame");
-  sub->add_option(
-      "--record", a->record,
-      "store what a replay needs (lossless frames, stamps, switch, config) in DIR; DIR must not exist");
-  sub->add_option(
-      "--replay", a->replay,
-      "rerun a --record folder in lock-step: the same events and frames (flags override its config)");
+  sub->add_option("--record", a->record,
+                  "store what a replay needs (lossless frames, stamps, switch, config) in DIR; DIR must not "
+                  "exist (default: no recording)");
+  sub->add_option("--replay", a->replay,
+                  "rerun a --record folder in lock-step: the same events and frames (flags override its "
+                  "config; default: none)");
   sub->add_option("--keyframes", a->keyframes,
                   "headless: also write these frames (N,N,... from 0) as OUT/surgeon_NNNNNN.png and "
                   "OUT/scans_NNNNNN.png");

@@ -32,6 +32,7 @@
 #include "app/vision/tool_tracker.hpp"
 #include "app/vision/tracking_thread.hpp"
 #include "core/log.hpp"
+#include "core/process_memory.hpp"
 #include "core/progress.hpp"
 #include "engine/image_io.hpp"
 #include "engine/offscreen_target.hpp"
@@ -52,6 +53,7 @@ struct PipelineTiming {
   int takeTimeoutMs = 20;         // the display waits this long for a tracked frame before polling input
   double reopenFirstMs = 500;     // a live source that fails is reopened after this, doubling up to
   double reopenMaxMs = 8000;
+  double heapReleasePeriodMs = 10000;  // freed heap pages go back to the system this often (soak)
 };
 constexpr PipelineTiming kTiming;
 
@@ -665,6 +667,7 @@ Status ViewerSession::Impl::runThreaded() {
     const auto start = std::chrono::steady_clock::now();
     double firstMs = -1;
     double reopenMs = kTiming.reopenFirstMs;
+    double lastHeapReleaseMs = frames::steadyNowMs();
     while (!stop) {
       frames::Frame f;
       f.bgr = pool.take();  // a buffer the tracker and the display no longer hold, or none
@@ -707,6 +710,10 @@ Status ViewerSession::Impl::runThreaded() {
       }
       tracking.submit(f.bgr, f.index, f.timeMs, f.capturedAtMs);
       lastSubmitted = f.index;
+      if (frames::steadyNowMs() - lastHeapReleaseMs > kTiming.heapReleasePeriodMs) {
+        releaseFreeHeapPages();  // here, not on the display's thread: a few ms at most
+        lastHeapReleaseMs = frames::steadyNowMs();
+      }
       if (config.frames > 0 && captured >= config.frames) break;
     }
     captureDone = true;
@@ -766,6 +773,7 @@ Status ViewerSession::Impl::runThreaded() {
 }
 
 Result<SessionSummary> ViewerSession::Impl::run() {
+  configureHeap();  // a long run: freed frames and volumes go back to the system (soak)
   stats.reserve(config.frames > 0 ? static_cast<std::size_t>(config.frames)
                                   : SampleReservoir::kDefaultCapacity);
   {

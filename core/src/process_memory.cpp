@@ -1,0 +1,13 @@
+#include "core/process_memory.hpp"
+
+#include <malloc.h>
+
+namespace ts {
+
+void configureHeap(const HeapPolicy& policy) {
+  (void)mallopt(M_MMAP_THRESHOLD, static_cast<int>(policy.mapThresholdBytes));
+}
+
+void releaseFreeHeapPages() { (void)malloc_trim(0); }
+
+}  // namespace ts
