@@ -29,25 +29,37 @@ void centredText(gfx::Overlay& overlay, const std::string& text, const Eigen::Ve
                size, colour);
 }
 
-interaction::SeedContourParams contourParams(const std::string& pointerTool, const gfx::Intrinsics& camera) {
+interaction::SeedContourParams contourParams(const std::string& pointerTool, const gfx::Intrinsics& camera,
+                                             const interaction::ContourRefineParams& refine) {
   interaction::SeedContourParams p;
   p.pointerTool = pointerTool;
   p.imageSize = cv::Size(camera.width, camera.height);
+  p.contourSpacingPx = refine.spacingPx;
   return p;
+}
+
+interaction::PinholeProjection pinholeOf(const gfx::Intrinsics& camera) {
+  return {camera.fx, camera.fy, camera.cx, camera.cy};
+}
+
+void append(interaction::EventList& to, interaction::EventList&& more) {
+  for (interaction::Event& e : more) to.push_back(std::move(e));
 }
 
 }  // namespace
 
 InteractionLayer::InteractionLayer(const interaction::MenuConfig& menu, const interaction::FovCircle& fov,
                                    interaction::ScanNavigator& scans, const std::string& pointerTool,
-                                   const gfx::Intrinsics& camera, const interaction::VirtualCube& cube)
+                                   const gfx::Intrinsics& camera, const interaction::VirtualCube& cube,
+                                   const interaction::ContourRefineParams& refine)
     : menuConfig_(menu),
       fov_(fov),
       scans_(scans),
       camera_(camera),
-      cube_(pointerTool, interaction::PinholeProjection{camera.fx, camera.fy, camera.cx, camera.cy}, {},
-            cube),
-      contour_(contourParams(pointerTool, camera)) {
+      cube_(pointerTool, pinholeOf(camera), {}, cube),
+      contour_(contourParams(pointerTool, camera, refine)),
+      refiner_(refine, pinholeOf(camera), cv::Size(camera.width, camera.height)),
+      carried_(pinholeOf(camera)) {
   if (menuConfig_.pointerTool.empty()) menuConfig_.pointerTool = pointerTool;
   menu_ = interaction::makeMenu(menuConfig_, fov_, scans_);
 }
@@ -69,16 +81,47 @@ void InteractionLayer::setMode(ToolMode mode, double tS, interaction::EventList&
   events.push_back(e);
 }
 
-interaction::EventList InteractionLayer::update(const interaction::FrameInput& input) {
+interaction::EventList InteractionLayer::update(const interaction::FrameInput& input, const cv::Mat& frame) {
   interaction::EventList events = menu_->update(input);
   interaction::EventList tool = mode_ == ToolMode::Cube ? cube_.update(input) : contour_.update(input);
-  events.insert(events.end(), tool.begin(), tool.end());
+  for (interaction::Event& e : tool) {
+    if (e.type != "contour_closed") {
+      events.push_back(std::move(e));
+      continue;
+    }
+    // Held back by the refiner until the contour's final curve is known.
+    refiner_.start(contour_, std::move(e), frame);
+    carried_.setContour(*refiner_.current());
+  }
+  interaction::EventList refined = refiner_.poll(input.tS, waitForRefinement_);
+  if (!refined.empty()) carried_.setContour(*refiner_.current());
+  append(events, std::move(refined));
+  return events;
+}
+
+interaction::EventList InteractionLayer::toggleAttach(double tS) {
+  interaction::EventList events;
+  if (refiner_.pending()) {
+    append(events, refiner_.poll(tS, true));
+    carried_.setContour(*refiner_.current());
+  }
+  append(events, carried_.toggle(cube_.cube(), tS));
+  return events;
+}
+
+interaction::EventList InteractionLayer::setCube(const interaction::VirtualCube& cube, double tS) {
+  const interaction::VirtualCube before = cube_.cube();
+  interaction::EventList events = cube_.setCube(cube, tS);
+  carried_.rebase(before, cube_.cube());
   return events;
 }
 
 interaction::EventList InteractionLayer::reset(const interaction::VirtualCube& cube, double tS) {
+  interaction::EventList events = carried_.clear(cube_.cube(), tS);
+  refiner_.reset();
   contour_.reset();
-  return cube_.setCube(cube, tS);
+  append(events, cube_.setCube(cube, tS));
+  return events;
 }
 
 void InteractionLayer::draw(gfx::Overlay& overlay) const {
@@ -103,17 +146,19 @@ void InteractionLayer::draw(gfx::Overlay& overlay) const {
                        false);
   }
   const interaction::ContourDrawing c = contour_.drawing();
-  for (const Eigen::Vector2d& p : c.seedsPx)
-    overlay.marker(glm::dvec2(p.x(), p.y()), gfx::MarkerShape::Plus, 12.0f, 2.0f, kSeedColour);
+  if (!carried_.attached()) {  // a carried contour has left its seeds
+    for (const Eigen::Vector2d& p : c.seedsPx)
+      overlay.marker(glm::dvec2(p.x(), p.y()), gfx::MarkerShape::Plus, 12.0f, 2.0f, kSeedColour);
+  }
   if (c.provisionalSeedPx)
     overlay.marker(glm::dvec2(c.provisionalSeedPx->x(), c.provisionalSeedPx->y()), gfx::MarkerShape::Plus,
                    12.0f, 2.0f, kSeedColour * glm::vec4(1, 1, 1, 0.5f));
-  if (!c.contourPx.empty()) {
+  if (const std::optional<interaction::ContourOutline> o = carried_.outline(cube_.cube())) {
     std::vector<glm::dvec2> line;
-    line.reserve(c.contourPx.size());
-    for (const Eigen::Vector2d& p : c.contourPx) line.emplace_back(p.x(), p.y());
-    overlay.polyline(line, true, 2.0f, kSeedColour);
-    centredText(overlay, c.label, c.labelPx, kLabelPx, kLabelColour);
+    line.reserve(o->px.size());
+    for (const Eigen::Vector2d& p : o->px) line.emplace_back(p.x(), p.y());
+    overlay.polyline(line, true, 2.0f, carried_.attached() ? kCubeColour : kSeedColour);
+    centredText(overlay, o->label, o->labelPx, kLabelPx, kLabelColour);
   }
   const interaction::MenuDraw m = menu_->draw();
   const glm::dvec2 centre(m.centre.x(), m.centre.y());

@@ -119,7 +119,7 @@ Result<interaction::MenuMode> parseMenuMode(const std::string& text, const std::
 }
 
 bool isViewerKey(const std::string& key) {
-  static const char* const kKeys[] = {"C", "B", "G", "R", "M", "V", "P"};
+  static const char* const kKeys[] = {"C", "B", "G", "R", "M", "V", "P", "A"};
   return std::any_of(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; });
 }
 
@@ -158,6 +158,34 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
     return {};
   });
   cube.number("side_mm", 5, 500, c.cube.sideMm);
+  TableReader contour(sourceName, "contour.", baseDir);
+  contour.custom("refine", [&](const toml::node& n) -> Status {
+    auto v = n.value<std::string>();
+    const auto method = v ? interaction::contourRefineFromName(*v) : std::nullopt;
+    if (!n.is_string() || !method) return contour.err("refine", "expected \"snake\" or \"none\"");
+    c.contour.method = *method;
+    return {};
+  });
+  interaction::ActiveContourParams& snake = c.contour.snake;
+  contour.number("alpha", 0, 10, snake.alpha);
+  contour.number("beta", 0, 10, snake.beta);
+  contour.number("kappa", 0, 10, snake.kappa);
+  contour.number("balloon", -2, 2, snake.balloon);
+  contour.number("anchor_weight", 0, 10, snake.anchorWeight);
+  contour.custom("sigmas", [&](const toml::node& n) -> Status {
+    const toml::array* a = n.as_array();
+    if (!a || a->empty()) return contour.err("sigmas", "expected [σ, ...] (px, coarse to fine)");
+    std::vector<double> sigmas;
+    for (const toml::node& item : *a) {
+      auto v = item.value<double>();
+      if (!item.is_number() || !v || !std::isfinite(*v) || *v < 0.5 || *v > 20)
+        return contour.err("sigmas", "expected numbers in [0.5, 20] px");
+      sigmas.push_back(*v);
+    }
+    snake.sigmas = sigmas;
+    return {};
+  });
+  contour.integer("max_iterations", 1, 10'000, [&](std::int64_t v) { snake.maxIterationsPerPass = static_cast<int>(v); });
   TableReader overlays(sourceName, "overlays.", baseDir);
   overlays.flag("markers", c.overlays.markers);
   overlays.flag("status", c.overlays.status);
@@ -189,7 +217,7 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
       if (auto st = kr.read(*t); !st) return st;
       if (!t->contains("t") || !t->contains("key")) return run.err("key", "each entry needs t and key");
       if (!isViewerKey(k.key))
-        return run.err("key", "'" + k.key + "' is not a viewer key (C, B, G, R, M, V, P)");
+        return run.err("key", "'" + k.key + "' is not a viewer key (C, B, G, R, M, V, P, A)");
       if (k.tS < lastT) return run.err("key", "entries must be in time order");
       lastT = k.tS;
       c.keys.push_back(k);
@@ -200,7 +228,7 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
   run.integer("scan_height", 16, 8192, [&](std::int64_t v) { c.scanHeight = static_cast<int>(v); });
 
   const std::map<std::string, const TableReader*> tables = {
-      {"switch", &sw}, {"cube", &cube}, {"overlays", &overlays}, {"run", &run}};
+      {"switch", &sw}, {"cube", &cube}, {"contour", &contour}, {"overlays", &overlays}, {"run", &run}};
   toml::table scalars;
   for (const auto& [k, node] : root) {
     const std::string key(k.str());
@@ -255,6 +283,18 @@ std::string menuSection(const ViewerConfig& c) {
   return os.str();
 }
 
+std::string contourSection(const interaction::ContourRefineParams& p) {
+  std::ostringstream os;
+  os << "[contour]\nrefine = \"" << interaction::contourRefineName(p.method) << "\"\nalpha = "
+     << roundTripText(p.snake.alpha) << "\nbeta = " << roundTripText(p.snake.beta)
+     << "\nkappa = " << roundTripText(p.snake.kappa) << "\nballoon = " << roundTripText(p.snake.balloon)
+     << "\nanchor_weight = " << roundTripText(p.snake.anchorWeight) << "\nsigmas = [";
+  for (std::size_t i = 0; i < p.snake.sigmas.size(); ++i)
+    os << (i ? ", " : "") << roundTripText(p.snake.sigmas[i]);
+  os << "]\nmax_iterations = " << p.snake.maxIterationsPerPass << "\n\n";
+  return os.str();
+}
+
 }  // namespace
 
 std::string toToml(const ViewerConfig& c) {
@@ -275,6 +315,7 @@ std::string toToml(const ViewerConfig& c) {
      << "[cube]\ncentre_mm = [" << roundTripText(c.cube.centreMm[0]) << ", "
      << roundTripText(c.cube.centreMm[1]) << ", " << roundTripText(c.cube.centreMm[2])
      << "]\nside_mm = " << roundTripText(c.cube.sideMm) << "\n\n"
+     << contourSection(c.contour)
      << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
      << menuSection(c) << "[overlays]\nmarkers = " << b(c.overlays.markers)
      << "\nstatus = " << b(c.overlays.status) << "\nvolume = " << b(c.overlays.volume) << "\n\n"

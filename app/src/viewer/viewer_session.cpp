@@ -63,6 +63,7 @@ const std::vector<std::string> kKeyHelp = {"Esc  quit",
                                            "B  cube mode",
                                            "G  gesture menu on/off",
                                            "R  reset cube and contour",
+                                           "A  attach contour to cube / detach",
                                            "M  tool markers on/off",
                                            "V  volume on/off",
                                            "P  screenshot (PNG)"};
@@ -95,6 +96,8 @@ std::string keyName(int key) {
       return "V";
     case GLFW_KEY_P:
       return "P";
+    case GLFW_KEY_A:
+      return "A";
     default:
       return "";
   }
@@ -342,7 +345,9 @@ Status ViewerSession::Impl::setUp() {
   startCube = interaction::VirtualCube(
       Eigen::Vector3d(config.cube.centreMm[0], config.cube.centreMm[1], config.cube.centreMm[2]),
       Eigen::Quaterniond::Identity(), config.cube.sideMm);
-  layer = std::make_unique<InteractionLayer>(config.menu, fov, library, pointerTool, engineCamera, startCube);
+  layer = std::make_unique<InteractionLayer>(config.menu, fov, library, pointerTool, engineCamera, startCube,
+                                             config.contour);
+  layer->setWaitForRefinement(lockstep);
   if (config.mode == "contour") {
     interaction::EventList ignored;
     layer->setMode(ToolMode::Contour, 0, ignored);
@@ -471,6 +476,8 @@ void ViewerSession::Impl::applyKey(const std::string& key, double tS) {
     config.overlays.volume = !config.overlays.volume;
   else if (key == "P")
     screenshot = true;
+  else if (key == "A")
+    out = layer->toggleAttach(tS);
   writeEvents(out);
 }
 
@@ -514,7 +521,7 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
     logFrameEvents(tS, frame.states, sw);
     if (recorder)
       if (auto st = recorder->frame(frame.bgr, frame.index, frame.timeMs, sw); !st) return st;
-    writeEvents(layer->update(frameInput(frame, tS, sw)));
+    writeEvents(layer->update(frameInput(frame, tS, sw), frame.bgr));
     recentStamps.push_back(frame.timeMs);
     while (recentStamps.size() > 30) recentStamps.pop_front();
   }

@@ -4,10 +4,15 @@
 // they draw. Fed one FrameInput per frame on the display thread, with the
 // frame's stamp as the clock; drawn through gfx::Overlay. The scans the menus
 // open go to the scan view through ScanNavigator (scan_library.hpp).
+// A closed contour is refined on the frame it closed on (ContourRefiner, on a
+// worker; lock-step waits for it on that frame) and may be attached to the
+// cube, which then carries it (CarriedContour, key A).
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
 
+#include "app/interaction/carried_contour.hpp"
+#include "app/interaction/contour_refiner.hpp"
 #include "app/interaction/cube_grab.hpp"
 #include "app/interaction/frame_input.hpp"
 #include "app/interaction/menu.hpp"
@@ -24,10 +29,18 @@ class InteractionLayer {
  public:
   InteractionLayer(const interaction::MenuConfig& menu, const interaction::FovCircle& fov,
                    interaction::ScanNavigator& scans, const std::string& pointerTool,
-                   const gfx::Intrinsics& camera, const interaction::VirtualCube& cube);
+                   const gfx::Intrinsics& camera, const interaction::VirtualCube& cube,
+                   const interaction::ContourRefineParams& refine = {});
 
-  // One frame, in stream order: the events it caused.
-  interaction::EventList update(const interaction::FrameInput& input);
+  // One frame, in stream order: the events it caused. `frame` is the image the
+  // input was measured on (8-bit BGR); a contour that closes is refined on it.
+  interaction::EventList update(const interaction::FrameInput& input, const cv::Mat& frame);
+  // Lock-step: a refinement is waited for on the frame its contour closed on (deterministic);
+  // otherwise it is taken on the first frame after it is ready.
+  void setWaitForRefinement(bool wait) { waitForRefinement_ = wait; }
+  // Key A: attach the closed contour to the cube, or detach it (a refinement in
+  // flight is waited for first, so the curve carried is the final one).
+  interaction::EventList toggleAttach(double tS);
   void draw(gfx::Overlay& overlay) const;
 
   void setMode(ToolMode mode, double tS, interaction::EventList& events);
@@ -37,12 +50,12 @@ class InteractionLayer {
   [[nodiscard]] interaction::MenuMode menuMode() const { return menuConfig_.mode; }
   // The box the volume is drawn in: the cube (it carries the scan).
   [[nodiscard]] const interaction::VirtualCube& cube() const { return cube_.cube(); }
-  interaction::EventList setCube(const interaction::VirtualCube& cube, double tS) {
-    return cube_.setCube(cube, tS);
-  }
+  // Replaces the cube (a carried contour keeps its place and is carried by the new box).
+  interaction::EventList setCube(const interaction::VirtualCube& cube, double tS);
   // Back to the start: the given cube, no seeds, no contour.
   interaction::EventList reset(const interaction::VirtualCube& cube, double tS);
   [[nodiscard]] const interaction::SeedContour& contour() const { return contour_; }
+  [[nodiscard]] const interaction::CarriedContour& carriedContour() const { return carried_; }
 
  private:
   interaction::MenuConfig menuConfig_;
@@ -52,6 +65,9 @@ class InteractionLayer {
   std::unique_ptr<interaction::Menu> menu_;
   interaction::CubeGrab cube_;
   interaction::SeedContour contour_;
+  interaction::ContourRefiner refiner_;
+  interaction::CarriedContour carried_;
+  bool waitForRefinement_ = false;
   ToolMode mode_ = ToolMode::Cube;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/interaction/contour_refiner.hpp"
 #include "app/interaction/menu_config.hpp"
 #include "core/result.hpp"
 
@@ -22,7 +23,8 @@ struct OverlayToggles {
 
 // A key press scripted at a stream time, as if typed in the surgeon window
 // (lock-step sessions and the demo): "C" contour mode, "B" cube mode, "G" the
-// next menu system, "R" reset, "M"/"V" overlay toggles, "P" screenshot.
+// next menu system, "R" reset, "M"/"V" overlay toggles, "P" screenshot, "A"
+// attach the closed contour to the cube / detach it.
 struct ScriptedKey {
   double tS = 0;
   std::string key;
@@ -47,6 +49,8 @@ struct ViewerConfig {
   OverlayToggles overlays;
   std::string mode = "cube";  // the tool mode at the start: "cube" or "contour"
   CubeStart cube;
+  // [contour]: how a closed contour is refined on its frame (refine = "snake" | "none") and the snake's weights
+  interaction::ContourRefineParams contour;
   std::vector<ScriptedKey> keys;  // [[run.key]]: scripted key presses, in time order
   // Running
   std::string out;          // headless output folder

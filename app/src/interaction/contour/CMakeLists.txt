@@ -6,5 +6,7 @@ target_sources(toolsight_interaction PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/organ_phantom.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/contour_experiment.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/seed_contour.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/contour_job.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_job.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/snake_refinement.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour_refiner.cpp)
 target_sources(toolsight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/contour.cpp)

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/interaction/closed_spline.hpp"
+#include "app/interaction/snake_refinement.hpp"
 #include "core/text_file.hpp"
 
 namespace ts::interaction {
@@ -158,10 +159,9 @@ Result<ContourJobResult> runContourJob(const ContourJobOptions& o) {
     r.contourPx = spline->sampleBySpacing(o.spacingPx);
   }
   if (o.refine == "snake") {
-    const auto refined = refineContour(frame, r.contourPx, table->px, o.snake);
+    const auto refined = refineSeedContour(frame, r.contourPx, table->px, o.snake, o.spacingPx);
     if (!refined) return makeError(o.image.string() + ": " + refined.message());
-    const auto smooth = ClosedSpline2::fit(refined->contour);
-    r.contourPx = smooth ? smooth->sampleBySpacing(o.spacingPx) : refined->contour;
+    r.contourPx = refined->contour;
   }
   r.mask = rasterizeContour(r.contourPx, *size);
   r.areaPx = cv::countNonZero(r.mask);

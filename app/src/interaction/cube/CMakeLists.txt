@@ -4,4 +4,5 @@ target_sources(toolsight_interaction PRIVATE
   cube_manipulation.cpp
   cube_grab.cpp
   cube_draw.cpp
-  attached_contour.cpp)
+  attached_contour.cpp
+  carried_contour.cpp)
