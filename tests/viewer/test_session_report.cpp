@@ -104,4 +104,19 @@ TEST(SessionReport, AFolderIsReadThroughItsEventsFileAndABadLineIsNamed) {
   EXPECT_EQ(missing.message(), (dir / "none.jsonl").string() + ": no such file");
 }
 
+// A refined contour is logged when the snake's curve arrives (live: frames after the close); its
+// trial ends at closed_t, when the user closed it.
+TEST(SessionReport, ARefinedContourIsTimedToItsClose) {
+  const std::string log = R"({"t":0.0,"type":"session_started","source":"sim:s.toml"}
+{"t":1.0,"type":"seed_added","seeds":1}
+{"t":3.1,"type":"contour_closed","seeds":4,"join":"spline","area_px":900,"area_mm2":40.0,"trigger":"hold","curve":"snake","initial_area_px":950,"initial_area_mm2":42.1,"iterations":80,"closed_t":3.0}
+)";
+  auto s = parseSessionEvents(log, "log.jsonl");
+  ASSERT_TRUE(s) << s.message();
+  ASSERT_EQ(s->contours.size(), 1u);
+  EXPECT_DOUBLE_EQ(s->contours[0].areaPx, 900);  // the refined curve's
+  EXPECT_DOUBLE_EQ(s->contours[0].closedS, 3.0);
+  EXPECT_DOUBLE_EQ(s->contours[0].seconds(), 2.0);
+}
+
 }  // namespace

@@ -31,10 +31,12 @@ TEST(ViewerConfig, TheDemoConfigurationLoads) {
   EXPECT_EQ(c.menu.mode, interaction::MenuMode::Dwell);
   EXPECT_DOUBLE_EQ(c.cube.sideMm, 30.0);
   EXPECT_DOUBLE_EQ(c.cube.centreMm[2], 80.0);
-  ASSERT_EQ(c.keys.size(), 3u);
+  ASSERT_EQ(c.keys.size(), 4u);
   EXPECT_EQ(c.keys[0].key, "C");
   EXPECT_DOUBLE_EQ(c.keys[0].tS, 8.0);
-  EXPECT_EQ(c.keys[2].key, "G");
+  EXPECT_EQ(c.keys[2].key, "A");  // the closed contour attached to the cube before it is grabbed
+  EXPECT_EQ(c.keys[3].key, "G");
+  EXPECT_EQ(c.contour.method, interaction::ContourRefineMethod::Snake);
 }
 
 TEST(ViewerConfig, RelativePathsAreTakenFromTheFilesFolderAndSchemesKept) {
@@ -62,7 +64,15 @@ TEST(ViewerConfig, EveryBadKeyIsOneLineNamingTheFileAndTheKey) {
   EXPECT_EQ(parseError("[cube]\ncentre_mm = [0, 0, -5]\n"),
             "v.toml: cube.centre_mm: z must be in front of the camera (> 0)");
   EXPECT_EQ(parseError("[[run.key]]\nt = 1.0\nkey = \"Q\"\n"),
-            "v.toml: run.key: 'Q' is not a viewer key (C, B, G, R, M, V, P)");
+            "v.toml: run.key: 'Q' is not a viewer key (C, B, G, R, M, V, P, A)");
+  EXPECT_EQ(parseError("[contour]\nrefine = \"gvf\"\n"),
+            "v.toml: contour.refine: expected \"snake\" or \"none\"");
+  EXPECT_EQ(parseError("[contour]\nalpha = -1\n"), "v.toml: contour.alpha: -1 is outside [0, 10]");
+  EXPECT_EQ(parseError("[contour]\nsigmas = []\n"),
+            "v.toml: contour.sigmas: expected [σ, ...] (px, coarse to fine)");
+  EXPECT_EQ(parseError("[contour]\nsigmas = [4, 0.1]\n"),
+            "v.toml: contour.sigmas: expected numbers in [0.5, 20] px");
+  EXPECT_EQ(parseError("[contour]\nsnake = true\n"), "v.toml: contour.snake: unknown key");
   EXPECT_EQ(parseError("[[run.key]]\nt = 2.0\nkey = \"C\"\n[[run.key]]\nt = 1.0\nkey = \"B\"\n"),
             "v.toml: run.key: entries must be in time order");
   EXPECT_EQ(parseError("[[run.key]]\nkey = \"C\"\n"), "v.toml: run.key: each entry needs t and key");
@@ -84,7 +94,8 @@ TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
   ASSERT_TRUE(
       parseViewerConfig("source = \"sim:/s.toml\"\ntools = \"/t.toml\"\nmode = \"contour\"\n"
                         "[cube]\nside_mm = 42.5\n[menu]\nmode = \"gesture\"\n[overlays]\nvolume = false\n"
-                        "[run]\nframes = 12\nfps = 25\nheadless = true\n[[run.key]]\nt = 1.5\nkey = \"B\"\n",
+                        "[contour]\nrefine = \"none\"\nalpha = 0.2\nsigmas = [3, 1]\nmax_iterations = 50\n"
+                        "[run]\nframes = 12\nfps = 25\nheadless = true\n[[run.key]]\nt = 1.5\nkey = \"A\"\n",
                         "v.toml", "/", a));
   ViewerConfig b;
   auto st = parseViewerConfig(toToml(a), "printed", "/", b);
@@ -97,7 +108,11 @@ TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
   EXPECT_EQ(b.frames, 12);
   EXPECT_TRUE(b.headless);
   ASSERT_EQ(b.keys.size(), 1u);
-  EXPECT_EQ(b.keys[0].key, "B");
+  EXPECT_EQ(b.keys[0].key, "A");
+  EXPECT_EQ(b.contour.method, interaction::ContourRefineMethod::None);
+  EXPECT_DOUBLE_EQ(b.contour.snake.alpha, 0.2);
+  EXPECT_EQ(b.contour.snake.sigmas, (std::vector<double>{3, 1}));
+  EXPECT_EQ(b.contour.snake.maxIterationsPerPass, 50);
 }
 
 TEST(ViewerConfig, ValidateNamesWhatIsMissing) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -67,7 +68,7 @@ constexpr int kSubmenuFrame = 60;   // the CT submenu, the CT open on the scan v
 constexpr int kRegionsFrame = 40;   // gesture: the four regions after the cross
 constexpr int kSelectedFrame = 70;  // gesture: CT selected, open on the scan view
 constexpr int kContourFrame = 86;   // contour mode: four seeds, the closed contour
-constexpr int kCubeFrame = 112;     // cube mode: the cube carrying the CT, grabbed by its centre and moved
+constexpr int kCubeFrame = 112;     // cube mode: the cube carrying the CT and the contour, grabbed and moved
 
 const std::string kGrasperEntry = "[-80.0, -50.0, 0.0]";
 const std::string kScissorsEntry = "[-90.0, 60.0, 0.0]";
@@ -243,9 +244,21 @@ TEST_F(ViewerGolden, CrossGestureRegionsThenCtGolden) {
   EXPECT_TRUE(frameMatches("scans", kSelectedFrame, "gesture_ct_scans"));
 }
 
+// The session's first event of `type`, whole (its fields), or null.
+nlohmann::json firstEvent(const fs::path& file, const std::string& type) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    if (e.at("type") == type) return e;
+  }
+  return nullptr;
+}
+
 // Contour mode: four seeds round a circle of 11.2 mm at 70 mm depth, each a short press of button 1, then
-// button 1 held for over 1 s closes the contour; key B (scripted) switches to cube mode, and the grasper
-// grabs the cube, which carries the phantom CT, by its centre and moves it; the contour stays drawn.
+// button 1 held for over 1 s closes the contour, refined by the snake on that frame ([contour] refine is
+// "snake" by default); key B (scripted) switches to cube mode, key A attaches the contour to the cube, and
+// the grasper grabs the cube, which carries the phantom CT, by its centre and moves it: the contour moves
+// with it (thesis fig. 5.4). Key A again, after the release, leaves the contour where the cube took it.
 TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
   const double r = 11.2, z = 70;
   const std::vector<Pose> grasper = {
@@ -257,7 +270,9 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
   };
   const auto ev = session(script(3.9, toolTable("grasper", kGrasperEntry, 0, grasper)),
                           "volume = \"phantom:ct\"\nmode = \"contour\"\n",
-                          "[[run.key]]\nt = 2.9\nkey = \"B\"\n", {kContourFrame, kCubeFrame});
+                          "[[run.key]]\nt = 2.9\nkey = \"B\"\n[[run.key]]\nt = 3.0\nkey = \"A\"\n"
+                          "[[run.key]]\nt = 3.85\nkey = \"A\"\n",
+                          {kContourFrame, kCubeFrame});
   const double closed = firstAt(ev, "contour_closed");
   const double grabbed = firstAt(ev, "cube_grabbed");
   ASSERT_GE(closed, 0) << "the contour did not close";
@@ -266,12 +281,39 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
   EXPECT_GT(kCubeFrame * kFrameS, grabbed);
   EXPECT_LT(kCubeFrame * kFrameS, firstAt(ev, "cube_released"));
   const std::vector<std::string> expected = {
-      "session_started", "warning:grasper found", "seed_added", "seed_added", "seed_added",
-      "seed_added",      "contour_closed",        "key:B",      "mode:cube",  "cube_grabbed",
-      "cube_released",   "session_ended"};
+      "session_started",  "warning:grasper found", "seed_added",    "seed_added", "seed_added",
+      "seed_added",       "contour_closed",        "key:B",         "mode:cube",  "key:A",
+      "contour_attached", "cube_grabbed",          "cube_released", "key:A",      "contour_detached",
+      "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
+
+  // The refined contour: lock-step waits for the snake on the closing frame, so it is logged there.
+  const fs::path log = dir_ / "events.jsonl";
+  const nlohmann::json c = firstEvent(log, "contour_closed");
+  EXPECT_EQ(c["curve"], "snake");
+  EXPECT_DOUBLE_EQ(c["closed_t"].get<double>(), c["t"].get<double>());
+  const double area = c["area_px"], initial = c["initial_area_px"];
+  EXPECT_GT(area, 0);
+  EXPECT_NE(area, initial);                            // refined: another curve than the seeds' spline
+  EXPECT_LT(std::abs(area - initial), 0.3 * initial);  // held near the seeds by their anchors
+  EXPECT_GT(c["area_mm2"].get<double>(), 0);
+
+  // Carried: the contour's centroid moved as the cube's centre did, between attaching and letting go.
+  const nlohmann::json att = firstEvent(log, "contour_attached"), rel = firstEvent(log, "cube_released"),
+                       det = firstEvent(log, "contour_detached");
+  ASSERT_FALSE(att.is_null());
+  ASSERT_FALSE(det.is_null());
+  for (int i = 0; i < 3; ++i) {
+    const double cubeMoved = rel["centre_mm"][i].get<double>() - att["cube_centre_mm"][i].get<double>();
+    const double contourMoved = det["centroid_mm"][i].get<double>() - att["centroid_mm"][i].get<double>();
+    EXPECT_NEAR(contourMoved, cubeMoved, 0.02) << "axis " << i;  // centroids are logged to 0.01 mm
+  }
+  EXPECT_GT(std::abs(rel["centre_mm"][0].get<double>() - att["cube_centre_mm"][0].get<double>()), 5.0);
+  EXPECT_DOUBLE_EQ(det["area_mm2"].get<double>(), att["area_mm2"].get<double>());  // moved, not resized
+  EXPECT_EQ(det["reason"], "key");
+
   EXPECT_TRUE(frameMatches("surgeon", kContourFrame, "contour_closed"));
-  EXPECT_TRUE(frameMatches("surgeon", kCubeFrame, "cube_volume_contour"));
+  EXPECT_TRUE(frameMatches("surgeon", kCubeFrame, "cube_volume_contour"));  // the contour moved with the cube
 }
 
 }  // namespace

@@ -115,7 +115,7 @@ Result<SessionTrials> parseSessionEvents(std::string_view jsonLines, const std::
       c.areaMm2 = number(e, "area_mm2");
       c.trigger = text(e, "trigger");
       c.firstSeedS = firstSeedS >= 0 ? firstSeedS : t;
-      c.closedS = t;
+      c.closedS = e.contains("closed_t") ? number(e, "closed_t") : t;  // a refined contour is logged later
       out.contours.push_back(c);
       firstSeedS = -1;
     } else if (type == "cube_grabbed") {

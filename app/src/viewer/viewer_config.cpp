@@ -185,7 +185,8 @@ Status parseViewerConfig(std::string_view text, const std::string& sourceName, c
     snake.sigmas = sigmas;
     return {};
   });
-  contour.integer("max_iterations", 1, 10'000, [&](std::int64_t v) { snake.maxIterationsPerPass = static_cast<int>(v); });
+  contour.integer("max_iterations", 1, 10'000,
+                  [&](std::int64_t v) { snake.maxIterationsPerPass = static_cast<int>(v); });
   TableReader overlays(sourceName, "overlays.", baseDir);
   overlays.flag("markers", c.overlays.markers);
   overlays.flag("status", c.overlays.status);
@@ -285,8 +286,8 @@ std::string menuSection(const ViewerConfig& c) {
 
 std::string contourSection(const interaction::ContourRefineParams& p) {
   std::ostringstream os;
-  os << "[contour]\nrefine = \"" << interaction::contourRefineName(p.method) << "\"\nalpha = "
-     << roundTripText(p.snake.alpha) << "\nbeta = " << roundTripText(p.snake.beta)
+  os << "[contour]\nrefine = \"" << interaction::contourRefineName(p.method)
+     << "\"\nalpha = " << roundTripText(p.snake.alpha) << "\nbeta = " << roundTripText(p.snake.beta)
      << "\nkappa = " << roundTripText(p.snake.kappa) << "\nballoon = " << roundTripText(p.snake.balloon)
      << "\nanchor_weight = " << roundTripText(p.snake.anchorWeight) << "\nsigmas = [";
   for (std::size_t i = 0; i < p.snake.sigmas.size(); ++i)
@@ -315,8 +316,7 @@ std::string toToml(const ViewerConfig& c) {
      << "[cube]\ncentre_mm = [" << roundTripText(c.cube.centreMm[0]) << ", "
      << roundTripText(c.cube.centreMm[1]) << ", " << roundTripText(c.cube.centreMm[2])
      << "]\nside_mm = " << roundTripText(c.cube.sideMm) << "\n\n"
-     << contourSection(c.contour)
-     << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
+     << contourSection(c.contour) << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
      << menuSection(c) << "[overlays]\nmarkers = " << b(c.overlays.markers)
      << "\nstatus = " << b(c.overlays.status) << "\nvolume = " << b(c.overlays.volume) << "\n\n"
      << "[run]\nout = " << q(c.out) << "\nevents = " << q(c.events) << "\nframes = " << c.frames

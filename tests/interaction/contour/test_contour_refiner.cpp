@@ -47,7 +47,8 @@ struct ClosedContour {
   explicit ClosedContour(double radiusPx) {
     for (int i = 0; i < 6; ++i) {
       const double a = 2 * std::numbers::pi * i / 6;
-      const Eigen::Vector2d tip = Eigen::Vector2d(320, 240) + radiusPx * Eigen::Vector2d(std::cos(a), std::sin(a));
+      const Eigen::Vector2d tip =
+          Eigen::Vector2d(320, 240) + radiusPx * Eigen::Vector2d(std::cos(a), std::sin(a));
       for (int k = 0; k < 4; ++k) step(tip, true);
       step(tip, false);
     }
@@ -76,7 +77,9 @@ ContourRefineParams none() {
 TEST(SnakeRefinement, LiftPutsEachPixelOnTheSeedsPlaneAlongItsRay) {
   // A tilted plane through (0, 0, 100) with normal (0, sin 30°, −cos 30°): z = 100 + y·tan 30°.
   const double tan30 = std::tan(std::numbers::pi / 6);
-  const Polyline3 plane{{-20, -20, 100 - 20 * tan30}, {20, -20, 100 - 20 * tan30}, {20, 20, 100 + 20 * tan30},
+  const Polyline3 plane{{-20, -20, 100 - 20 * tan30},
+                        {20, -20, 100 - 20 * tan30},
+                        {20, 20, 100 + 20 * tan30},
                         {-20, 20, 100 + 20 * tan30}};
   const Polyline2 px{{320, 240}, {420, 240}, {320, 340}};
   const auto lifted = liftToPlane(px, plane, kCamera);

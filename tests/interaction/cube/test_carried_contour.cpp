@@ -31,8 +31,9 @@ TEST(CarriedContour, AttachWithoutAContourIsAWarning) {
   CarriedContour c(kCamera);
   const EventList e = c.toggle(VirtualCube(), 1.0);
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_EQ(e[0].toJsonLine(),
-            R"({"t":1.0,"type":"warning","source":"contour","message":"nothing to attach: no closed contour"})");
+  EXPECT_EQ(
+      e[0].toJsonLine(),
+      R"({"t":1.0,"type":"warning","source":"contour","message":"nothing to attach: no closed contour"})");
   EXPECT_FALSE(c.attached());
   EXPECT_FALSE(c.outline(VirtualCube()).has_value());
 }
@@ -93,7 +94,8 @@ TEST(CarriedContour, ReplacingTheCubeKeepsTheContourInPlace) {
   CarriedContour c(kCamera);
   c.setContour(square());
   (void)c.toggle(VirtualCube(), 0);
-  const VirtualCube flat = VirtualCube::boxOfExtent({0, 0, 100}, Eigen::Quaterniond::Identity(), {100, 60, 40});
+  const VirtualCube flat =
+      VirtualCube::boxOfExtent({0, 0, 100}, Eigen::Quaterniond::Identity(), {100, 60, 40});
   c.rebase(VirtualCube(), flat);
   EXPECT_NEAR((c.curveMm(flat)[1] - Eigen::Vector3d(10, 10, 100)).norm(), 0, 1e-9);
 }

@@ -49,7 +49,7 @@ struct ViewerConfig {
   OverlayToggles overlays;
   std::string mode = "cube";  // the tool mode at the start: "cube" or "contour"
   CubeStart cube;
-  // [contour]: how a closed contour is refined on its frame (refine = "snake" | "none") and the snake's weights
+  // [contour]: refine = "snake" | "none" (how a closed contour is refined on its frame), the snake's weights
   interaction::ContourRefineParams contour;
   std::vector<ScriptedKey> keys;  // [[run.key]]: scripted key presses, in time order
   // Running

@@ -73,11 +73,11 @@ void ContourRefiner::start(const SeedContour& closed, Event closing, const cv::M
   Polyline3 seedsMm;
   for (const Seed& s : closed.seeds()) seedsPx.push_back(s.px), seedsMm.push_back(s.mm);
   // The frame is copied: the capture's buffers are reused for later frames.
-  job_ = std::async(std::launch::async, [image = frame.clone(), seedContour, seedsPx = std::move(seedsPx),
-                                         seedsMm = std::move(seedsMm), p = p_, projection = projection_,
-                                         size = imageSize_] {
-    return refineOnFrame(image, seedContour, seedsPx, seedsMm, p, projection, size);
-  });
+  job_ = std::async(std::launch::async,
+                    [image = frame.clone(), seedContour, seedsPx = std::move(seedsPx),
+                     seedsMm = std::move(seedsMm), p = p_, projection = projection_, size = imageSize_] {
+                      return refineOnFrame(image, seedContour, seedsPx, seedsMm, p, projection, size);
+                    });
 }
 
 EventList ContourRefiner::poll(double tS, bool wait) {

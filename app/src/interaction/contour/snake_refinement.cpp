@@ -39,13 +39,14 @@ std::optional<Polyline3> liftToPlane(const Polyline2& contourPx, const Polyline3
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : planePoints) scatter += (p - mean) * (p - mean).transpose();
   // Eigenvalues ascending: the smallest principal axis is the plane's normal (as planarArea).
-  const Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  const Eigen::Vector3d normal =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
   Polyline3 out;
   out.reserve(contourPx.size());
   for (const Eigen::Vector2d& px : contourPx) {
     // The ray through the camera centre and the pixel: d = ((u − cx)/fx, (v − cy)/fy, 1).
-    const Eigen::Vector3d d((px.x() - projection.cx) / projection.fx, (px.y() - projection.cy) / projection.fy,
-                            1.0);
+    const Eigen::Vector3d d((px.x() - projection.cx) / projection.fx,
+                            (px.y() - projection.cy) / projection.fy, 1.0);
     const double cosine = normal.dot(d);
     if (std::abs(cosine) < kMinRayPlaneCos * d.norm()) return std::nullopt;
     const double depth = normal.dot(mean) / cosine;  // the ray's z where it meets the plane
