@@ -1,6 +1,8 @@
 // `toolsight report` bad arguments: exit 2, exactly one "error: ..." line, nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -75,6 +77,30 @@ TEST_F(ReportCli, OutputThatIsAFileIsOneLineAndUntouched) {
   EXPECT_EQ(ts::testing::readWholeFile(file), "keep");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()),
             3);  // taken, stdout, stderr
+}
+
+// `report cube` end to end (the protocol's accuracy is test_cube_ruler's): --quick runs two depths,
+// one render pass per frame (about 10 s of CPU), prints the table beside the thesis's and writes the CSV.
+TEST_F(ReportCli, CubeQuickPrintsTheTableAndWritesTheCsv) {
+  const fs::path out = dir_ / "out";
+  setenv("LP_NUM_THREADS", "1", 1);  // lavapipe's worker threads cost more CPU than they save at this size
+  const auto r = run({"report", "cube", "--quick", "--subpixel-passes", "1", "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("target: |length - 30| <= 0.20 mm at every depth, x and y\n"), std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("depth  far_face  tip_err_z | length_x  length_y   err_x   err_y | thesis_x thesis_y | "
+                 "target\n   50 "),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\n  100 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("report: " + (out / "cube_ruler.csv").string() + "\n"), std::string::npos) << r.out;
+  const std::string csv = ts::testing::readWholeFile(out / "cube_ruler.csv");
+  EXPECT_EQ(csv.rfind("depth_mm,grabbed_centre,release_reason,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;  // the header and the two depths
+  EXPECT_NE(csv.find("\n50,1,button_released,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n100,1,button_released,"), std::string::npos) << csv;
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);  // no temporary left
 }
 
 }  // namespace
