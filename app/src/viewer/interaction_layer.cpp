@@ -90,7 +90,7 @@ interaction::EventList InteractionLayer::update(const interaction::FrameInput& i
       continue;
     }
     // Held back by the refiner until the contour's final curve is known.
-    refiner_.start(contour_, std::move(e), frame);
+    refiner_.start(contour_, std::move(e), frame, input);
     carried_.setContour(*refiner_.current());
   }
   interaction::EventList refined = refiner_.poll(input.tS, waitForRefinement_);

@@ -345,8 +345,11 @@ Status ViewerSession::Impl::setUp() {
   startCube = interaction::VirtualCube(
       Eigen::Vector3d(config.cube.centreMm[0], config.cube.centreMm[1], config.cube.centreMm[2]),
       Eigen::Quaterniond::Identity(), config.cube.sideMm);
+  interaction::ContourRefineParams refine = config.contour;
+  for (const auto& t : tools)
+    refine.instrumentDiameterMm = std::max(refine.instrumentDiameterMm, t.diameterMm);
   layer = std::make_unique<InteractionLayer>(config.menu, fov, library, pointerTool, engineCamera, startCube,
-                                             config.contour);
+                                             refine);
   layer->setWaitForRefinement(lockstep);
   if (config.mode == "contour") {
     interaction::EventList ignored;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -188,6 +189,49 @@ TEST(ContourRefiner, ResetDropsTheContourAndAJobInFlight) {
   EXPECT_FALSE(r.pending());
   EXPECT_FALSE(r.current().has_value());
   EXPECT_TRUE(r.poll(c.t, true).empty());
+}
+
+TEST(SnakeRefinement, InstrumentMaskCoversEachTrustedShaftFromItsTip) {
+  FrameInput in;
+  // Tip at (320, 200), 100 mm deep, shaft going straight up: 3.2 mm wide is 3.2 · 500 / 100 = 16 px.
+  in.tools.push_back(ToolSample{"grasper", "grasper", true, {320, 200}, {0, -8, 100}, {0, -1}});
+  in.tools.push_back(ToolSample{"scissors", "scissors", false, {100, 100}, {0, 0, 100}, {1, 0}});
+  const cv::Mat m = instrumentMask(in, kImage, kCamera, 3.2);
+  ASSERT_EQ(m.size(), kImage);
+  EXPECT_EQ(m.at<unsigned char>(100, 320), 255);  // on the shaft
+  EXPECT_EQ(m.at<unsigned char>(0, 320), 255);    // to the image's edge
+  EXPECT_EQ(m.at<unsigned char>(100, 326), 255);  // within 8 px of its axis
+  EXPECT_EQ(m.at<unsigned char>(100, 330), 0);    // beyond
+  EXPECT_EQ(m.at<unsigned char>(205, 320), 255);  // the round end covers the tip
+  EXPECT_EQ(m.at<unsigned char>(215, 320), 0);    // not further
+  EXPECT_EQ(m.at<unsigned char>(100, 150), 0);    // an untrusted tool is not masked
+  EXPECT_EQ(cv::countNonZero(instrumentMask(in, kImage, kCamera, 0)), 0);
+}
+
+// A dark instrument over the disc, its tip 20 px inside the edge: its end is a strong edge that the snake
+// follows into the disc; with the shaft masked the snake bridges it on its internal forces and anchors.
+TEST(ContourRefiner, TheInstrumentsShaftPullsNoSnake) {
+  ClosedContour c(62);
+  cv::Mat frame = discFrame();
+  cv::Mat grey;
+  cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+  const double discPx = cv::countNonZero(grey > 120);
+  cv::line(frame, cv::Point(320, 200), cv::Point(320, 0), cv::Scalar(25, 25, 25), 16);
+  FrameInput tool;
+  tool.tools.push_back(ToolSample{"grasper", "grasper", true, {320, 200}, {0, -8, 100}, {0, -1}});
+  auto areaWith = [&](double diameterMm) {
+    ContourRefineParams p;
+    p.instrumentDiameterMm = diameterMm;
+    ContourRefiner r(p, kCamera, kImage);
+    r.start(c.contour, c.closing, frame, tool);
+    const EventList e = r.poll(c.t, true);
+    return e.back().fields["area_px"].get<double>();
+  };
+  const double unmasked = areaWith(0), masked = areaWith(3.2);
+  EXPECT_NEAR(masked, discPx, 0.015 * discPx);
+  EXPECT_LT(std::abs(masked - discPx), std::abs(unmasked - discPx));
+  std::printf("disc %.0f px: snake %.0f px with the shaft masked, %.0f px without\n", discPx, masked,
+              unmasked);
 }
 
 TEST(ContourRefiner, MethodNames) {

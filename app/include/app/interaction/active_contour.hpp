@@ -46,8 +46,12 @@ struct ActiveContourResult {
 
 // image: 8-bit grey or BGR. initial: the seed contour (closed, dense or not);
 // anchors: the seeds (may be empty), each pulling the snake point nearest it.
-// Fails when the initial contour is shorter than 8 spacings or the image is empty.
+// blind: optional CV_8UC1 of the image's size, non-zero where the image shows
+// nothing of the organ's boundary (an instrument over it): treated as clipped.
+// Fails when the initial contour is shorter than 8 spacings, the image is empty
+// or blind is of another size or type.
 Result<ActiveContourResult> refineContour(const cv::Mat& image, const Polyline2& initial,
-                                          const Polyline2& anchors, const ActiveContourParams& params = {});
+                                          const Polyline2& anchors, const ActiveContourParams& params = {},
+                                          const cv::Mat& blind = cv::Mat());
 
 }  // namespace ts::interaction

@@ -36,6 +36,8 @@ struct ContourRefineParams {
   ContourRefineMethod method = ContourRefineMethod::Snake;
   ActiveContourParams snake;  // the snake's weights (docs/CONTOUR.md)
   double spacingPx = 1.0;     // the refined curve's sampling (as SeedContourParams::contourSpacingPx)
+  // The tools' diameter (mm): their shafts carry no edge force (instrumentMask); 0: not masked.
+  double instrumentDiameterMm = 0;
 };
 
 // A closed contour as measured: its image curve (dense, closed), its 3D curve
@@ -57,9 +59,10 @@ class ContourRefiner {
   ContourRefiner& operator=(const ContourRefiner&) = delete;
 
   // `closed` has just closed on `frame` (8-bit BGR or grey, of imageSize), `closing`
-  // its contour_closed event. Replaces any contour before (a job in flight is waited for
-  // and dropped). With method None the contour is final at once.
-  void start(const SeedContour& closed, Event closing, const cv::Mat& frame);
+  // its contour_closed event, `input` the tools seen on that frame (their shafts masked).
+  // Replaces any contour before (a job in flight is waited for and dropped). With method
+  // None the contour is final at once.
+  void start(const SeedContour& closed, Event closing, const cv::Mat& frame, const FrameInput& input = {});
   // Every frame: the final events (contour_closed, after a warning when the snake failed),
   // once, on the first frame the job has ended on, or at once with `wait`.
   EventList poll(double tS, bool wait);

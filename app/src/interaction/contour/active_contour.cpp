@@ -87,7 +87,8 @@ Eigen::SparseMatrix<double> internalMatrix(int n, const ActiveContourParams& p,
 }  // namespace
 
 Result<ActiveContourResult> refineContour(const cv::Mat& image, const Polyline2& initial,
-                                          const Polyline2& anchors, const ActiveContourParams& p) {
+                                          const Polyline2& anchors, const ActiveContourParams& p,
+                                          const cv::Mat& blind) {
   if (image.empty()) return makeError("active contour: empty image");
   double length = 0;
   for (std::size_t i = 0; i < initial.size(); ++i)
@@ -114,7 +115,12 @@ Result<ActiveContourResult> refineContour(const cv::Mat& image, const Polyline2&
     image(roi).copyTo(grey8);
   cv::Mat grey;
   grey8.convertTo(grey, CV_32F);
-  const cv::Mat clipped = grey >= p.clipLevel;
+  cv::Mat clipped = grey >= p.clipLevel;
+  if (!blind.empty()) {
+    if (blind.size() != image.size() || blind.type() != CV_8UC1)
+      return makeError("active contour: the blind mask is not an 8-bit mask of the image's size");
+    clipped |= blind(roi) != 0;
+  }
 
   Polyline2 v = resampleClosed(initial, n);
   const Eigen::Vector2d origin(roi.x, roi.y);

@@ -11,11 +11,11 @@ namespace {
 double roundTo(double v, double step) { return std::round(v / step) * step; }
 
 // The snake on a copy of the frame, measured as the seed contour is (pixel count, area on the seeds' plane).
-Result<MeasuredContour> refineOnFrame(const cv::Mat& frame, const MeasuredContour& seedContour,
-                                      const Polyline2& seedsPx, const Polyline3& seedsMm,
-                                      const ContourRefineParams& p, const PinholeProjection& projection,
-                                      cv::Size imageSize) {
-  auto refined = refineSeedContour(frame, seedContour.px, seedsPx, p.snake, p.spacingPx);
+Result<MeasuredContour> refineOnFrame(const cv::Mat& frame, const cv::Mat& blind,
+                                      const MeasuredContour& seedContour, const Polyline2& seedsPx,
+                                      const Polyline3& seedsMm, const ContourRefineParams& p,
+                                      const PinholeProjection& projection, cv::Size imageSize) {
+  auto refined = refineSeedContour(frame, seedContour.px, seedsPx, p.snake, p.spacingPx, blind);
   if (!refined) return refined.error();
   MeasuredContour m;
   m.curve = "snake";
@@ -57,7 +57,8 @@ void ContourRefiner::reset() {
   closing_.reset();
 }
 
-void ContourRefiner::start(const SeedContour& closed, Event closing, const cv::Mat& frame) {
+void ContourRefiner::start(const SeedContour& closed, Event closing, const cv::Mat& frame,
+                           const FrameInput& input) {
   reset();
   const ContourDrawing d = closed.drawing();
   MeasuredContour seedContour;
@@ -73,11 +74,12 @@ void ContourRefiner::start(const SeedContour& closed, Event closing, const cv::M
   Polyline3 seedsMm;
   for (const Seed& s : closed.seeds()) seedsPx.push_back(s.px), seedsMm.push_back(s.mm);
   // The frame is copied: the capture's buffers are reused for later frames.
-  job_ = std::async(std::launch::async,
-                    [image = frame.clone(), seedContour, seedsPx = std::move(seedsPx),
-                     seedsMm = std::move(seedsMm), p = p_, projection = projection_, size = imageSize_] {
-                      return refineOnFrame(image, seedContour, seedsPx, seedsMm, p, projection, size);
-                    });
+  cv::Mat blind = instrumentMask(input, imageSize_, projection_, p_.instrumentDiameterMm);
+  job_ = std::async(std::launch::async, [image = frame.clone(), blind = std::move(blind), seedContour,
+                                         seedsPx = std::move(seedsPx), seedsMm = std::move(seedsMm), p = p_,
+                                         projection = projection_, size = imageSize_] {
+    return refineOnFrame(image, blind, seedContour, seedsPx, seedsMm, p, projection, size);
+  });
 }
 
 EventList ContourRefiner::poll(double tS, bool wait) {

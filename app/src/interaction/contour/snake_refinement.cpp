@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "app/interaction/closed_spline.hpp"
 
@@ -18,8 +19,8 @@ constexpr double kMinDepthMm = 1e-3;  // as PinholeProjection: a point must lie 
 
 Result<SnakeRefinement> refineSeedContour(const cv::Mat& image, const Polyline2& contour,
                                           const Polyline2& seeds, const ActiveContourParams& snake,
-                                          double spacingPx) {
-  auto refined = refineContour(image, contour, seeds, snake);
+                                          double spacingPx, const cv::Mat& blind) {
+  auto refined = refineContour(image, contour, seeds, snake, blind);
   if (!refined) return refined.error();
   SnakeRefinement r;
   r.iterations = refined->iterations;
@@ -54,6 +55,25 @@ std::optional<Polyline3> liftToPlane(const Polyline2& contourPx, const Polyline3
     out.push_back(depth * d);
   }
   return out;
+}
+
+cv::Mat instrumentMask(const FrameInput& frame, cv::Size size, const PinholeProjection& projection,
+                       double diameterMm) {
+  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+  if (diameterMm <= 0 || projection.fx == 0) return mask;
+  const double reach = std::hypot(size.width, size.height);  // from any tip past the image's edge
+  for (const ToolSample& t : frame.tools) {
+    if (!t.trusted || !(t.tipMm.z() > kMinDepthMm)) continue;
+    const int width = std::max(1, static_cast<int>(std::lround(diameterMm * projection.fx / t.tipMm.z())));
+    const Eigen::Vector2d end =
+        t.tipPx + reach * t.shaftDirPx;  // the tip itself when the direction is unknown
+    cv::line(
+        mask,
+        cv::Point(static_cast<int>(std::lround(t.tipPx.x())), static_cast<int>(std::lround(t.tipPx.y()))),
+        cv::Point(static_cast<int>(std::lround(end.x())), static_cast<int>(std::lround(end.y()))),
+        cv::Scalar(255), width);  // round caps: the tip's end is covered too
+  }
+  return mask;
 }
 
 }  // namespace ts::interaction
