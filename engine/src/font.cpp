@@ -124,6 +124,13 @@ const FontAtlas::Glyph& FontAtlas::glyph(char32_t cp, int px) {
   return glyphs_.emplace(key, g).first->second;
 }
 
+void FontAtlas::prepareSize(int px) {
+  if (std::find(preparedSizes_.begin(), preparedSizes_.end(), px) != preparedSizes_.end()) return;
+  preparedSizes_.push_back(px);
+  constexpr char32_t kFirstPrintable = 0x20, kLastPrintable = 0x7E;
+  for (char32_t cp = kFirstPrintable; cp <= kLastPrintable; ++cp) glyph(cp, px);
+}
+
 // The outline channels over the glyph's quad (its rect and kPad around it): the coverage
 // dilated within 2 px with weight clamp(2.5 - r, 0, 1), which is 1 out to r = sqrt(2) (G) and
 // 0.5 at r = 2 (B holds that ring's maximum; the shader halves it, so no level is rounded).
@@ -153,6 +160,7 @@ void FontAtlas::dilateOutline(const Glyph& g) {
 
 void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, std::vector<GlyphQuad>& out) {
   const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
+  prepareSize(px);
   float pen = std::round(baseline.x);
   const float by = std::round(baseline.y);
   for (std::size_t i = 0; i < utf8.size();) {  // decoded in place: no allocation per frame
@@ -173,6 +181,7 @@ void FontAtlas::layout(std::string_view utf8, float sizePx, glm::vec2 baseline, 
 
 float FontAtlas::measure(std::string_view utf8, float sizePx) {
   const int px = std::max(1, static_cast<int>(std::lround(sizePx)));
+  prepareSize(px);
   float pen = 0;
   for (std::size_t i = 0; i < utf8.size();) pen += std::round(glyph(decodeNextUtf8(utf8, i), px).advance);
   return pen;

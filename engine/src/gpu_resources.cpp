@@ -122,6 +122,10 @@ Status uploadImage(const Context& ctx, GpuImage& image, const void* data, std::s
   auto staging = GpuBuffer::createMapped(ctx, bytes, vk::BufferUsageFlagBits::eTransferSrc);
   if (!staging) return staging.error();
   std::memcpy(staging->mapped, data, bytes);
+  return uploadImage(ctx, image, *staging);
+}
+
+Status uploadImage(const Context& ctx, GpuImage& image, const GpuBuffer& staging) {
   return ctx.submitAndWait([&](const vk::raii::CommandBuffer& cb) {
     using S = vk::PipelineStageFlagBits2;
     using A = vk::AccessFlagBits2;
@@ -133,7 +137,7 @@ Status uploadImage(const Context& ctx, GpuImage& image, const void* data, std::s
                                .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                                .imageOffset = {0, 0, 0},
                                .imageExtent = image.extent};
-    cb.copyBufferToImage(*staging->buffer, *image.image, vk::ImageLayout::eTransferDstOptimal, region);
+    cb.copyBufferToImage(*staging.buffer, *image.image, vk::ImageLayout::eTransferDstOptimal, region);
     transition(cb, *image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferDstOptimal,
                vk::ImageLayout::eShaderReadOnlyOptimal, S::eCopy, A::eTransferWrite, S::eFragmentShader,
                A::eShaderSampledRead);

@@ -15,13 +15,47 @@ using A = vk::AccessFlagBits2;
 Result<bool> ensureCapacity(const Context& ctx, FrameSlot& slot, GpuBuffer& buffer, vk::DeviceSize bytes,
                             vk::BufferUsageFlags usage) {
   if (*buffer.buffer && buffer.size >= bytes) return false;
-  const vk::DeviceSize capacity = std::max<vk::DeviceSize>({bytes, buffer.size * 2, 64 * 1024});
+  const vk::DeviceSize capacity =
+      std::max<vk::DeviceSize>({bytes, buffer.size * 2, kInitialVertexBufferBytes});
   auto next = GpuBuffer::createMapped(ctx, capacity, usage);
   if (!next) return next.error();
   if (*buffer.buffer) slot.retiredBuffers.push_back(std::move(buffer));
   buffer = std::move(next).value();
   return true;
 }
+
+namespace {
+
+// The slot's depth buffer at the target's extent; true when it allocated.
+Result<bool> ensureDepth(const Context& ctx, FrameSlot& slot, vk::Extent2D ext) {
+  if (*slot.depth.image && slot.depthExtent == ext) return false;
+  auto depth = GpuImage::create2D(ctx, ext, kDepthFormat, vk::ImageUsageFlagBits::eDepthStencilAttachment,
+                                  vk::ImageAspectFlagBits::eDepth);
+  if (!depth) return depth.error();
+  if (*slot.depth.image) slot.retiredImages.push_back(std::move(slot.depth));
+  slot.depth = std::move(depth).value();
+  slot.depthExtent = ext;
+  return true;
+}
+
+// What a slot needs whatever it draws, created with it: the depth buffer of the
+// target's size and the vertex buffers at their initial size. A slot first used
+// late (the scan view draws only when it changes) then allocates nothing.
+Status createSlotBuffers(const Context& ctx, const RenderTarget& target, FrameSlot& slot) {
+  const vk::Extent2D ext = target.extent();
+  if (ext.width > 0 && ext.height > 0) {  // a minimised window has none yet: made on its first frame
+    if (auto depth = ensureDepth(ctx, slot, ext); !depth) return depth.error();
+  }
+  for (GpuBuffer* b : {&slot.overlayVertices, &slot.textVertices, &slot.translucentVertices}) {
+    auto buffer =
+        GpuBuffer::createMapped(ctx, kInitialVertexBufferBytes, vk::BufferUsageFlagBits::eVertexBuffer);
+    if (!buffer) return buffer.error();
+    *b = std::move(buffer).value();
+  }
+  return {};
+}
+
+}  // namespace
 
 Renderer::Renderer(const Context& ctx, RenderTarget& target) : ctx_(ctx), target_(target) {}
 
@@ -100,6 +134,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTar
                                  .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                  .pImageInfo = &img}};
       ctx.device().updateDescriptorSets(writes, {});
+      if (auto st = createSlotBuffers(ctx, target, *slot); !st) return st.error();
       r->slots_.push_back(std::move(slot));
     }
     const vk::DescriptorImageInfo img{*sh.linear, *sh.dummy.view, vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -148,7 +183,7 @@ Result<MeshHandle> Renderer::addMesh(const MeshData& mesh) {
 
 Status Renderer::ensureAtlas() {
   if (!font_->dirty() && shared_->atlasValid) return {};
-  waitIdle();  // rare (new glyphs): the atlas may be in use by frames in flight
+  waitIdle();  // rare (a text size's first use, a glyph outside ASCII): frames in flight may sample the atlas
   auto& sh = *shared_;
   if (!sh.atlasValid) {
     auto img = GpuImage::create2D(
@@ -165,10 +200,15 @@ Status Renderer::ensureAtlas() {
                                .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                .pImageInfo = &info},
         {});
+    auto staging =
+        GpuBuffer::createMapped(ctx_, font_->pixels().size(), vk::BufferUsageFlagBits::eTransferSrc);
+    if (!staging) return staging.error();
+    sh.atlasStaging = std::move(staging).value();
     sh.atlasValid = true;
+    countAllocation();
   }
-  countAllocation();
-  if (auto st = uploadImage(ctx_, sh.atlas, font_->pixels().data(), font_->pixels().size()); !st) return st;
+  std::memcpy(sh.atlasStaging.mapped, font_->pixels().data(), font_->pixels().size());
+  if (auto st = uploadImage(ctx_, sh.atlas, sh.atlasStaging); !st) return st;
   font_->clearDirty();
   return {};
 }
@@ -176,15 +216,9 @@ Status Renderer::ensureAtlas() {
 Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
   // Depth buffer of the target's size.
   const vk::Extent2D ext = target_.extent();
-  if (!*slot.depth.image || slot.depthExtent != ext) {
-    auto depth = GpuImage::create2D(ctx_, ext, kDepthFormat, vk::ImageUsageFlagBits::eDepthStencilAttachment,
-                                    vk::ImageAspectFlagBits::eDepth);
-    if (!depth) return depth.error();
-    if (*slot.depth.image) slot.retiredImages.push_back(std::move(slot.depth));
-    slot.depth = std::move(depth).value();
-    slot.depthExtent = ext;
-    countAllocation();
-  }
+  auto depthMade = ensureDepth(ctx_, slot, ext);
+  if (!depthMade) return depthMade.error();
+  if (*depthMade) countAllocation();
   if (frame.video != nullptr) {
     // Same size and no undistortion: copy the frame into the target, no full-screen pass.
     const bool direct = static_cast<std::uint32_t>(frame.video->cols) == ext.width &&

@@ -73,7 +73,8 @@ struct Renderer::SharedImages {
   GpuImage dummy;  // 1x1, bound where no video / no remap table exists
   GpuImage remap;  // RG32F: source pixel of every output pixel
   bool hasRemap = false;
-  GpuImage atlas;  // R8 glyph atlas
+  GpuImage atlas;          // RGBA8 glyph atlas
+  GpuBuffer atlasStaging;  // the atlas' pixels on their way up: kept, so new glyphs allocate nothing
   bool atlasValid = false;
 };
 
@@ -95,6 +96,12 @@ struct Renderer::Scratch {
   std::vector<GlyphQuad> quads;
   std::vector<TextVertex> text;
 };
+
+// Every vertex buffer of a frame slot is created with the slot at this size: the
+// overlay of the composite target (200 lines, 50 markers, 20 labels) and the
+// viewer's overlays fit, so a slot's first frame and later, larger overlays
+// (a tool marker appearing, "NO VIDEO SIGNAL") allocate nothing.
+inline constexpr vk::DeviceSize kInitialVertexBufferBytes = 256 * 1024;
 
 // Grows `buffer` to hold `bytes` (retiring the old one in `slot`); true when it allocated.
 Result<bool> ensureCapacity(const Context& ctx, FrameSlot& slot, GpuBuffer& buffer, vk::DeviceSize bytes,

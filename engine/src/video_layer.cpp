@@ -1,6 +1,6 @@
 // The video layer: a BGR8 frame is converted to RGBA straight into the slot's
 // persistently mapped staging buffer (no per-frame allocation once the frame
-// size is known) and copied into the slot's sampled image; optional
+// size is known, in any frame slot) and copied into the slot's sampled image; optional
 // undistortion samples through a remap table computed once.
 #include <cstring>
 #include <opencv2/calib3d.hpp>
@@ -17,9 +17,17 @@ Status Renderer::uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct) {
   }
   const vk::Extent2D ext{static_cast<std::uint32_t>(bgr.cols), static_cast<std::uint32_t>(bgr.rows)};
   const vk::DeviceSize bytes = static_cast<vk::DeviceSize>(ext.width) * ext.height * 4;
-  auto grown = ensureCapacity(ctx_, slot, slot.videoStaging, bytes, vk::BufferUsageFlagBits::eTransferSrc);
-  if (!grown) return grown.error();
-  if (*grown) countAllocation();
+  // The first frame of a size sizes every slot's staging for it: a slot first used
+  // later (a view that draws only when it changes) allocates nothing. An old
+  // buffer goes to its own slot's retire list, freed once that slot's fence signals.
+  if (slot.videoStaging.size < bytes) {
+    for (auto& each : slots_) {
+      auto grown =
+          ensureCapacity(ctx_, *each, each->videoStaging, bytes, vk::BufferUsageFlagBits::eTransferSrc);
+      if (!grown) return grown.error();
+      if (*grown) countAllocation();
+    }
+  }
   if (!direct && slot.videoSize != bgr.size()) {
     auto img = GpuImage::create2D(ctx_, ext, vk::Format::eR8G8B8A8Unorm,
                                   vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,

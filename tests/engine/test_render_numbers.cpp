@@ -159,6 +159,37 @@ TEST_F(RenderNumbers, SteadyStateCreatesNoResources) {
   EXPECT_EQ(renderer_->framesRendered(), 12u);
 }
 
+// Marked warm after its first frame, as a view that draws only when it changes
+// is (the scan view): the second frame slot's first use, figures that change
+// every frame (a latency on a status line), an overlay that grows (a marker
+// appearing) and a text size first used late allocate nothing.
+TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
+  const Intrinsics k = smallCamera();
+  make(320, 240, k);
+  cv::Mat video(240, 320, CV_8UC3, cv::Scalar(40, 60, 90));
+  FrameContent f;
+  for (int frame = 0; frame < 8; ++frame) {
+    f.clear();
+    f.video = &video;
+    f.overlay.setCamera(k);
+    f.overlay.text("latency " + std::to_string(13 * frame + 7) + " ms", {20, 220}, 16, glm::vec4(1));
+    if (frame >= 4) {  // more than 64 KiB of overlay vertices, where frame 0 drew a few hundred bytes
+      for (int i = 0; i < 300; ++i) {
+        const std::vector<glm::dvec2> seg{{10.0 + i, 10.0}, {100.0 + i, 200.0}};
+        f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
+      }
+    }
+    if (frame >= 6) f.overlay.text("NO VIDEO SIGNAL", {40, 120}, 28, glm::vec4(1));
+    if (frame == 4) {
+      EXPECT_GT(f.overlay.vertices().size() * sizeof(ts::gfx::OverlayVertex), 64u * 1024u);
+    }
+    ASSERT_TRUE(renderer_->render(f).ok());
+    if (frame == 0) renderer_->markWarm();
+  }
+  renderer_->waitIdle();
+  EXPECT_EQ(renderer_->lateAllocations(), 0u);
+}
+
 TEST_F(RenderNumbers, TranslucentFacesAreSortedBackToFront) {
   const Intrinsics k = smallCamera();
   make(320, 240, k);

@@ -262,11 +262,13 @@ TEST_F(WindowTest, ViewerRunsFiveSecondsInTwoWindows) {
   EXPECT_GT(ended["frames_shown"].get<int>(), 0) << out;
 }
 
-// The engineering standard: no GPU allocation after warm-up (the renderers are
-// marked warm after the second frame shown). Not met in the windowed path:
-// 10 late allocations over these 150 frames, cause not traced yet (frame slots
-// first used after warm-up, or overlay buffers growing as labels appear).
-TEST_F(WindowTest, DISABLED_WindowedViewerAllocatesNothingAfterWarmUp) {
+// The engineering standard: no GPU allocation after warm-up (both renderers are
+// marked warm after the surgeon view's second frame shown). The windowed path
+// is where it is hardest: the scan view draws only when it changes (its second
+// frame slot is first used after warm-up), the status line's latency figures
+// change every frame (new digits), and on a loaded machine "NO VIDEO SIGNAL"
+// (a new text size, a larger overlay) comes and goes.
+TEST_F(WindowTest, WindowedViewerAllocatesNothingAfterWarmUp) {
   std::string out;
   const nlohmann::json ended = runViewerInTwoWindows(out);
   ASSERT_FALSE(ended.is_null()) << out;

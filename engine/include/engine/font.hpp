@@ -3,6 +3,10 @@
 // atlas (R: coverage; G, B: the coverage dilated for the outline, computed once
 // here instead of 21 fetches per fragment; shelf-packed, 3 px of empty padding);
 // text is laid out on whole pixels so atlas texels map 1:1 to screen pixels.
+// A pixel size's first use rasterises the whole printable ASCII block at that
+// size, so text that changes every frame (figures on a status line) adds no
+// glyph, and the atlas is re-uploaded only when a size or a glyph outside
+// ASCII first appears.
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
@@ -48,6 +52,7 @@ class FontAtlas {
   };
   FontAtlas() = default;
   const Glyph& glyph(char32_t cp, int px);
+  void prepareSize(int px);  // the printable ASCII block at `px`, once
   void dilateOutline(const Glyph& g);
 
   struct Impl;
@@ -55,6 +60,7 @@ class FontAtlas {
   int size_ = 0;
   std::vector<std::uint8_t> pixels_;
   std::unordered_map<std::uint64_t, Glyph> glyphs_;
+  std::vector<int> preparedSizes_;
   int shelfX_ = 0, shelfY_ = 0, shelfH_ = 0;
   bool dirty_ = true;
 };

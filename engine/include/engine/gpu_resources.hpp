@@ -47,5 +47,7 @@ Result<GpuBuffer> uploadBuffer(const Context& ctx, const void* data, std::size_t
 
 // Uploads tightly packed pixels into a sampled image (warm-up only); leaves it shader-read-only.
 Status uploadImage(const Context& ctx, GpuImage& image, const void* data, std::size_t bytes);
+// The same from a staging buffer the caller keeps (an image re-uploaded after warm-up): no allocation.
+Status uploadImage(const Context& ctx, GpuImage& image, const GpuBuffer& staging);
 
 }  // namespace ts::gfx
