@@ -84,11 +84,23 @@ ScanHeader baseHeader(const std::string& modality, const std::string& sopClass) 
 
 using Sampler = double (*)(Tissue);
 
-// Axial slices of an isotropic grid centred on the torso; the file order is
-// independent of the slice order (set by the caller through InstanceNumber).
-std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsigned slices, double spacing,
-                                   double zFirst, Sampler value, double noiseSigma, std::uint32_t seed,
-                                   bool padOutsideCircle, double minValue, double maxValue) {
+// The sampling grid of an axial series: size × size pixels of pixelMm centred
+// on the torso, `slices` slices sliceMm apart from zFirstMm (slice centres).
+struct AxialGrid {
+  unsigned size;
+  unsigned slices;
+  double pixelMm;
+  double sliceMm;
+  double zFirstMm;
+};
+
+// Axial slices sampled on `grid`; the file order is independent of the slice
+// order (set by the caller through InstanceNumber).
+std::vector<ScanImage> axialSeries(const ScanHeader& proto, const AxialGrid& grid, Sampler value,
+                                   double noiseSigma, std::uint32_t seed, bool padOutsideCircle,
+                                   double minValue, double maxValue) {
+  const unsigned size = grid.size, slices = grid.slices;
+  const double spacing = grid.pixelMm;
   std::vector<ScanImage> out;
   out.reserve(slices);
   const double x0 = -spacing * (size - 1) / 2.0;
@@ -101,12 +113,12 @@ std::vector<ScanImage> axialSeries(const ScanHeader& proto, unsigned size, unsig
     im.header.columns = size;
     PlaneGeometry& g = im.header.geometry;
     g.hasPosition = g.hasOrientation = g.hasSpacing = true;
-    const double z = zFirst + spacing * k;
+    const double z = grid.zFirstMm + grid.sliceMm * k;
     g.position = {x0, y0, z};
     g.rowDirection = {1, 0, 0};
     g.columnDirection = {0, 1, 0};
     g.spacingX = g.spacingY = spacing;
-    g.sliceThickness = spacing;
+    g.sliceThickness = grid.sliceMm;
     im.samples = 1;
     im.sampleBits = proto.bitsStored;
     im.values.resize(static_cast<std::size_t>(size) * size);
@@ -361,7 +373,8 @@ std::vector<ScanImage> ctSlices() {
   h.rescaleSlope = 1.0;
   h.window = Window{40.0, 400.0};
   h.paddingValue = 0.0;
-  auto slices = axialSeries(h, kCtSize, kCtSlices, kCtSpacing, -150.0, &ctHu, 8.0, 1u, true, -1024.0, 3071.0);
+  auto slices = axialSeries(h, {kCtSize, kCtSlices, kCtSpacing, kCtSpacing, kCtFirstSliceZ}, &ctHu, 8.0, 1u,
+                            true, -1024.0, 3071.0);
   for (unsigned k = 0; k < slices.size(); ++k) {
     // Scanned head to feet: instance 1 is the most superior slice.
     const unsigned instance = kCtSlices - k;
@@ -371,11 +384,34 @@ std::vector<ScanImage> ctSlices() {
   return slices;
 }
 
+// The same acquisition reconstructed thick with a sharp (bone) kernel: twice the
+// slice spacing over the same range, more noise (a sharp kernel passes more of
+// it), shown in the bone window.
+std::vector<ScanImage> ctBoneSlices() {
+  ScanHeader h = baseHeader("CT", "1.2.840.10008.5.1.4.1.1.2");
+  setStudy(h, "1.1", "1.1.2", "20261102", "093000", "CT abdomen with contrast (phantom)", "Abdomen bone 3 mm",
+           4);
+  h.rescaleIntercept = -1024.0;
+  h.rescaleSlope = 1.0;
+  h.window = Window{400.0, 1800.0};
+  h.paddingValue = 0.0;
+  const double zFirst = kCtFirstSliceZ + (kCtBoneSliceSpacing - kCtSpacing) / 2.0;  // same slab as the 1.5 mm
+  auto slices = axialSeries(h, {kCtSize, kCtBoneSlices, kCtSpacing, kCtBoneSliceSpacing, zFirst}, &ctHu,
+                            kCtBoneNoiseHu, 3u, true, -1024.0, 3071.0);
+  for (unsigned k = 0; k < slices.size(); ++k) {
+    const unsigned instance = kCtBoneSlices - k;
+    slices[k].header.instanceNumber = static_cast<int>(instance);
+    slices[k].header.sopInstanceUid = uid("1.1.2." + std::to_string(instance));
+  }
+  return slices;
+}
+
 std::vector<ScanImage> mrSlices() {
   ScanHeader h = baseHeader("MR", "1.2.840.10008.5.1.4.1.1.4");
   setStudy(h, "1.2", "1.2.1", "20261020", "141500", "MR abdomen (phantom)", "T1 3D axial 3 mm", 5);
   h.window = Window{800.0, 1600.0};
-  auto slices = axialSeries(h, kMrSize, kMrSlices, kMrSpacing, -148.5, &mrT1, 20.0, 2u, false, 0.0, 4095.0);
+  auto slices = axialSeries(h, {kMrSize, kMrSlices, kMrSpacing, kMrSpacing, -148.5}, &mrT1, 20.0, 2u, false,
+                            0.0, 4095.0);
   for (unsigned k = 0; k < slices.size(); ++k) {
     slices[k].header.instanceNumber = static_cast<int>(k + 1);
     slices[k].header.sopInstanceUid = uid("1.2.1." + std::to_string(k + 1));
@@ -411,6 +447,11 @@ SeriesVolume ctVolume() {
   return std::move(v.value());
 }
 
+SeriesVolume ctBoneVolume() {
+  auto v = buildSeriesVolume(ctBoneSlices());
+  return std::move(v.value());
+}
+
 SeriesVolume mrVolume() {
   auto v = buildSeriesVolume(mrSlices());
   return std::move(v.value());
@@ -418,7 +459,7 @@ SeriesVolume mrVolume() {
 
 Result<std::vector<std::filesystem::path>> write(const std::filesystem::path& dir) {
   std::error_code ec;
-  for (const char* sub : {"CT", "MR", "DX"}) {
+  for (const char* sub : {"CT", "CTB", "MR", "DX"}) {
     std::filesystem::create_directories(dir / sub, ec);
     if (ec) return makeError((dir / sub).string() + ": cannot create directory: " + ec.message());
   }
@@ -437,6 +478,18 @@ Result<std::vector<std::filesystem::path>> write(const std::filesystem::path& di
     o.extraWindowWidth = "1800";
     for (const ScanImage& s : ctSlices()) {
       const auto path = dir / "CT" / ("CT" + number(static_cast<unsigned>(s.header.instanceNumber)));
+      if (auto st = writeScanImage(s, path, o); !st) return st.error();
+      written.push_back(path);
+    }
+  }
+  {
+    DicomWriteOptions o = volumeOptions;
+    o.imageType = "ORIGINAL\\PRIMARY\\AXIAL";  // reconstructed from the same raw data
+    o.windowExplanation = "BONE\\ABDOMEN";
+    o.extraWindowCentre = "40";
+    o.extraWindowWidth = "400";
+    for (const ScanImage& s : ctBoneSlices()) {
+      const auto path = dir / "CTB" / ("CB" + number(static_cast<unsigned>(s.header.instanceNumber)));
       if (auto st = writeScanImage(s, path, o); !st) return st.error();
       written.push_back(path);
     }

@@ -89,6 +89,50 @@ TEST(Phantom, CtValuesArePlausibleHounsfieldUnits) {
   EXPECT_EQ(computeStats(v).min, -1000.0);
 }
 
+// The second CT series: the same slab reconstructed at 3 mm with a sharp kernel,
+// its own series, shown in the bone window, noisier than the 1.5 mm series.
+TEST(Phantom, CtBoneSeriesIsTheSameSlabThickerInTheBoneWindow) {
+  auto bone = loadSeriesVolume(filesIn(test::phantomDir() / "CTB"));
+  ASSERT_TRUE(bone.ok()) << bone.message();
+  const SeriesVolume memory = phantom::ctBoneVolume();
+  EXPECT_EQ(bone->voxels, memory.voxels);
+  EXPECT_EQ(bone->padding, memory.padding);
+  EXPECT_TRUE(bone->warnings.empty());
+  EXPECT_EQ(bone->columns, 256u);
+  EXPECT_EQ(bone->slices, 48u);
+  EXPECT_DOUBLE_EQ(bone->spacing[0], 1.5);
+  EXPECT_NEAR(bone->spacing[2], 3.0, 1e-9);
+  // Slice centres -149.25 .. -8.25 mm: the slab of the 1.5 mm series (-150.75 .. -6.75 mm) exactly.
+  EXPECT_NEAR(bone->patientPosition(0, 0, 0)[2], -149.25, 1e-9);
+  EXPECT_NEAR(bone->patientPosition(0, 0, 47)[2], -8.25, 1e-9);
+  EXPECT_EQ(bone->files.front().filename(), "CB0048");
+  ASSERT_TRUE(bone->window.has_value());
+  EXPECT_EQ(bone->window->centre, 400.0);
+  EXPECT_EQ(bone->window->width, 1800.0);
+  const SeriesVolume thin = phantom::ctVolume();
+  EXPECT_NE(bone->seriesInstanceUid, thin.seriesInstanceUid);
+  // Same tissue values; the noise over a block of liver is 14 HU against 8 HU.
+  const auto spread = [](const SeriesVolume& v, double z) {
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (double x = -100; x <= -80; x += 1.5)
+      for (double y = -30; y <= -10; y += 1.5) {
+        const double h = valueAt(v, x, y, z);
+        sum += h;
+        sum2 += h * h;
+        ++n;
+      }
+    const double mean = sum / n;
+    return std::pair{mean, std::sqrt(sum2 / n - mean * mean)};
+  };
+  const auto [boneMean, boneSd] = spread(*bone, -41.25);
+  const auto [thinMean, thinSd] = spread(thin, -41.25);
+  EXPECT_NEAR(boneMean, 60.0, 10.0);
+  EXPECT_NEAR(thinMean, 60.0, 10.0);
+  EXPECT_NEAR(boneSd, 14.0, 2.5);
+  EXPECT_NEAR(thinSd, 8.0, 2.0);
+}
+
 TEST(Phantom, MrSeriesIsT1LikeAndMatchesTheFiles) {
   auto fromFiles = loadSeriesVolume(filesIn(test::phantomDir() / "MR"));
   ASSERT_TRUE(fromFiles.ok()) << fromFiles.message();
@@ -140,10 +184,17 @@ TEST(Phantom, CatalogueGroupsAndOrdersNewestFirst) {
   EXPECT_EQ(xray[0]->imageCount, 2u);
   EXPECT_EQ(xray[1]->date, "20260914");
   EXPECT_EQ(xray[1]->imageCount, 1u);
+  // Two CT series of one study: the menu's CT opens the 1.5 mm series (lower series number), Next the bone
+  // one.
   const auto ct = cat->entries(Category::Ct);
-  ASSERT_EQ(ct.size(), 1u);
+  ASSERT_EQ(ct.size(), 2u);
   EXPECT_EQ(ct[0]->imageCount, 96u);
   EXPECT_EQ(ct[0]->description, "Abdomen portal venous 1.5 mm");
+  EXPECT_EQ(ct[0]->seriesNumber, 3);
+  EXPECT_EQ(ct[1]->imageCount, 48u);
+  EXPECT_EQ(ct[1]->description, "Abdomen bone 3 mm");
+  EXPECT_EQ(ct[1]->seriesNumber, 4);
+  EXPECT_EQ(ct[0]->studyInstanceUid, ct[1]->studyInstanceUid);
   const auto mr = cat->entries(Category::Mri);
   ASSERT_EQ(mr.size(), 1u);
   EXPECT_EQ(mr[0]->imageCount, 48u);
@@ -165,15 +216,20 @@ TEST(Phantom, UidsAreValidAndDeterministic) {
     EXPECT_EQ(uid.find(".0"), std::string::npos);  // no leading zeros in components
     EXPECT_TRUE(seen.insert(uid).second);
   }
+  // The bone series' instances are others again (one study, two series).
+  for (const ScanImage& im : phantom::ctBoneSlices()) {
+    EXPECT_EQ(im.header.sopInstanceUid.rfind(phantom::kUidRoot, 0), 0u);
+    EXPECT_TRUE(seen.insert(im.header.sopInstanceUid).second) << im.header.sopInstanceUid;
+  }
 }
 
 // dcmtk's dcmdump is an independent parser: every phantom file must parse
 // with no warning or error.
 TEST(Phantom, DcmdumpReadsEveryFileWithoutComplaint) {
   std::vector<fs::path> all;
-  for (const char* sub : {"CT", "MR", "DX"})
+  for (const char* sub : {"CT", "CTB", "MR", "DX"})
     for (const auto& f : filesIn(test::phantomDir() / sub)) all.push_back(f);
-  ASSERT_EQ(all.size(), 147u);
+  ASSERT_EQ(all.size(), 195u);
   // One dcmdump process per batch of files keeps this fast.
   for (std::size_t start = 0; start < all.size(); start += 50) {
     std::string cmd = "dcmdump -q";
@@ -215,8 +271,9 @@ TEST(Phantom, CatalogueFromDicomdir) {
     ASSERT_TRUE(cat.ok()) << cat.message();
     EXPECT_TRUE(cat->fromDicomdir);
     EXPECT_TRUE(cat->errors.empty()) << cat->errors.front().file << ": " << cat->errors.front().reason;
-    ASSERT_EQ(cat->entries(Category::Ct).size(), 1u);
+    ASSERT_EQ(cat->entries(Category::Ct).size(), 2u);
     EXPECT_EQ(cat->entries(Category::Ct)[0]->imageCount, 96u);
+    EXPECT_EQ(cat->entries(Category::Ct)[1]->imageCount, 48u);
     EXPECT_EQ(cat->entries(Category::Mri)[0]->imageCount, 48u);
     EXPECT_EQ(cat->entries(Category::XRay).size(), 2u);
     auto v = loadSeriesVolume(cat->entries(Category::Ct)[0]->files);

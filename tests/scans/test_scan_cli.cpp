@@ -82,19 +82,20 @@ TEST(ScanCli, InfoJsonOnThePatientFolder) {
   ASSERT_EQ(j["categories"].size(), 3u);
   EXPECT_EQ(j["categories"][0]["name"], "X-ray");
   EXPECT_EQ(j["categories"][0]["entries"][0]["date"], "20261105");
-  bool sawCt = false;
+  int ctSeries = 0;
   for (const auto& st : j["studies"])
     for (const auto& se : st["series"]) {
       if (se["modality"] != "CT") continue;
-      sawCt = true;
-      EXPECT_EQ(se["slices"], 96);
-      EXPECT_EQ(se["spacing"], Json::array({1.5, 1.5, 1.5}));
-      EXPECT_EQ(se["origin"], Json::array({-191.25, -191.25, -150.0}));
+      ++ctSeries;
+      const bool bone = se["description"] == "Abdomen bone 3 mm";  // the 3 mm series over the same slab
+      EXPECT_EQ(se["slices"], bone ? 48 : 96);
+      EXPECT_EQ(se["spacing"], Json::array({1.5, 1.5, bone ? 3.0 : 1.5}));
+      EXPECT_EQ(se["origin"], Json::array({-191.25, -191.25, bone ? -149.25 : -150.0}));
       EXPECT_EQ(se["orientation"], Json::array({Json::array({1.0, 0.0, 0.0}), Json::array({0.0, 1.0, 0.0})}));
       EXPECT_EQ(se["min"], -1000.0);
       EXPECT_GT(se["mean"].get<double>(), -1000.0);
     }
-  EXPECT_TRUE(sawCt);
+  EXPECT_EQ(ctSeries, 2);
 }
 
 TEST(ScanCli, InfoListsFailedFilesAndFailsOnABadFile) {
@@ -240,7 +241,7 @@ TEST(ScanCli, PhantomIsDeterministicAcrossRuns) {
   const fs::path dir = test::tempDir("cli-phantom");
   std::string out;
   ASSERT_EQ(tool("scan phantom --out " + q(dir), out), 0) << out;
-  for (const char* sub : {"CT", "MR", "DX"}) {
+  for (const char* sub : {"CT", "CTB", "MR", "DX"}) {
     const auto a = filesIn(test::phantomDir() / sub);
     const auto b = filesIn(dir / sub);
     ASSERT_EQ(a.size(), b.size()) << sub;

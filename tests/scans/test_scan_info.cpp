@@ -225,6 +225,14 @@ TEST(ScanInfo, CatalogueInfoOfThePhantom) {
   const double ctCorner = -(phantom::kCtSize * phantom::kCtSpacing) / 2.0 + phantom::kCtSpacing / 2.0;
   EXPECT_EQ(ct["origin"], InfoJson::array({ctCorner, ctCorner, -150.0}));
   EXPECT_EQ(ct["min"], -1000.0);  // air; the padding outside the reconstruction circle excluded
+  // The CT study's second series (the menu's CT Next): the same slab in 3 mm slices.
+  ASSERT_EQ(j["categories"][1]["entries"].size(), 2u);
+  ASSERT_EQ(j["studies"][1]["series"].size(), 2u);
+  const InfoJson& bone = j["studies"][1]["series"][1];
+  EXPECT_EQ(bone["description"], "Abdomen bone 3 mm");
+  EXPECT_EQ(bone["size"], InfoJson::array({phantom::kCtSize, phantom::kCtSize, phantom::kCtBoneSlices}));
+  EXPECT_EQ(bone["spacing"],
+            InfoJson::array({phantom::kCtSpacing, phantom::kCtSpacing, phantom::kCtBoneSliceSpacing}));
   const InfoJson& mr = j["studies"][2]["series"][0];
   EXPECT_EQ(mr["size"], InfoJson::array({phantom::kMrSize, phantom::kMrSize, phantom::kMrSlices}));
   // AP (320×224) and lateral (224×224), 1.25 mm pixels: two images, not a volume.

@@ -53,7 +53,7 @@ class ScanLibraryTest : public ::testing::Test {
 TEST_F(ScanLibraryTest, InTheBackgroundOpenAnswersAtOnceAndPollShowsTheSeries) {
   loadCatalogue();
   library_.setBackground(true);
-  ASSERT_EQ(library_.count("CT"), 1u);
+  ASSERT_EQ(library_.count("CT"), 2u);  // the phantom's 1.5 mm and 3 mm bone series
   auto opened = library_.open("CT", 0);
   ASSERT_TRUE(opened.ok()) << opened.message();
   EXPECT_FALSE(opened->empty());

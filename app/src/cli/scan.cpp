@@ -200,7 +200,7 @@ void registerScan(CLI::App& app, Outcome& outcome) {
 
   registerScanView(scan, outcome);
 
-  auto* ph = scan->add_subcommand("phantom", "Write the demo patient (CT, MR, 3 DX) as DICOM");
+  auto* ph = scan->add_subcommand("phantom", "Write the demo patient (two CT series, MR, 3 DX) as DICOM");
   ph->add_option("--out", args->out, "Output folder")->required();
   ph->callback([&outcome, args] { outcome.status = runPhantom(args->out); });
 }
