@@ -176,7 +176,7 @@ Result<MeshHandle> Renderer::addMesh(const MeshData& mesh) {
   gpu->opaque = std::all_of(mesh.vertices.begin(), mesh.vertices.end(),
                             [](const MeshVertex& v) { return v.color.a >= 1.0f; });
   gpu->cpu = mesh;
-  countAllocation();
+  countUpload();
   meshes_.push_back(std::move(gpu));
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }

@@ -86,7 +86,7 @@ Result<std::unique_ptr<Renderer::TransferGpu>> Renderer::uploadTransfer(const Tr
 Result<TransferHandle> Renderer::addTransferFunction(const TransferFunction& transfer) {
   auto gpu = uploadTransfer(transfer);
   if (!gpu) return gpu.error();
-  countAllocation();
+  countUpload();
   transfers_.push_back(std::move(gpu).value());
   return static_cast<TransferHandle>(transfers_.size() - 1);
 }

@@ -76,7 +76,7 @@ Status Renderer::setUndistortion(const Intrinsics& k) {
   if (auto st = uploadImage(ctx_, *img, rg.ptr(), rg.total() * rg.elemSize()); !st) return st;
   shared_->remap = std::move(img).value();
   shared_->hasRemap = true;
-  countAllocation();
+  countUpload();
   const vk::DescriptorImageInfo info{*shared_->linear, *shared_->remap.view,
                                      vk::ImageLayout::eShaderReadOnlyOptimal};
   for (auto& slot : slots_) {

@@ -95,7 +95,7 @@ Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {
   } catch (const vk::SystemError& e) {
     return makeError(std::string("volume: ") + e.what());
   }
-  countAllocation();
+  countUpload();
   volumes_.push_back(std::move(gpu));
   return static_cast<VolumeHandle>(volumes_.size() - 1);
 }

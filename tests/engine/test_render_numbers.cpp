@@ -162,12 +162,14 @@ TEST_F(RenderNumbers, SteadyStateCreatesNoResources) {
 // Marked warm after its first frame, as a view that draws only when it changes
 // is (the scan view): the second frame slot's first use, figures that change
 // every frame (a latency on a status line), an overlay that grows (a marker
-// appearing) and a text size first used late allocate nothing.
+// appearing) and a text size first used late allocate nothing; a mesh added
+// late is a declared upload, counted apart.
 TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
   const Intrinsics k = smallCamera();
   make(320, 240, k);
   cv::Mat video(240, 320, CV_8UC3, cv::Scalar(40, 60, 90));
   FrameContent f;
+  ts::gfx::MeshHandle boxHandle = 0;
   for (int frame = 0; frame < 8; ++frame) {
     f.clear();
     f.video = &video;
@@ -180,6 +182,13 @@ TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
       }
     }
     if (frame >= 6) f.overlay.text("NO VIDEO SIGNAL", {40, 120}, 28, glm::vec4(1));
+    if (frame == 5) {
+      auto box = renderer_->addMesh(ts::gfx::makeBox({20, 20, 20}, glm::vec4(1)));
+      ASSERT_TRUE(box.ok());
+      boxHandle = *box;
+    }
+    if (frame >= 5)
+      f.meshes.push_back({boxHandle, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 90)), glm::vec4(1)});
     if (frame == 4) {
       EXPECT_GT(f.overlay.vertices().size() * sizeof(ts::gfx::OverlayVertex), 64u * 1024u);
     }
@@ -188,6 +197,7 @@ TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
   }
   renderer_->waitIdle();
   EXPECT_EQ(renderer_->lateAllocations(), 0u);
+  EXPECT_EQ(renderer_->uploadsAfterWarmUp(), 1u);
 }
 
 TEST_F(RenderNumbers, TranslucentFacesAreSortedBackToFront) {

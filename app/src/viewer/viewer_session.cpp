@@ -804,7 +804,8 @@ Result<SessionSummary> ViewerSession::Impl::run() {
     e.fields["frames_shown"] = stats.framesShown;
     e.fields["dropped_at_tracker"] = stats.droppedAtTracker;
     e.fields["dropped_at_display"] = stats.droppedAtDisplay;
-    // GPU resources the two renderers created after warm-up: 0 when nothing grows per frame.
+    // GPU resources the two renderers created while rendering after warm-up: 0 when nothing grows per
+    // frame (the uploads the session asked for, a volume or a scan, are counted apart).
     e.fields["late_gpu_allocations"] = surgeon->lateAllocations() + scanRenderer->lateAllocations();
     const Percentiles l = stats.latencyMs.percentiles();
     nlohmann::ordered_json timing;  // wall clock: differs between runs
@@ -835,6 +836,8 @@ Result<SessionSummary> ViewerSession::Impl::run() {
   if (surgeon->lateAllocations() > 0)
     log::info("view: " + std::to_string(surgeon->lateAllocations()) +
               " GPU buffer growths after the first frames");
+  if (const auto uploads = surgeon->uploadsAfterWarmUp() + scanRenderer->uploadsAfterWarmUp(); uploads > 0)
+    log::info("view: " + std::to_string(uploads) + " GPU uploads after the first frames (volumes, scans)");
   return summary;
 }
 

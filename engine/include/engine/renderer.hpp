@@ -91,8 +91,11 @@ class Renderer {
   void waitIdle();
 
   std::uint64_t framesRendered() const { return frameNumber_; }
-  // Resources created after warm-up (growth of buffers, resized images): 0 in steady state.
+  // Resources created while rendering after warm-up (growth of buffers, resized images): 0 in steady state.
   std::uint64_t lateAllocations() const { return lateAllocations_; }
+  // Resources the caller asked for after warm-up (addMesh, addVolume, addTransferFunction,
+  // setUndistortion: a scan opened, a volume loaded): declared uploads, not late allocations.
+  std::uint64_t uploadsAfterWarmUp() const { return uploadsAfterWarmUp_; }
   void markWarm() { warm_ = true; }
 
  private:
@@ -105,8 +108,11 @@ class Renderer {
   void recordVolumes(const FrameSlot& slot, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
   Status submitFrame(FrameContent& frame, bool readback, bool* rendered, FrameSlot** used);
-  void countAllocation() {
+  void countAllocation() {  // while rendering a frame
     if (warm_) ++lateAllocations_;
+  }
+  void countUpload() {  // inside an upload the caller asked for
+    if (warm_) ++uploadsAfterWarmUp_;
   }
 
   const Context& ctx_;
@@ -130,6 +136,7 @@ class Renderer {
   vk::raii::DescriptorSet atlasSet_{nullptr};
   std::uint64_t frameNumber_ = 0;
   std::uint64_t lateAllocations_ = 0;
+  std::uint64_t uploadsAfterWarmUp_ = 0;
   bool warm_ = false;
   // Scratch reused every frame (no per-frame allocation once grown).
   struct Scratch;
