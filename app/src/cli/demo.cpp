@@ -5,6 +5,7 @@
 #include "app/cli.hpp"
 #include "app/cli_flags.hpp"
 #include "app/render/demo_scene.hpp"
+#include "engine/context.hpp"
 #include "engine/image_io.hpp"
 
 namespace ts::cli {

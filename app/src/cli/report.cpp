@@ -19,6 +19,7 @@
 #include "app/report/session_report.hpp"
 #include "app/report/tracking_report.hpp"
 #include "core/atomic_file.hpp"
+#include "engine/context.hpp"
 
 namespace ts::cli {
 

@@ -17,6 +17,7 @@
 #include "core/log.hpp"
 #include "core/output_guard.hpp"
 #include "core/progress.hpp"
+#include "engine/context.hpp"
 
 namespace ts::cli {
 

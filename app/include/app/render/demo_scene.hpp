@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::render {
 

@@ -12,7 +12,7 @@
 
 #include "app/report/crossing_scripts.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::report {
 

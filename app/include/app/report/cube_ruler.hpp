@@ -30,7 +30,7 @@
 #include "app/camera/camera_model.hpp"
 #include "app/sim/motion_script.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::report {
 

@@ -24,7 +24,7 @@
 #include "app/vision/jaw_spread.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::report {
 

@@ -29,7 +29,7 @@
 #include "app/report/simulated_operator.hpp"
 #include "app/sim/motion_script.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::report {
 

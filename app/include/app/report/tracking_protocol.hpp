@@ -19,7 +19,7 @@
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::report {
 

@@ -15,7 +15,7 @@
 #include "app/sim/motion_script.hpp"
 #include "app/vision/tool_spec.hpp"
 #include "core/result.hpp"
-#include "engine/context.hpp"
+#include "engine/context_fwd.hpp"
 
 namespace ts::sim {
 
