@@ -6,13 +6,12 @@
 namespace ts::vision {
 
 std::string flagNames(std::uint32_t flags) {
-  static constexpr std::array<std::pair<TrackFlag, const char*>, 6> kNames{
+  static constexpr std::array<std::pair<TrackFlag, const char*>, 5> kNames{
       {{TrackFlag::Occluded, "occluded"},
        {TrackFlag::Partial, "partial"},
        {TrackFlag::Glare, "glare"},
        {TrackFlag::Predicted, "predicted"},
-       {TrackFlag::Restarted, "restarted"},
-       {TrackFlag::Uncertain, "uncertain"}}};
+       {TrackFlag::Restarted, "restarted"}}};
   std::string out;
   for (const auto& [flag, name] : kNames) {
     if ((flags & flagBit(flag)) == 0) continue;
