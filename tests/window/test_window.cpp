@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -223,7 +224,9 @@ TEST_F(WindowTest, RenderingWhileIconifiedDoesNotFail) {
 // 30 fps, paced in real time), validation on (any message would make the
 // binary exit 3); returns the session's `session_ended` event.
 nlohmann::json runViewerInTwoWindows(std::string& out) {
-  const std::filesystem::path dir = std::filesystem::path(TOOLSIGHT_BINARY_DIR) / "test-window-view";
+  // One folder per process: ctest runs the two tests that call this in parallel.
+  const std::filesystem::path dir =
+      std::filesystem::path(TOOLSIGHT_BINARY_DIR) / ("test-window-view-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "tools.toml")
