@@ -100,6 +100,29 @@ TEST(ContourJob, SquareAgainstItsOwnMaskWithMillimetres) {
   EXPECT_EQ(cv::countNonZero(back != truth), 0);
 }
 
+// Refined by the snake, the pixel area is the refined curve's; the mm² (no camera to lift the
+// refined curve) is the seeds' curve's, and the JSON names it so rather than as the contour's.
+TEST(ContourJob, RefinedTheMillimetreAreaIsNamedAsTheSeedsCurves) {
+  TempDir dir;
+  ContourJobOptions o;
+  o.seeds =
+      dir.write("s.csv", "u,v,x,y,z\n100,100,0,0,50\n300,100,20,0,50\n300,300,20,20,50\n100,300,0,20,50\n");
+  o.size = "640x480";
+  o.polygon = true;
+  cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::rectangle(frame, cv::Rect(110, 110, 180, 180), cv::Scalar(220, 220, 220), cv::FILLED);
+  cv::imwrite((dir.path / "frame.png").string(), frame);
+  o.image = dir.path / "frame.png";
+  o.refine = "snake";
+  const auto r = runContourJob(o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  const auto j = contourJson(*r);
+  EXPECT_FALSE(j.contains("area_mm2")) << j.dump();
+  ASSERT_TRUE(j.contains("seed_curve_area_mm2")) << j.dump();
+  EXPECT_DOUBLE_EQ(j["seed_curve_area_mm2"].get<double>(), 400.0);
+  EXPECT_LT(j["area_px"].get<double>(), 40000.0);  // drawn in towards the bright square's edge
+}
+
 TEST(ContourJob, ImageOfAnotherSizeAndBadRefineAreRefused) {
   TempDir dir;
   ContourJobOptions o;

@@ -40,7 +40,8 @@ struct ContourJobResult {
   cv::Mat mask;                   // CV_8UC1 WxH, 255 inside
   double areaPx = 0;              // pixel count of the mask (thesis §3.3.1)
   double polygonAreaPx = 0;       // shoelace area of the dense contour
-  std::optional<double> areaMm2;  // with 3D seeds: on their best-fit plane
+  std::optional<double> areaMm2;  // with 3D seeds: the seeds' curve on their best-fit plane
+  bool refined = false;           // areaPx is the snake's curve; areaMm2 is still the seeds' curve
   std::optional<RegionComparison> truth;
 };
 

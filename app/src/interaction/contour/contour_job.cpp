@@ -162,6 +162,7 @@ Result<ContourJobResult> runContourJob(const ContourJobOptions& o) {
     const auto refined = refineSeedContour(frame, r.contourPx, table->px, o.snake, o.spacingPx);
     if (!refined) return makeError(o.image.string() + ": " + refined.message());
     r.contourPx = refined->contour;
+    r.refined = true;
   }
   r.mask = rasterizeContour(r.contourPx, *size);
   r.areaPx = cv::countNonZero(r.mask);
@@ -186,7 +187,8 @@ nlohmann::ordered_json contourJson(const ContourJobResult& r) {
   nlohmann::ordered_json j;
   j["seeds"] = r.seeds;
   j["area_px"] = r.areaPx;
-  if (r.areaMm2) j["area_mm2"] = round(*r.areaMm2, 0.01);
+  // Refined, the mm² belongs to the seeds' curve, not to the refined one (no camera to lift it): named so.
+  if (r.areaMm2) j[r.refined ? "seed_curve_area_mm2" : "area_mm2"] = round(*r.areaMm2, 0.01);
   j["area_polygon_px"] = round(r.polygonAreaPx, 0.1);
   if (r.truth) {
     j["truth_area_px"] = r.truth->truthAreaPx;
