@@ -32,6 +32,16 @@ struct TempDir {
   }
 };
 
+// A 200 px square of seeds (20 mm at 50 mm depth), joined straight.
+ContourJobOptions squareOf3dSeeds(const TempDir& dir) {
+  ContourJobOptions o;
+  o.seeds =
+      dir.write("s.csv", "u,v,x,y,z\n100,100,0,0,50\n300,100,20,0,50\n300,300,20,20,50\n100,300,0,20,50\n");
+  o.size = "640x480";
+  o.polygon = true;
+  return o;
+}
+
 }  // namespace
 
 TEST(SeedsCsv, ReadsTwoAndFiveColumnRows) {
@@ -75,11 +85,7 @@ TEST(ImageSize, WidthByHeight) {
 
 TEST(ContourJob, SquareAgainstItsOwnMaskWithMillimetres) {
   TempDir dir;
-  ContourJobOptions o;
-  o.seeds =
-      dir.write("s.csv", "u,v,x,y,z\n100,100,0,0,50\n300,100,20,0,50\n300,300,20,20,50\n100,300,0,20,50\n");
-  o.size = "640x480";
-  o.polygon = true;
+  ContourJobOptions o = squareOf3dSeeds(dir);
   cv::Mat truth(480, 640, CV_8UC1, cv::Scalar(0));
   cv::rectangle(truth, cv::Rect(100, 100, 200, 200), cv::Scalar(255), cv::FILLED);
   cv::imwrite((dir.path / "truth.png").string(), truth);
@@ -104,11 +110,7 @@ TEST(ContourJob, SquareAgainstItsOwnMaskWithMillimetres) {
 // refined curve) is the seeds' curve's, and the JSON names it so rather than as the contour's.
 TEST(ContourJob, RefinedTheMillimetreAreaIsNamedAsTheSeedsCurves) {
   TempDir dir;
-  ContourJobOptions o;
-  o.seeds =
-      dir.write("s.csv", "u,v,x,y,z\n100,100,0,0,50\n300,100,20,0,50\n300,300,20,20,50\n100,300,0,20,50\n");
-  o.size = "640x480";
-  o.polygon = true;
+  ContourJobOptions o = squareOf3dSeeds(dir);
   cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(40, 40, 40));
   cv::rectangle(frame, cv::Rect(110, 110, 180, 180), cv::Scalar(220, 220, 220), cv::FILLED);
   cv::imwrite((dir.path / "frame.png").string(), frame);
