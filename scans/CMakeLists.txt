@@ -13,7 +13,8 @@ add_library(toolsight_scans STATIC
   src/catalogue.cpp
   src/series_images.cpp
   src/scan_info.cpp
-  src/transfer_presets.cpp)
+  src/transfer_presets.cpp
+  src/slice_export.cpp)
 target_include_directories(toolsight_scans PUBLIC include PRIVATE src)
 target_link_libraries(toolsight_scans
   PUBLIC toolsight_core nlohmann_json::nlohmann_json

@@ -1,11 +1,8 @@
 // `toolsight scan info|export|phantom`: DICOM files, series and patient
 // folders from the command line (issue 4 §2; library in scans/).
-#include <algorithm>
-#include <cctype>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <system_error>
 
 #include "app/cli.hpp"
 #include "app/cli_flags.hpp"
@@ -16,8 +13,7 @@
 #include "scans/phantom.hpp"
 #include "scans/scan_image.hpp"
 #include "scans/scan_info.hpp"
-#include "scans/series_images.hpp"
-#include "scans/series_volume.hpp"
+#include "scans/slice_export.hpp"
 
 namespace ts::cli {
 namespace {
@@ -25,17 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 namespace sc = ts::scans;
 
-bool isFolderLike(const fs::path& p) {
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) return true;
-  std::string n = p.filename().string();
-  std::transform(n.begin(), n.end(), n.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return n == "DICOMDIR";
-}
-
 int runInfo(const fs::path& path, bool json) {
-  if (!isFolderLike(path)) {
+  if (!sc::isScanFolder(path)) {
     auto im = sc::readScanImage(path);
     if (!im) return fail(im.message());
     const sc::InfoJson j = sc::imageInfo(*im);
@@ -74,72 +61,16 @@ int runExport(const fs::path& path, int slice, int frame, bool frameGiven, int s
   if (auto st = refuseOutputThatIsInput(out, {{"PATH", path, true}}); !st) return fail(st.message());
   if (auto st = requireOutputExtension(out, kExportExtensions, "an 8-bit image"); !st)
     return fail(st.message());
-  std::optional<sc::Window> window;
+  sc::SliceRequest request;
+  request.slice = static_cast<std::size_t>(slice);
+  if (frameGiven) request.frame = static_cast<std::size_t>(frame);
+  if (seriesIndex >= 0) request.series = static_cast<std::size_t>(seriesIndex);
   if (!windowText.empty()) {
     auto w = sc::parseWindow(windowText);
     if (!w) return fail("--window: " + w.message());
-    window = *w;
+    request.window = *w;
   }
-  if (!isFolderLike(path)) {
-    auto im = sc::readScanImage(path);
-    if (!im) return fail(im.message());
-    // One file: its frames are its slices.
-    if (frameGiven && slice > 0 && slice != frame)
-      return fail("--frame: a single file's frames are its slices; give --slice or --frame, not both");
-    const int f = frameGiven ? frame : slice;
-    auto img = sc::renderFrame(*im, static_cast<unsigned>(f), window);
-    if (!img) return fail(img.message());
-    if (auto st = writeImage8(*img, out); !st) return fail(st.message());
-    return 0;
-  }
-  auto cat = sc::scanFolder(path);
-  if (!cat) return fail(cat.message());
-  const auto all = cat->allSeries();
-  if (all.empty()) {
-    if (!cat->errors.empty())
-      return fail(cat->errors.front().file.string() + ": " + cat->errors.front().reason);
-    return fail(path.string() + ": no DICOM images found");
-  }
-  if (seriesIndex >= 0 && static_cast<std::size_t>(seriesIndex) >= all.size())
-    return fail(path.string() + ": --series " + std::to_string(seriesIndex) +
-                " out of range (the folder holds " + std::to_string(all.size()) + " series)");
-  if (all.size() > 1 && seriesIndex < 0)
-    return fail(path.string() + ": holds " + std::to_string(all.size()) +
-                " series; give the folder of one series or --series N (0 = newest)");
-  sc::SeriesImages r =
-      sc::readSeriesImages(*all[seriesIndex < 0 ? 0 : static_cast<std::size_t>(seriesIndex)]);
-  if (!r.errors.empty()) return fail(r.errors.front().file.string() + ": " + r.errors.front().reason);
-  if (sc::formsSliceVolume(r.images)) {
-    if (frameGiven)
-      return fail("--frame: " + path.string() +
-                  " is a volume of single-frame slices; choose one with --slice");
-    auto v = sc::buildSeriesVolume(std::move(r.images));
-    if (!v) return fail(v.message());
-    if (static_cast<unsigned>(slice) >= v->slices)
-      return fail(path.string() + ": slice " + std::to_string(slice) + " out of range (the series has " +
-                  std::to_string(v->slices) + " slices)");
-    const std::size_t per = static_cast<std::size_t>(v->columns) * v->rows;
-    const float* base = v->voxels.data() + per * static_cast<std::size_t>(slice);
-    sc::Window w{};
-    if (window) {
-      w = *window;
-    } else if (v->window) {
-      w = *v->window;
-    } else {
-      const auto s = sc::computeStats(*v);
-      w = sc::Window{(s.min + s.max) / 2.0, std::max(1.0, s.max - s.min + 1.0)};
-    }
-    const std::uint8_t* pad =
-        v->padding.empty() ? nullptr : v->padding.data() + per * static_cast<std::size_t>(slice);
-    const sc::Image8 img = sc::renderGrey(base, v->columns, v->rows, w, v->invertedForDisplay, pad);
-    if (auto st = writeImage8(img, out); !st) return fail(st.message());
-    return 0;
-  }
-  sc::sortByInstance(r.images);
-  if (static_cast<std::size_t>(slice) >= r.images.size())
-    return fail(path.string() + ": image " + std::to_string(slice) + " out of range (the series has " +
-                std::to_string(r.images.size()) + " images)");
-  auto img = sc::renderFrame(r.images[static_cast<std::size_t>(slice)], static_cast<unsigned>(frame), window);
+  auto img = sc::exportSlice(path, request);
   if (!img) return fail(img.message());
   if (auto st = writeImage8(*img, out); !st) return fail(st.message());
   return 0;
