@@ -9,3 +9,7 @@ add_executable(toolsight-bench ${bench_sources})
 target_link_libraries(toolsight-bench PRIVATE toolsight_app toolsight_testsupport toolsight_scans toolsight_gdcm
   benchmark::benchmark benchmark::benchmark_main toolsight_warnings)
 target_compile_definitions(toolsight-bench PRIVATE TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The renderer's benchmarks alone (engine only, no app): quick to build when measuring the composite.
+add_executable(toolsight-bench-render bench_render.cpp)
+target_link_libraries(toolsight-bench-render PRIVATE toolsight_engine toolsight_opencv benchmark::benchmark
+  benchmark::benchmark_main toolsight_warnings)

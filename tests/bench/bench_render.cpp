@@ -88,8 +88,9 @@ BENCHMARK(BM_FrameOverVideo)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The same frame split into its parts (arg 2: 1 video only, 2 lines+markers only, 3 text only),
-// to see where the frame time goes.
+// The same frame split into its parts (arg 2: 1 video only, 2 lines+markers only, 3 text only,
+// 4 the 200 lines alone, 5 the 50 markers alone in the full frame's mix of shapes), to see where
+// the frame time goes.
 void BM_FramePart(benchmark::State& state) {
   Rig r = makeRig(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const int part = static_cast<int>(state.range(2));
@@ -115,6 +116,18 @@ void BM_FramePart(benchmark::State& state) {
     if (part == 3) {
       for (const auto& t : full.overlay.texts()) f.overlay.text(t.text, t.baseline, t.sizePx, t.color);
     }
+    if (part == 4 || part == 5) {
+      std::mt19937 rng(static_cast<unsigned>(i));
+      std::uniform_real_distribution<double> ux(0, r.k.width - 1), uy(0, r.k.height - 1);
+      for (int k = 0; k < 200; ++k) {
+        const std::array<glm::dvec2, 2> seg{glm::dvec2(ux(rng), uy(rng)), glm::dvec2(ux(rng), uy(rng))};
+        if (part == 4) f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
+      }
+      for (int k = 0; k < 50 && part == 5; ++k) {
+        f.overlay.marker({ux(rng), uy(rng)}, static_cast<ts::gfx::MarkerShape>(k % 3), 12, 2,
+                         glm::vec4(1, 1, 0, 1));
+      }
+    }
   };
   for (int i = 0; i < 4; ++i) {
     build(i);
@@ -135,6 +148,8 @@ BENCHMARK(BM_FramePart)
     ->Args({640, 480, 1})
     ->Args({640, 480, 2})
     ->Args({640, 480, 3})
+    ->Args({640, 480, 4})
+    ->Args({640, 480, 5})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
