@@ -9,6 +9,7 @@ add_library(toolsight_engine STATIC
   src/camera.cpp
   src/mesh.cpp
   src/overlay.cpp
+  src/overlay_primitives.cpp
   src/font.cpp
   src/offscreen_target.cpp
   src/window_target.cpp
@@ -17,6 +18,7 @@ add_library(toolsight_engine STATIC
   src/volume_layer.cpp
   src/transfer_function.cpp
   src/renderer.cpp
+  src/overlay_layer.cpp
   src/image_io.cpp)
 target_include_directories(toolsight_engine PUBLIC include)
 target_link_libraries(toolsight_engine
@@ -35,6 +37,9 @@ toolsight_embed_shaders(TARGET toolsight_engine SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/mesh.frag
   ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
   ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+  ${PROJECT_SOURCE_DIR}/shaders/overlay_line.vert
+  ${PROJECT_SOURCE_DIR}/shaders/overlay_line.frag
+  ${PROJECT_SOURCE_DIR}/shaders/overlay_ring.frag
   ${PROJECT_SOURCE_DIR}/shaders/text.vert
   ${PROJECT_SOURCE_DIR}/shaders/text.frag
   ${PROJECT_SOURCE_DIR}/shaders/volume.vert

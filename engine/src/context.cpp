@@ -176,6 +176,10 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
     if (options.presentation) deviceExt.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     vk::PhysicalDeviceVulkan13Features f13{.synchronization2 = VK_TRUE, .dynamicRendering = VK_TRUE};
     vk::PhysicalDeviceFeatures2 f2{.pNext = &f13};
+    // Rectangles of any width up to the range's end: lavapipe's lines are one primitive each.
+    ctx->wideLines_ = options.wideLines && ctx->physical_.getFeatures().wideLines &&
+                      ctx->physical_.getProperties().limits.strictLines;
+    f2.features.wideLines = ctx->wideLines_ ? VK_TRUE : VK_FALSE;
     vk::DeviceCreateInfo dci{.pNext = &f2,
                              .queueCreateInfoCount = 1,
                              .pQueueCreateInfos = &qci,

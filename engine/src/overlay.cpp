@@ -7,9 +7,7 @@
 namespace ts::gfx {
 namespace {
 constexpr double kInteriorHalfWidth = 1.0e4;  // "inside a fill": full coverage
-// Strokes: coverage clamp(hw - |d| + 0.5) is zero from half a pixel beyond the stroke's edge,
-// so the quads end there (a wider quad only adds fragments of coverage 0).
-constexpr double kAaReach = 0.5;
+constexpr double kAaReach = kAaReachPx;       // joined strokes' quads end where coverage reaches 0
 
 double cross(const glm::dvec2& o, const glm::dvec2& a, const glm::dvec2& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -32,42 +30,15 @@ int arcSteps(double startDeg, double endDeg, double radius) {
 
 void Overlay::clear() {
   vertices_.clear();
+  lineVertices_.clear();
   batches_.clear();
   texts_.clear();
 }
 
-void Overlay::beginItem(bool depthTest) {
-  if (batches_.empty() || batches_.back().depthTest != depthTest) {
-    batches_.push_back({static_cast<std::uint32_t>(vertices_.size()), 0, depthTest});
-  }
-}
+void Overlay::beginItem(bool depthTest) { depthTest_ = depthTest; }
 
 Overlay::P Overlay::project(const glm::dvec3& p) const {
   return {projectToPixel(camera_, p), ndcDepth(camera_, p.z)};
-}
-
-void Overlay::segment(const P& a, const P& b, float halfWidth, const glm::vec4& color) {
-  glm::dvec2 d = b.px - a.px;
-  const double len = glm::length(d);
-  d = len > 1e-9 ? d / len : glm::dvec2(1.0, 0.0);
-  const glm::dvec2 n(-d.y, d.x);
-  // Square caps (half length + half width) and a one-pixel AA ramp centred on each edge
-  // (coverage hw - |d| + 0.5): the quad ends where coverage reaches 0, half a pixel out.
-  const double hw = halfWidth, outer = hw + kAaReach, halfLen = 0.5 * len + hw, ext = hw + kAaReach;
-  const glm::dvec2 a0 = a.px - d * ext, b0 = b.px + d * ext;
-  auto v = [&](const glm::dvec2& p, double depth, double side, double along) {
-    vertices_.push_back({glm::vec3(glm::vec2(p + n * (side * outer)), static_cast<float>(depth)), color,
-                         glm::vec4(static_cast<float>(side * outer), static_cast<float>(hw),
-                                   static_cast<float>(along), static_cast<float>(halfLen))});
-  };
-  const double alongEnd = 0.5 * len + ext;
-  v(a0, a.depth, -1, -alongEnd);
-  v(b0, b.depth, -1, alongEnd);
-  v(b0, b.depth, 1, alongEnd);
-  v(a0, a.depth, -1, -alongEnd);
-  v(b0, b.depth, 1, alongEnd);
-  v(a0, a.depth, 1, -alongEnd);
-  batches_.back().vertexCount += 6;
 }
 
 void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx, const glm::vec4& color) {
@@ -103,6 +74,7 @@ void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx
     joins_[i] = Join{true, m * (outer / c)};
   }
   const std::size_t segs = closed ? n : n - 1;
+  OverlayBatch& batch = batchFor(OverlayPrimitive::Triangles);
   for (std::size_t s = 0; s < segs; ++s) {
     const std::size_t ia = s, ib = (s + 1) % n;
     const P& a = path_[ia];
@@ -136,7 +108,7 @@ void Overlay::strokePath(const std::vector<P>& input, bool closed, float widthPx
     v(aL, a.depth, -1);
     v(bR, b.depth, 1);
     v(aR, a.depth, 1);
-    batches_.back().vertexCount += 6;
+    batch.vertexCount += 6;
   }
 }
 
@@ -150,6 +122,7 @@ void Overlay::fillPath(const std::vector<P>& pts, const glm::vec4& color) {
     area += p.x * q.y - q.x * p.y;
   }
   if (std::abs(area) < 1e-12) return;
+  OverlayBatch& batch = batchFor(OverlayPrimitive::Triangles);
   const double orient = area > 0 ? 1.0 : -1.0;
   auto emit = [&](const P& p, glm::vec4 edge) {
     vertices_.push_back({glm::vec3(glm::vec2(p.px), static_cast<float>(p.depth)), color, edge});
@@ -212,7 +185,7 @@ void Overlay::fillPath(const std::vector<P>& pts, const glm::vec4& color) {
     emit(a1, e1);
     emitted += 6;
   }
-  batches_.back().vertexCount += emitted;
+  batch.vertexCount += emitted;
 }
 
 void Overlay::markerAt(const P& at, MarkerShape shape, float sizePx, float widthPx, const glm::vec4& color) {
@@ -227,16 +200,9 @@ void Overlay::markerAt(const P& at, MarkerShape shape, float sizePx, float width
       segment({at.px + glm::dvec2(-h, -h), at.depth}, {at.px + glm::dvec2(h, h), at.depth}, hw, color);
       segment({at.px + glm::dvec2(-h, h), at.depth}, {at.px + glm::dvec2(h, -h), at.depth}, hw, color);
       break;
-    case MarkerShape::Circle: {
-      scratch2_.clear();
-      const int steps = arcSteps(0, 360, h);
-      for (int i = 0; i < steps; ++i) {
-        const double a = 2.0 * std::numbers::pi * i / steps;
-        scratch2_.push_back({at.px + h * glm::dvec2(std::cos(a), std::sin(a)), at.depth});
-      }
-      strokePath(scratch2_, true, widthPx, color);
+    case MarkerShape::Circle:
+      ring(at, h, hw, color);
       break;
-    }
   }
 }
 
@@ -286,6 +252,7 @@ void Overlay::sector(const glm::dvec2& centre, double innerRadius, double outerR
     return P{centre + radius * glm::dvec2(std::cos(a), std::sin(a)), 0.0};
   };
   if (full && innerRadius > 0.0) {
+    OverlayBatch& batch = batchFor(OverlayPrimitive::Triangles);
     // A whole ring has no radial edges: a strip between the circles, AA fringes on both circles.
     const glm::vec4 inside(0.0f, static_cast<float>(kInteriorHalfWidth), 0.0f,
                            static_cast<float>(kInteriorHalfWidth));
@@ -311,7 +278,7 @@ void Overlay::sector(const glm::dvec2& centre, double innerRadius, double outerR
       quad(i0, i1, at(std::max(innerRadius - 1.0, 0.0), i + 1), at(std::max(innerRadius - 1.0, 0.0), i), e0,
            e1);
     }
-    batches_.back().vertexCount += static_cast<std::uint32_t>(steps) * 18;
+    batch.vertexCount += static_cast<std::uint32_t>(steps) * 18;
     return;
   }
   for (int i = 0; i <= steps; ++i) {

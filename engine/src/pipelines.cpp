@@ -10,6 +10,9 @@
 #include "shaders/mesh.vert.h"
 #include "shaders/overlay.frag.h"
 #include "shaders/overlay.vert.h"
+#include "shaders/overlay_line.frag.h"
+#include "shaders/overlay_line.vert.h"
+#include "shaders/overlay_ring.frag.h"
 #include "shaders/text.frag.h"
 #include "shaders/text.vert.h"
 #include "shaders/video.frag.h"
@@ -35,6 +38,7 @@ struct TextVertexLayout {
 };
 
 enum class Blend { None, Alpha };
+enum class Topology { Triangles, WideLines };  // WideLines: line list, line width dynamic
 
 vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLayout& layout,
                          const vk::raii::ShaderModule& vs, const vk::raii::ShaderModule& fs,
@@ -43,7 +47,9 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
                          bool depthTest, bool depthWrite, Blend blend,
                          vk::CullModeFlags cull = vk::CullModeFlagBits::eNone,
                          vk::Format depthFormat = kDepthFormat,
-                         const vk::SpecializationInfo* fragmentConstants = nullptr) {
+                         const vk::SpecializationInfo* fragmentConstants = nullptr,
+                         Topology topology = Topology::Triangles) {
+  const bool lines = topology == Topology::WideLines;
   const std::array stages{vk::PipelineShaderStageCreateInfo{
                               .stage = vk::ShaderStageFlagBits::eVertex, .module = *vs, .pName = "main"},
                           vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment,
@@ -55,7 +61,8 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
       .pVertexBindingDescriptions = bindings.data(),
       .vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size()),
       .pVertexAttributeDescriptions = attributes.data()};
-  vk::PipelineInputAssemblyStateCreateInfo ia{.topology = vk::PrimitiveTopology::eTriangleList};
+  vk::PipelineInputAssemblyStateCreateInfo ia{.topology = lines ? vk::PrimitiveTopology::eLineList
+                                                                : vk::PrimitiveTopology::eTriangleList};
   vk::PipelineViewportStateCreateInfo vp{.viewportCount = 1, .scissorCount = 1};
   vk::PipelineRasterizationStateCreateInfo rs{.polygonMode = vk::PolygonMode::eFill,
                                               .cullMode = cull,
@@ -75,9 +82,10 @@ vk::raii::Pipeline build(const vk::raii::Device& dev, const vk::raii::PipelineLa
                                             .alphaBlendOp = vk::BlendOp::eAdd,
                                             .colorWriteMask = CF::eR | CF::eG | CF::eB | CF::eA};
   vk::PipelineColorBlendStateCreateInfo cb{.attachmentCount = 1, .pAttachments = &att};
-  const std::array dyn{vk::DynamicState::eViewport, vk::DynamicState::eScissor};
-  vk::PipelineDynamicStateCreateInfo dy{.dynamicStateCount = static_cast<std::uint32_t>(dyn.size()),
-                                        .pDynamicStates = dyn.data()};
+  const std::array dyn{vk::DynamicState::eViewport, vk::DynamicState::eScissor, vk::DynamicState::eLineWidth};
+  vk::PipelineDynamicStateCreateInfo dy{
+      .dynamicStateCount = static_cast<std::uint32_t>(dyn.size()) - (lines ? 0 : 1),
+      .pDynamicStates = dyn.data()};
   vk::PipelineRenderingCreateInfo rendering{
       .colorAttachmentCount = 1, .pColorAttachmentFormats = &color, .depthAttachmentFormat = depthFormat};
   vk::GraphicsPipelineCreateInfo gp{.pNext = &rendering,
@@ -168,6 +176,32 @@ Pipelines Pipelines::create(const Context& ctx, vk::Format colorFormat) {
       build(dev, p.overlayLayout, ovVs, ovFs, ovBinding, ovAttr, colorFormat, false, false, Blend::Alpha);
   p.overlayDepth =
       build(dev, p.overlayLayout, ovVs, ovFs, ovBinding, ovAttr, colorFormat, true, false, Blend::Alpha);
+
+  const auto lineVs = module(dev, spv_overlay_line_vert), lineFs = module(dev, spv_overlay_line_frag);
+  const auto ringFs = module(dev, spv_overlay_ring_frag);
+  const std::array lineBinding{
+      vk::VertexInputBindingDescription{0, sizeof(OverlayLineVertex), vk::VertexInputRate::eVertex}};
+  const std::array lineAttr{vk::VertexInputAttributeDescription{0, 0, vk::Format::eR32G32B32Sfloat,
+                                                                offsetof(OverlayLineVertex, position)},
+                            vk::VertexInputAttributeDescription{1, 0, vk::Format::eR32G32B32A32Sfloat,
+                                                                offsetof(OverlayLineVertex, color)},
+                            vk::VertexInputAttributeDescription{2, 0, vk::Format::eR32G32B32A32Sfloat,
+                                                                offsetof(OverlayLineVertex, frame)},
+                            vk::VertexInputAttributeDescription{3, 0, vk::Format::eR32G32Sfloat,
+                                                                offsetof(OverlayLineVertex, extent)}};
+  for (const bool depth : {false, true}) {
+    auto& quads = depth ? p.overlayLineQuadsDepth : p.overlayLineQuadsFlat;
+    quads = build(dev, p.overlayLayout, lineVs, lineFs, lineBinding, lineAttr, colorFormat, depth, false,
+                  Blend::Alpha);
+    if (ctx.wideLines()) {
+      auto& wide = depth ? p.overlayLineDepth : p.overlayLineFlat;
+      wide = build(dev, p.overlayLayout, lineVs, lineFs, lineBinding, lineAttr, colorFormat, depth, false,
+                   Blend::Alpha, vk::CullModeFlagBits::eNone, kDepthFormat, nullptr, Topology::WideLines);
+    }
+    auto& ring = depth ? p.overlayRingDepth : p.overlayRingFlat;
+    ring =
+        build(dev, p.overlayLayout, ovVs, ringFs, ovBinding, ovAttr, colorFormat, depth, false, Blend::Alpha);
+  }
 
   const std::array txBinding{
       vk::VertexInputBindingDescription{0, sizeof(TextVertexLayout), vk::VertexInputRate::eVertex}};

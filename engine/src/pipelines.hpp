@@ -9,6 +9,10 @@
 namespace ts::gfx {
 
 inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
+// Lines are clipped where their centre line leaves the viewport, which would cut a wide
+// stroke's side off at the target's edge: wide lines are drawn into a viewport this much
+// larger on every side (scissored to the target), and only those at most twice as wide.
+inline constexpr float kLineClipMarginPx = 64.0f;
 // Voxels per block edge of a volume's min/max grid for empty-space skipping (16 beat 8, 12
 // and 32 on the phantom CT); the shader gets it as a specialization constant.
 inline constexpr int kVolumeBlock = 16;
@@ -29,6 +33,11 @@ struct Pipelines {
   vk::raii::Pipeline meshTranslucent{nullptr};
   vk::raii::Pipeline overlayFlat{nullptr};
   vk::raii::Pipeline overlayDepth{nullptr};
+  // Straight strokes (OverlayLineVertex): as wide lines where the context has them, and as
+  // triangles (two per stroke, expanded on upload) for devices without or strokes too wide.
+  vk::raii::Pipeline overlayLineFlat{nullptr}, overlayLineDepth{nullptr};
+  vk::raii::Pipeline overlayLineQuadsFlat{nullptr}, overlayLineQuadsDepth{nullptr};
+  vk::raii::Pipeline overlayRingFlat{nullptr}, overlayRingDepth{nullptr};  // circle markers
   vk::raii::Pipeline text{nullptr};
   vk::Format colorFormat = vk::Format::eUndefined;
   // Volume pipelines per pass and mode, built on first use (lavapipe compiles each at
@@ -73,6 +82,7 @@ static_assert(sizeof(VolumePush) == 128, "lavapipe guarantees 128 bytes of push 
 
 struct ViewportPush {
   float viewport[2];
+  float origin[2] = {0.0f, 0.0f};  // px of the target's pixel (0,0) in the viewport (overlay_line.vert)
 };
 
 }  // namespace ts::gfx

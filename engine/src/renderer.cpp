@@ -69,6 +69,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTar
                                                    const Intrinsics& camera) {
   std::unique_ptr<Renderer> r(new Renderer(ctx, target));
   r->camera_ = camera;
+  r->maxLineWidth_ = ctx.physicalDevice().getProperties().limits.lineWidthRange[1];
   r->scratch_ = std::make_unique<Scratch>();
   try {
     r->pipelines_ = std::make_unique<Pipelines>(Pipelines::create(ctx, target.format()));
@@ -269,15 +270,7 @@ Status Renderer::prepareSlot(FrameSlot& slot, const FrameContent& frame) {
     if (*grown) countAllocation();
     std::memcpy(slot.translucentVertices.mapped, sc.sorted.data(), sc.sorted.size() * sizeof(MeshVertex));
   }
-  // Vector overlay.
-  const auto& ov = frame.overlay.vertices();
-  if (!ov.empty()) {
-    auto grown = ensureCapacity(ctx_, slot, slot.overlayVertices, ov.size() * sizeof(OverlayVertex),
-                                vk::BufferUsageFlagBits::eVertexBuffer);
-    if (!grown) return grown.error();
-    if (*grown) countAllocation();
-    std::memcpy(slot.overlayVertices.mapped, ov.data(), ov.size() * sizeof(OverlayVertex));
-  }
+  if (auto st = uploadOverlay(slot, frame.overlay); !st) return st;
   // Text: lay out (may add glyphs to the atlas), then upload the atlas if it changed.
   sc.text.clear();
   for (const auto& t : frame.overlay.texts()) {
@@ -431,16 +424,8 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   recordVolumes(slot, frame);
 
   // 3. Vector overlay, in the order items were added.
+  recordOverlay(slot, frame.overlay);
   const ViewportPush vpush{{viewport[0], viewport[1]}};
-  if (!frame.overlay.vertices().empty()) {
-    cb.bindVertexBuffers(0, *slot.overlayVertices.buffer, vk::DeviceSize{0});
-    for (const auto& b : frame.overlay.batches()) {
-      if (b.vertexCount == 0) continue;
-      cb.bindPipeline(vk::PipelineBindPoint::eGraphics, b.depthTest ? *pl.overlayDepth : *pl.overlayFlat);
-      cb.pushConstants<ViewportPush>(*pl.overlayLayout, vk::ShaderStageFlagBits::eVertex, 0, vpush);
-      cb.draw(b.vertexCount, 1, b.firstVertex, 0);
-    }
-  }
   // 4. Text.
   if (slot.textVertexCount > 0) {
     cb.bindPipeline(vk::PipelineBindPoint::eGraphics, *pl.text);

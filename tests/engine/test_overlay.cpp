@@ -46,14 +46,15 @@ TEST(Overlay, CameraSpaceLineIsClippedAtTheNearPlane) {
   o.setCamera(k);
   const std::vector<glm::dvec3> pts{{0, 0, -10}, {10, 0, 50}};
   o.polyline3D(pts, false, 2.0f, glm::vec4(1), false);
-  ASSERT_FALSE(o.vertices().empty());
-  for (const auto& v : o.vertices()) {
+  ASSERT_FALSE(o.lineVertices().empty());
+  for (const auto& v : o.lineVertices()) {
     EXPECT_TRUE(std::isfinite(v.position.x));
     EXPECT_GE(v.position.z, -1e-4f);  // NDC depth at or beyond the near plane
   }
   o.clear();
   const std::vector<glm::dvec3> behind{{0, 0, -10}, {10, 0, -50}};
   o.polyline3D(behind, false, 2.0f, glm::vec4(1), true);
+  EXPECT_TRUE(o.lineVertices().empty());
   EXPECT_TRUE(o.vertices().empty());
 }
 

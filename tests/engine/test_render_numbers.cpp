@@ -176,8 +176,8 @@ TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
     f.overlay.setCamera(k);
     f.overlay.text("latency " + std::to_string(13 * frame + 7) + " ms", {20, 220}, 16, glm::vec4(1));
     if (frame >= 4) {  // more than 64 KiB of overlay vertices, where frame 0 drew a few hundred bytes
-      for (int i = 0; i < 300; ++i) {
-        const std::vector<glm::dvec2> seg{{10.0 + i, 10.0}, {100.0 + i, 200.0}};
+      for (int i = 0; i < 700; ++i) {
+        const std::vector<glm::dvec2> seg{{10.0 + 0.4 * i, 10.0}, {100.0 + 0.4 * i, 200.0}};
         f.overlay.polyline(seg, false, 2.0f, glm::vec4(0, 1, 0, 1));
       }
     }
@@ -190,7 +190,9 @@ TEST_F(RenderNumbers, LateFirstUsesCreateNoResources) {
     if (frame >= 5)
       f.meshes.push_back({boxHandle, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 90)), glm::vec4(1)});
     if (frame == 4) {
-      EXPECT_GT(f.overlay.vertices().size() * sizeof(ts::gfx::OverlayVertex), 64u * 1024u);
+      EXPECT_GT(f.overlay.vertices().size() * sizeof(ts::gfx::OverlayVertex) +
+                    f.overlay.lineVertices().size() * sizeof(ts::gfx::OverlayLineVertex),
+                64u * 1024u);
     }
     ASSERT_TRUE(renderer_->render(f).ok());
     if (frame == 0) renderer_->markWarm();

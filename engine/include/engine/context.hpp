@@ -18,6 +18,9 @@ struct ContextOptions {
   bool validation = false;      // also forced on by TOOLSIGHT_VALIDATION=1
   bool presentation = false;    // enable surface / swapchain extensions (needs GLFW initialised)
   std::string preferredDevice;  // substring of the device name; empty = discrete GPU, else lavapipe/CPU
+  // Draw straight overlay strokes as wide lines where the device rasterises them as exact
+  // rectangles (wideLines and strictLines); otherwise, or when false, as two triangles each.
+  bool wideLines = true;
 };
 
 struct DeviceInfo {
@@ -44,6 +47,8 @@ class Context {
   const DeviceInfo& deviceInfo() const { return info_; }
   const std::vector<DeviceInfo>& devices() const { return devices_; }
   bool validationEnabled() const { return validation_; }
+  // Wide lines are enabled and rasterised as rectangles (see ContextOptions::wideLines).
+  bool wideLines() const { return wideLines_; }
 
   // Number of validation warnings/errors reported since creation.
   std::uint32_t validationMessages() const { return validationMessages_.load(); }
@@ -72,6 +77,7 @@ class Context {
   DeviceInfo info_;
   std::vector<DeviceInfo> devices_;
   bool validation_ = false;
+  bool wideLines_ = false;
   std::atomic<std::uint32_t> validationMessages_{0};
 };
 

@@ -102,6 +102,9 @@ class Renderer {
   Renderer(const Context& ctx, RenderTarget& target);
   Status prepareSlot(FrameSlot& slot, const FrameContent& frame);
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct);
+  Status uploadOverlay(FrameSlot& slot, const Overlay& overlay);
+  void recordOverlay(const FrameSlot& slot, const Overlay& overlay);
+  bool drawnAsLines(const OverlayBatch& batch) const;  // else as two triangles per stroke
   Status ensureAtlas();
   Status ensureVolumeResources(FrameSlot& slot, const FrameContent& frame);
   void recordVolumeHalf(FrameSlot& slot, const FrameContent& frame);
@@ -138,6 +141,7 @@ class Renderer {
   std::uint64_t lateAllocations_ = 0;
   std::uint64_t uploadsAfterWarmUp_ = 0;
   bool warm_ = false;
+  float maxLineWidth_ = 0.0f;  // the device's widest line (px)
   // Scratch reused every frame (no per-frame allocation once grown).
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
