@@ -356,10 +356,16 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
       .storeOp = vk::AttachmentStoreOp::eStore,
       .clearValue = vk::ClearValue{
           .color = vk::ClearColorValue{.float32 = std::array<float, 4>{cc.r, cc.g, cc.b, cc.a}}}};
+  // Only meshes and depth-tested overlay items read depth (volumes do not): without them its
+  // clear would be a full-screen pass for nothing.
+  const auto& batches = frame.overlay.batches();
+  const bool depthRead =
+      !frame.meshes.empty() ||
+      std::any_of(batches.begin(), batches.end(), [](const OverlayBatch& b) { return b.depthTest; });
   vk::RenderingAttachmentInfo depth{
       .imageView = *slot.depth.view,
       .imageLayout = vk::ImageLayout::eDepthAttachmentOptimal,
-      .loadOp = vk::AttachmentLoadOp::eClear,
+      .loadOp = depthRead ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eDontCare,
       .storeOp = vk::AttachmentStoreOp::eDontCare,
       .clearValue = vk::ClearValue{.depthStencil = vk::ClearDepthStencilValue{1.0f, 0}}};
   cb.beginRendering(vk::RenderingInfo{.renderArea = {{0, 0}, ext},
