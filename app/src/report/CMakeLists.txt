@@ -9,6 +9,7 @@ toolsight_app_module(NAME report
     session_report.cpp
     gesture_poses.cpp
     gesture_experiment.cpp
+    strip_blob_observation.cpp
     cube_ruler.cpp
     cube_ruler_report.cpp
     ordinary_motion.cpp

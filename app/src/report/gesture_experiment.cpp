@@ -12,6 +12,7 @@
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "core/progress.hpp"
+#include "strip_blob_observation.hpp"
 
 namespace ts::report {
 
@@ -65,6 +66,7 @@ interaction::ToolObservation observe(const vision::ToolState& st, const cv::Mat&
 struct Observed {
   interaction::ToolObservation grasper, scissors;
   vision::ToolState grasperState, scissorsState;
+  std::optional<interaction::ToolObservation> grasperImage, scissorsImage;
 };
 Result<std::vector<Observed>> renderAndObserve(const gfx::Context& ctx, sim::MotionScript script,
                                                const std::vector<double>& times,
@@ -101,6 +103,8 @@ Result<std::vector<Observed>> renderAndObserve(const gfx::Context& ctx, sim::Mot
     ob.scissorsState = track(1);
     ob.grasper = observe(ob.grasperState, image, s.camera(), o.jaw);
     ob.scissors = observe(ob.scissorsState, image, s.camera(), o.jaw);
+    ob.grasperImage = observeStripBlob(image, gestureTools()[0], s.camera(), o.jaw);
+    ob.scissorsImage = observeStripBlob(image, gestureTools()[1], s.camera(), o.jaw);
     out.push_back(ob);
   }
   return out;
@@ -112,7 +116,7 @@ interaction::ToolSample sampleOf(const vision::ToolState& st, const interaction:
   t.name = st.tool;
   t.role = role;
   t.trusted = ob.present;
-  t.tipPx = st.pixel;
+  t.tipPx = ob.tipPx;
   t.tipMm = st.positionMm;
   t.shaftDirPx = ob.shaftDirPx;
   t.shaftPxPerMm = ob.pxPerMm;
@@ -120,10 +124,13 @@ interaction::ToolSample sampleOf(const vision::ToolState& st, const interaction:
 }
 
 std::string describeMiss(const ObservedGesture& s, ToolGesture got) {
-  const auto tool = [](const interaction::ToolObservation& o, double jawDeg) {
+  const auto tool = [](const interaction::ToolObservation& o, double jawDeg, std::uint32_t flags) {
     char b[96];
-    if (!o.present) return std::string("absent");
-    std::snprintf(b, sizeof b, "jaw %.0f deg spread %s", jawDeg,
+    if (!o.present) {
+      const std::string why = vision::flagNames(flags & ~vision::flagBit(vision::TrackFlag::Predicted));
+      return "absent (" + (why.empty() ? std::string("no measurement") : why) + ")";
+    }
+    std::snprintf(b, sizeof b, "%sjaw %.0f deg spread %s", o.imageOnly ? "image-only " : "", jawDeg,
                   o.jawSpread ? std::to_string(*o.jawSpread).substr(0, 5).c_str() : "-");
     return std::string(b);
   };
@@ -132,8 +139,9 @@ std::string describeMiss(const ObservedGesture& s, ToolGesture got) {
   std::snprintf(b, sizeof b, "%s -> %s: grasper %s; scissors %s; crossing %.1f / %.1f mm, %.0f deg",
                 std::string(interaction::toolGestureName(s.truth)).c_str(),
                 std::string(interaction::toolGestureName(got)).c_str(),
-                tool(s.grasper, s.grasperJawDeg).c_str(), tool(s.scissors, s.scissorsJawDeg).c_str(),
-                p.alongGrasper, p.alongScissors, p.angleDeg);
+                tool(s.grasper, s.grasperJawDeg, s.grasperFlags).c_str(),
+                tool(s.scissors, s.scissorsJawDeg, s.scissorsFlags).c_str(), p.alongGrasper, p.alongScissors,
+                p.angleDeg);
   return b;
 }
 
@@ -152,6 +160,27 @@ double GestureReport::recognitionPct(ToolGesture g) const {
   int n = 0;
   for (int c : row) n += c;
   return n ? 100.0 * row[static_cast<std::size_t>(g)] / n : 0.0;
+}
+
+interaction::ToolObservation classifierView(const interaction::ToolObservation& tracked,
+                                            const std::optional<interaction::ToolObservation>& image,
+                                            double alongScale) {
+  if (tracked.present || !image) return tracked;
+  interaction::ToolObservation o = *image;
+  o.pxPerMm *= alongScale;
+  return o;
+}
+
+double fitAlongScale(const std::vector<ObservedGesture>& samples, double fallback) {
+  std::vector<double> ratios;
+  for (const ObservedGesture& s : samples)
+    for (const auto& [tracked, image] :
+         {std::pair{s.grasper, s.grasperImage}, std::pair{s.scissors, s.scissorsImage}})
+      if (tracked.present && image && image->pxPerMm > 0) ratios.push_back(tracked.pxPerMm / image->pxPerMm);
+  if (ratios.empty()) return fallback;
+  std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2),
+                   ratios.end());
+  return ratios[ratios.size() / 2];
 }
 
 Result<std::vector<ObservedGesture>> observeGestures(const gfx::Context& ctx,
@@ -182,6 +211,10 @@ Result<std::vector<ObservedGesture>> observeGestures(const gfx::Context& ctx,
     g.scissors = (*observed)[i].scissors;
     g.grasperJawDeg = poses[i].grasper.jawDeg;
     g.scissorsJawDeg = poses[i].scissors.jawDeg;
+    g.grasperImage = (*observed)[i].grasperImage;
+    g.scissorsImage = (*observed)[i].scissorsImage;
+    g.grasperFlags = (*observed)[i].grasperState.flags;
+    g.scissorsFlags = (*observed)[i].scissorsState.flags;
     out.push_back(g);
   }
   return out;
@@ -217,10 +250,15 @@ Result<GestureReport> runGestureExperiment(const gfx::Context& ctx, const Gestur
   interaction::ToolGestureParams params = options.classifier;
   params.openJawSpread = interaction::fitJawThreshold(closed, open, params.openJawSpread);
   report.jawThreshold = params.openJawSpread;
+  report.alongScale = fitAlongScale(*train, 1.0);
   auto test =
       observeGestures(ctx, drawSet(options.testSeed, options.testPerGesture), options, options.testSeed);
   if (!test) return makeError(test.message());
-  for (const ObservedGesture& s : *test) {
+  for (ObservedGesture s : *test) {
+    report.imageOnlyTools +=
+        (!s.grasper.present && s.grasperImage) + (!s.scissors.present && s.scissorsImage);
+    s.grasper = classifierView(s.grasper, s.grasperImage, report.alongScale);
+    s.scissors = classifierView(s.scissors, s.scissorsImage, report.alongScale);
     const ToolGesture got = interaction::classifyToolGesture(s.grasper, s.scissors, params);
     ++report.confusion[static_cast<std::size_t>(s.truth)][static_cast<std::size_t>(got)];
     if (got != s.truth) report.misses.push_back(describeMiss(s, got));
@@ -249,7 +287,9 @@ Result<GestureReport> runGestureExperiment(const gfx::Context& ctx, const Gestur
   } noScans;
   auto mode = std::make_unique<interaction::GestureMode>(menu, fov, noScans);
   for (std::size_t i = 0; i < observed->size(); ++i) {
-    const Observed& ob = (*observed)[i];
+    Observed ob = (*observed)[i];
+    ob.grasper = classifierView(ob.grasper, ob.grasperImage, report.alongScale);
+    ob.scissors = classifierView(ob.scissors, ob.scissorsImage, report.alongScale);
     if (interaction::classifyToolGesture(ob.grasper, ob.scissors, params) == ToolGesture::Cross)
       ++report.ordinaryCrossFrames;
     interaction::FrameInput in;
@@ -280,8 +320,10 @@ std::string formatGestureReport(const GestureReport& r) {
       r.options.width, r.options.height, r.options.noiseSigma, r.options.trainSeed, r.options.trainPerGesture,
       r.options.testSeed, r.options.testPerGesture);
   os << line;
-  std::snprintf(line, sizeof line, "jaw spread threshold fitted on training: %.3f breadths\n\n",
-                r.jawThreshold);
+  std::snprintf(line, sizeof line,
+                "fitted on training: jaw spread threshold %.3f breadths, image-only along-shaft scale %.3f\n"
+                "held-out tools seen from their strip blob alone (tracker refused them): %d\n\n",
+                r.jawThreshold, r.alongScale, r.imageOnlyTools);
   os << line << "Confusion matrix (rows: true gesture, columns: recognised)\n";
   std::snprintf(line, sizeof line, "%-16s", "");
   os << line;

@@ -9,7 +9,13 @@ namespace {
 
 constexpr double kStepPx = 0.5;  // sampling step along a cross-section
 
-// HSV saturation and value (0-1) of the nearest pixel; false outside the image.
+bool inside(const cv::Mat& bgr, const Eigen::Vector2d& p) {
+  return p.x() >= 0 && p.y() >= 0 && p.x() <= bgr.cols - 1 && p.y() <= bgr.rows - 1;
+}
+
+}  // namespace
+
+// HSV saturation and value (0-1) of the nearest pixel.
 bool steelAt(const cv::Mat& bgr, const Eigen::Vector2d& p, const JawSpreadParams& params) {
   const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
   if (x < 0 || y < 0 || x >= bgr.cols || y >= bgr.rows) return false;
@@ -20,9 +26,7 @@ bool steelAt(const cv::Mat& bgr, const Eigen::Vector2d& p, const JawSpreadParams
   return value >= params.minValue && saturation <= params.maxSaturation;
 }
 
-bool inside(const cv::Mat& bgr, const Eigen::Vector2d& p) {
-  return p.x() >= 0 && p.y() >= 0 && p.x() <= bgr.cols - 1 && p.y() <= bgr.rows - 1;
-}
+namespace {
 
 // Reach (px) of steel from `centre` along `dir`, ended by a gap longer than maxGapPx.
 double reach(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen::Vector2d& dir, double maxPx,

@@ -48,6 +48,9 @@ struct ToolObservation {
   Eigen::Vector2d shaftDirPx{0, 0};  // unit image direction from the tip towards the entry
   double pxPerMm = 0;  // image length of 1 mm of shaft over the jaws, ahead of the tip (> 0 when present)
   std::optional<double> jawSpread;  // jaw extent across the shaft / breadth (vision::measureJawSpread)
+  // Seen in the image (strip blob and grey shaft) without the tracker's 3-D measurement:
+  // pxPerMm is then an estimate from the shaft's breadth, not its tracked axis.
+  bool imageOnly = false;
 };
 
 // Where the two shafts' image lines cross, in mm along each tool's shaft from

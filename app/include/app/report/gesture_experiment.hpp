@@ -14,6 +14,7 @@
 //    classifier and, as FrameInput, to GestureMode's cross hold.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -81,8 +82,22 @@ std::vector<vision::ToolSpec> gestureTools();
 struct ObservedGesture {
   interaction::ToolGesture truth = interaction::ToolGesture::None;
   interaction::ToolObservation grasper, scissors;
-  double grasperJawDeg = 0, scissorsJawDeg = 0;  // truth, for the jaw threshold fit
+  double grasperJawDeg = 0, scissorsJawDeg = 0;       // truth, for the jaw threshold fit
+  std::uint32_t grasperFlags = 0, scissorsFlags = 0;  // the tracker's doubts (vision::TrackFlag) when absent
+  // Each tool from its strip blob alone (observeStripBlob; pxPerMm the across-shaft scale),
+  // whether or not the tracker measured it: the stand-in where it did not.
+  std::optional<interaction::ToolObservation> grasperImage, scissorsImage;
 };
+
+// What the classifier sees of one tool: the tracked observation, else the image-only one
+// with its scale times `alongScale` (learned: fitAlongScale), else absent.
+interaction::ToolObservation classifierView(const interaction::ToolObservation& tracked,
+                                            const std::optional<interaction::ToolObservation>& image,
+                                            double alongScale);
+
+// The median ratio of the tracked along-shaft scale to the image-only across-shaft one over
+// the tools both observe; `fallback` when none.
+double fitAlongScale(const std::vector<ObservedGesture>& samples, double fallback);
 
 // Render, track and measure every pose (scene seed `seed`).
 Result<std::vector<ObservedGesture>> observeGestures(const gfx::Context& ctx,
@@ -96,6 +111,8 @@ using ConfusionMatrix =
 struct GestureReport {
   GestureExperimentOptions options;
   double jawThreshold = 0;      // fitted on the training set
+  double alongScale = 0;        // fitted on the training set (fitAlongScale)
+  int imageOnlyTools = 0;       // held-out tools the classifier saw from their strip blob alone
   ConfusionMatrix confusion{};  // [truth][recognised], held-out set
   int ordinaryFrames = 0;       // classified frames of the ordinary-motion script
   double ordinaryS = 0;

@@ -26,6 +26,10 @@ struct JawSpreadParams {
   int minSections = 2;           // fewer cross-sections inside the image: no measurement
 };
 
+// Whether the nearest pixel to `p` is steel (grey and not dark) by `params`' colour test;
+// false outside the image.
+bool steelAt(const cv::Mat& bgr, const Eigen::Vector2d& p, const JawSpreadParams& params);
+
 // The largest spread (both sides' reach / breadth) over the cross-sections, or
 // nothing when too few lie inside the image or the inputs are degenerate.
 // `bgr` CV_8UC3; `shaftDirPx` unit, from the tip towards the entry.
