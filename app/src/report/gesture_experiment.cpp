@@ -236,21 +236,32 @@ Result<GestureReport> runGestureExperiment(const gfx::Context& ctx, const Gestur
     }
     return poses;
   };
-  // Training: the jaw spreads of lone tools, split by their true opening.
+  // Training: the along-shaft scale of image-only tools; the jaw spreads of lone tools, split
+  // by their true opening; the mean crossing positions of triangles and double triangles.
   auto train =
       observeGestures(ctx, drawSet(options.trainSeed, options.trainPerGesture), options, options.trainSeed);
   if (!train) return makeError(train.message());
-  std::vector<double> closed, open;
-  for (const ObservedGesture& s : *train)
-    for (const auto& [ob, jaw] :
-         {std::pair{s.grasper, s.grasperJawDeg}, std::pair{s.scissors, s.scissorsJawDeg}}) {
-      if (!ob.present || !ob.jawSpread) continue;
-      (jaw >= ranges.openJawMinDeg ? open : closed).push_back(*ob.jawSpread);
-    }
-  interaction::ToolGestureParams params = options.classifier;
-  params.openJawSpread = interaction::fitJawThreshold(closed, open, params.openJawSpread);
-  report.jawThreshold = params.openJawSpread;
   report.alongScale = fitAlongScale(*train, 1.0);
+  std::vector<double> closed, open, triangles, doubleTriangles;
+  for (const ObservedGesture& s : *train) {
+    const interaction::ToolObservation g = classifierView(s.grasper, s.grasperImage, report.alongScale),
+                                       sc = classifierView(s.scissors, s.scissorsImage, report.alongScale);
+    if (s.truth == ToolGesture::Triangle || s.truth == ToolGesture::DoubleTriangle) {
+      const interaction::ShaftPair pair = interaction::shaftPair(g, sc);
+      if (g.present && sc.present && pair.crossing)
+        (s.truth == ToolGesture::Triangle ? triangles : doubleTriangles)
+            .push_back(interaction::meanAlongMm(pair));
+    }
+    if (g.present == sc.present) continue;  // the spread names only a lone tool's gesture
+    const auto& [ob, jaw] = g.present ? std::pair{g, s.grasperJawDeg} : std::pair{sc, s.scissorsJawDeg};
+    if (ob.jawSpread) (jaw >= ranges.openJawMinDeg ? open : closed).push_back(*ob.jawSpread);
+  }
+  interaction::ToolGestureParams params = options.classifier;
+  params.openJawSpread = interaction::fitThreshold(closed, open, params.openJawSpread);
+  params.doubleTriangleAheadMm =
+      interaction::fitThreshold(triangles, doubleTriangles, params.doubleTriangleAheadMm);
+  report.jawThreshold = params.openJawSpread;
+  report.triangleSplitMm = params.doubleTriangleAheadMm;
   auto test =
       observeGestures(ctx, drawSet(options.testSeed, options.testPerGesture), options, options.testSeed);
   if (!test) return makeError(test.message());
@@ -321,9 +332,10 @@ std::string formatGestureReport(const GestureReport& r) {
       r.options.testSeed, r.options.testPerGesture);
   os << line;
   std::snprintf(line, sizeof line,
-                "fitted on training: jaw spread threshold %.3f breadths, image-only along-shaft scale %.3f\n"
+                "fitted on training: jaw spread threshold %.3f breadths, image-only along-shaft scale %.3f,\n"
+                "  triangle / double triangle split at a mean crossing %.1f mm\n"
                 "held-out tools seen from their strip blob alone (tracker refused them): %d\n\n",
-                r.jawThreshold, r.alongScale, r.imageOnlyTools);
+                r.jawThreshold, r.alongScale, r.triangleSplitMm, r.imageOnlyTools);
   os << line << "Confusion matrix (rows: true gesture, columns: recognised)\n";
   std::snprintf(line, sizeof line, "%-16s", "");
   os << line;

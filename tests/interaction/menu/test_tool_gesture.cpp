@@ -37,7 +37,8 @@ TEST(ToolGesture, ShaftPairIsWhereTheLinesCrossInMmAlongEachTool) {
 }
 
 TEST(ToolGesture, TheCrossingsPlaceAlongTheShaftsNamesThePairGesture) {
-  const ToolGestureParams p;  // cross >= 8 mm behind; double triangle -10.3..8; triangle -17..-10.3
+  const ToolGestureParams
+      p;  // cross >= 8 mm behind both; both in -17..8: mean >= -10.3 double triangle, else triangle
   const auto classify = [&p](double g, double s) {
     const auto [a, b] = meetingAtOrigin(g, s);
     return classifyToolGesture(a, b, p);
@@ -49,7 +50,10 @@ TEST(ToolGesture, TheCrossingsPlaceAlongTheShaftsNamesThePairGesture) {
   EXPECT_EQ(classify(-13, -14), ToolGesture::Triangle);
   EXPECT_EQ(classify(-25, -25), ToolGesture::None);  // the lines meet far ahead of both tips
   EXPECT_EQ(classify(20, -13), ToolGesture::None);   // the two tools disagree
-  EXPECT_EQ(classify(-13, -6), ToolGesture::None);
+  // Both ahead: the mean decides. (-13 - 6) / 2 = -9.5 >= -10.3; (-8 - 13) / 2 = -10.5 < -10.3.
+  EXPECT_EQ(classify(-13, -6), ToolGesture::DoubleTriangle);
+  EXPECT_EQ(classify(-8, -13), ToolGesture::Triangle);
+  EXPECT_EQ(classify(-18, -8), ToolGesture::None);  // one crossing beyond the jaw ends
   // Too close to parallel: 20° < 25°.
   const ToolObservation g = tool({50, 0}, {-1, 0});
   const ToolObservation s =
@@ -75,11 +79,11 @@ TEST(ToolGesture, ALoneToolIsItsJawState) {
 }
 
 TEST(ToolGesture, TheJawThresholdIsFittedWhereTheTrainingSetSplits) {
-  EXPECT_DOUBLE_EQ(fitJawThreshold({0.6, 0.7, 0.8}, {1.2, 1.4}, 9), 1.0);
+  EXPECT_DOUBLE_EQ(fitThreshold({0.6, 0.7, 0.8}, {1.2, 1.4}, 9), 1.0);
   // Overlapping: sorted 0.6c 0.9c 1.0o 1.2o 1.3c 1.5o; between 0.9 and 1.0 one error (1.3).
-  EXPECT_DOUBLE_EQ(fitJawThreshold({0.6, 0.9, 1.3}, {1.0, 1.2, 1.5}, 9), 0.95);
-  EXPECT_DOUBLE_EQ(fitJawThreshold({}, {1.0}, 9), 9);
-  EXPECT_DOUBLE_EQ(fitJawThreshold({1.0}, {}, 9), 9);
+  EXPECT_DOUBLE_EQ(fitThreshold({0.6, 0.9, 1.3}, {1.0, 1.2, 1.5}, 9), 0.95);
+  EXPECT_DOUBLE_EQ(fitThreshold({}, {1.0}, 9), 9);
+  EXPECT_DOUBLE_EQ(fitThreshold({1.0}, {}, 9), 9);
 }
 
 TEST(ToolGesture, EveryGestureHasTableFourOnesName) {

@@ -4,8 +4,9 @@
 // strip centre ("tip"), the shaft's image direction and scale (px per mm of
 // shaft along it, from the tracked 3-D axis: lengths in mm hold at every depth
 // and tilt) and the measured jaw spread; per pair the shafts' crossing point,
-// where it lies along each shaft (mm), and the angle between them. One learned number, the jaw spread
-// separating open from closed, is fitted on a training set (fitJawThreshold).
+// where it lies along each shaft (mm), and the angle between them. Two learned numbers, the jaw
+// spread separating open from closed and the crossing position separating the triangle from the
+// double triangle, are fitted on a training set (fitThreshold).
 //
 // The gestures (thesis fig. 4.2, as this module defines them):
 //  - open / closed graspers, open / closed scissors: that tool alone in view,
@@ -70,24 +71,29 @@ struct ToolGestureParams {
   double minPairAngleDeg = 25;
   // Cross: the crossing at least this far behind both strips (the tips reach past it).
   double crossMinBehindMm = 8;
-  // Double triangle: the crossing from this far ahead of both strips (over the jaws: a
-  // 10 mm jaw hinges 3 mm ahead of the strip centre) up to crossMinBehindMm.
-  double doubleTriangleAheadMm = -10.3;
-  // Triangle: the crossing beyond doubleTriangleAheadMm but not further ahead than this:
-  // the two jaw ends (13 mm ahead of each strip centre) meet.
+  // Triangle and double triangle: the crossing ahead of crossMinBehindMm but not further ahead
+  // than this on either shaft (the jaw ends, 13 mm ahead of each strip centre, meet).
   double triangleMaxAheadMm = -17;
-  // Jaw spread above which the jaws count as open; fitJawThreshold replaces it.
+  // Between those, the mean of the two crossing positions splits the double triangle (the
+  // jaws cross each other: a 10 mm jaw hinges 3 mm ahead of the strip centre) from the
+  // triangle (the jaw ends meet). The mean, as a strip partly hidden by the other tool's
+  // jaws reads one position too far ahead. fitThreshold replaces it (training set).
+  double doubleTriangleAheadMm = -10.3;
+  // Jaw spread above which a lone tool's jaws count as open; fitThreshold replaces it.
   double openJawSpread = 1.1;
 };
+
+// The mean of the crossing's two positions along the shafts, mm (the triangle split).
+double meanAlongMm(const ShaftPair& pair);
 
 // The gesture of one frame from the grasper's and the scissors' observations.
 ToolGesture classifyToolGesture(const ToolObservation& grasper, const ToolObservation& scissors,
                                 const ToolGestureParams& params);
 
-// The open/closed threshold on jaw spread fitted on a training set: the midpoint
-// between two neighbouring sorted spreads with the fewest training errors (ties:
-// the widest gap). Either input empty: `fallback`.
-double fitJawThreshold(const std::vector<double>& closedSpreads, const std::vector<double>& openSpreads,
-                       double fallback);
+// A threshold fitted on a training set (the jaw spread between closed and open jaws,
+// the mean crossing position between triangle and double triangle): the midpoint
+// between two neighbouring sorted values with the fewest training errors (ties: the
+// widest gap), `below` meant to lie under it, `above` over it. Either empty: `fallback`.
+double fitThreshold(const std::vector<double>& below, const std::vector<double>& above, double fallback);
 
 }  // namespace ts::interaction

@@ -7,7 +7,8 @@
 //    FOV, in-plane rotation, shaft tilt, jaw opening, small jitters) from a seed;
 //  - every pose is rendered (tissue, noise), tracked by the real ToolTracker
 //    (stills: each frame on its own) and its jaw spread measured in the image;
-//  - the training set (trainSeed) fits the open/closed jaw threshold; the held-out
+//  - the training set (trainSeed) fits the open/closed jaw threshold (lone tools), the
+//    triangle / double triangle split and the image-only scale; the held-out
 //    set (testSeed, another seed) gives the confusion matrix;
 //  - the ordinary-motion script (two tools from fixed trocars wandering over the
 //    FOV, jaws opening and closing) is sampled at ordinarySampleHz and fed to the
@@ -112,6 +113,7 @@ struct GestureReport {
   GestureExperimentOptions options;
   double jawThreshold = 0;      // fitted on the training set
   double alongScale = 0;        // fitted on the training set (fitAlongScale)
+  double triangleSplitMm = 0;   // fitted on the training set (ToolGestureParams::doubleTriangleAheadMm)
   int imageOnlyTools = 0;       // held-out tools the classifier saw from their strip blob alone
   ConfusionMatrix confusion{};  // [truth][recognised], held-out set
   int ordinaryFrames = 0;       // classified frames of the ordinary-motion script

@@ -75,26 +75,26 @@ ToolGesture classifyToolGesture(const ToolObservation& grasper, const ToolObserv
   if (!g) return ToolGesture::None;
   const ShaftPair pair = shaftPair(grasper, scissors);
   if (!pair.crossing || pair.angleDeg < params.minPairAngleDeg) return ToolGesture::None;
-  // The band both crossing positions fall in; the two must agree.
-  const auto band = [&params](double along) {
-    if (along >= params.crossMinBehindMm) return ToolGesture::Cross;
-    if (along >= params.doubleTriangleAheadMm) return ToolGesture::DoubleTriangle;
-    if (along >= params.triangleMaxAheadMm) return ToolGesture::Triangle;
-    return ToolGesture::None;
+  const auto ahead = [&params](double along) {
+    return along < params.crossMinBehindMm && along >= params.triangleMaxAheadMm;
   };
-  const ToolGesture bg = band(pair.alongGrasper);
-  return bg == band(pair.alongScissors) ? bg : ToolGesture::None;
+  if (pair.alongGrasper >= params.crossMinBehindMm && pair.alongScissors >= params.crossMinBehindMm)
+    return ToolGesture::Cross;
+  if (!ahead(pair.alongGrasper) || !ahead(pair.alongScissors)) return ToolGesture::None;
+  return meanAlongMm(pair) >= params.doubleTriangleAheadMm ? ToolGesture::DoubleTriangle
+                                                           : ToolGesture::Triangle;
 }
 
-double fitJawThreshold(const std::vector<double>& closedSpreads, const std::vector<double>& openSpreads,
-                       double fallback) {
-  if (closedSpreads.empty() || openSpreads.empty()) return fallback;
-  std::vector<std::pair<double, bool>> v;  // spread, open
-  for (double c : closedSpreads) v.emplace_back(c, false);
-  for (double o : openSpreads) v.emplace_back(o, true);
+double meanAlongMm(const ShaftPair& pair) { return 0.5 * (pair.alongGrasper + pair.alongScissors); }
+
+double fitThreshold(const std::vector<double>& below, const std::vector<double>& above, double fallback) {
+  if (below.empty() || above.empty()) return fallback;
+  std::vector<std::pair<double, bool>> v;  // value, meant above
+  for (double c : below) v.emplace_back(c, false);
+  for (double o : above) v.emplace_back(o, true);
   std::sort(v.begin(), v.end());
-  // Threshold between v[i-1] and v[i]: errors = open at or below + closed above.
-  std::size_t openBelow = 0, closedAbove = closedSpreads.size();
+  // Threshold between v[i-1] and v[i]: errors = "above" ones at or below + "below" ones above.
+  std::size_t openBelow = 0, closedAbove = below.size();
   std::size_t bestErrors = v.size() + 1;
   double best = fallback, bestGap = -1;
   for (std::size_t i = 1; i < v.size(); ++i) {
