@@ -21,7 +21,8 @@ struct JawSpreadParams {
   int sections = 6;
   double reachBreadths = 2.5;    // the farthest from the axis a blade is looked for
   double maxGapBreadths = 0.45;  // non-steel run that ends a side (the gap between open blades is shorter)
-  double maxSaturation = 0.22;   // steel is grey: HSV saturation at most this
+  double maxSaturation = 0.12;   // steel is grey: HSV saturation at most this (the pale rim of fat beside a
+                                 // jaw lies between 0.12 and 0.22)
   double minValue = 0.12;        // and not the dark border outside the FOV (HSV value 0-1)
   int minSections = 2;           // fewer cross-sections inside the image: no measurement
 };
