@@ -6,10 +6,12 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <tuple>
 
 #include "app/report/gesture_experiment.hpp"
+#include "app/report/strip_blob_observation.hpp"
 #include "app/sim/simulator.hpp"
 #include "vulkan_fixture.hpp"
 
@@ -66,6 +68,40 @@ TEST(GesturePoses, TheMeetingPointLiesWhereEachGestureSays) {
   }
 }
 
+// A drawn tool (tissue red, a grey shaft 14 px broad from the tip at (160, 120) towards 30°,
+// closed jaws 10 px broad and 25 px long ahead of it, a blue strip 5 px along the shaft):
+// the image-only observation finds the tip, the shaft's way and direction, the across
+// scale (strip length / 5 mm) and closed jaws (spread = 10 / 14 by the blob's length).
+TEST(StripBlobObservation, ATrackerlessToolIsSeenFromItsStripAndShaft) {
+  const camera::CameraModel cam = camera320();
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(60, 60, 170));
+  const cv::Point2d tip(160, 120), d(std::cos(30 * CV_PI / 180), std::sin(30 * CV_PI / 180)), n(-d.y, d.x);
+  const auto band = [&](double from, double to, double halfWidth, cv::Scalar colour) {
+    const auto pt = [&](double a, double c) {
+      const cv::Point2d p = tip + a * d + c * n;
+      return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    };
+    const std::vector<cv::Point> quad{pt(from, -halfWidth), pt(to, -halfWidth), pt(to, halfWidth),
+                                      pt(from, halfWidth)};
+    cv::fillConvexPoly(img, quad, colour, cv::LINE_8);
+  };
+  band(-5, 150, 7, cv::Scalar(150, 150, 150));  // the shaft and the housing
+  band(-30, -5, 5, cv::Scalar(140, 140, 140));  // closed jaws
+  band(-2.5, 2.5, 7, cv::Scalar(255, 80, 30));  // the strip (hue 227°)
+  const auto o = observeStripBlob(img, gestureTools()[0], cam, vision::JawSpreadParams{});
+  ASSERT_TRUE(o.has_value());
+  EXPECT_TRUE(o->present);
+  EXPECT_TRUE(o->imageOnly);
+  EXPECT_NEAR(o->tipPx.x(), 160, 1.0);
+  EXPECT_NEAR(o->tipPx.y(), 120, 1.0);
+  EXPECT_GT(o->shaftDirPx.dot(Eigen::Vector2d(d.x, d.y)), std::cos(2 * CV_PI / 180));
+  EXPECT_NEAR(o->pxPerMm, 14.0 / 5.0, 0.4);
+  ASSERT_TRUE(o->jawSpread.has_value());
+  EXPECT_LT(*o->jawSpread, 0.9);
+  // No strip of the scissors' colour: nothing.
+  EXPECT_FALSE(observeStripBlob(img, gestureTools()[1], cam, vision::JawSpreadParams{}).has_value());
+}
+
 GestureExperimentOptions smallSet() {
   GestureExperimentOptions o = GestureExperimentOptions::quick();
   o.trainPerGesture = 6;
@@ -82,18 +118,16 @@ TEST_F(GestureReportTest, SmallHeldOutSetIsRecognised) {
     int n = 0;
     for (int c : r->confusion[static_cast<std::size_t>(g)]) n += c;
     EXPECT_EQ(n, smallSet().testPerGesture) << interaction::toolGestureName(g);
-    // The double triangle's target is not reached (DISABLED_FullHeldOutSetReachesEveryTarget).
-    if (g == ToolGesture::DoubleTriangle) continue;
     EXPECT_GE(r->recognitionPct(g), kTargetRecognitionPct) << interaction::toolGestureName(g);
   }
   EXPECT_EQ(r->ordinaryCrossActivations, 0);
   EXPECT_EQ(r->ordinaryCrossFrames, 0);
 }
 
-// The full report's sets (`toolsight report gestures`, minutes of rendering): every
-// gesture >= 95 % and no cross during 10 minutes of ordinary motion. Disabled: open
-// graspers, closed scissors and cross reach 93.3 %, the double triangle 80 %
-// (docs/MENUS.md "Gestures" has the figures); the ordinary-motion target is reached.
+// The full report's sets (`toolsight report gestures`): every gesture >= 95 % and no
+// cross during 10 minutes of ordinary motion. Disabled for its length (about 1600
+// renders, minutes of CPU: beyond the suite's budget); docs/MENUS.md "Gestures" has
+// its figures, SmallHeldOutSetIsRecognised asserts the same targets on a small set.
 TEST_F(GestureReportTest, DISABLED_FullHeldOutSetReachesEveryTarget) {
   auto r = runGestureExperiment(ctx(), GestureExperimentOptions{});
   ASSERT_TRUE(r) << r.message();

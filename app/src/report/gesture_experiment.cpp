@@ -9,10 +9,10 @@
 
 #include "app/interaction/gesture_mode.hpp"
 #include "app/report/ordinary_motion.hpp"
+#include "app/report/strip_blob_observation.hpp"
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
 #include "core/progress.hpp"
-#include "strip_blob_observation.hpp"
 
 namespace ts::report {
 

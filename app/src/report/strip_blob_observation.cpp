@@ -1,4 +1,4 @@
-#include "strip_blob_observation.hpp"
+#include "app/report/strip_blob_observation.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
