@@ -15,6 +15,8 @@ add_library(toolsight_engine STATIC
   src/pipelines.cpp
   src/video_layer.cpp
   src/volume_layer.cpp
+  src/volume_prepare.cpp
+  src/volume_stream.cpp
   src/transfer_function.cpp
   src/renderer.cpp
   src/image_io.cpp)

@@ -5,13 +5,14 @@
 #include <vulkan/vulkan_raii.hpp>
 
 #include "engine/context.hpp"
+#include "engine/volume.hpp"
 
 namespace ts::gfx {
 
 inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
 // Voxels per block edge of a volume's min/max grid for empty-space skipping (16 beat 8, 12
 // and 32 on the phantom CT); the shader gets it as a specialization constant.
-inline constexpr int kVolumeBlock = 16;
+inline constexpr int kVolumeBlock = VolumeBlocks::kBlockEdge;
 inline constexpr vk::Format kVolumeHalfFormat =
     vk::Format::eR16G16B16A16Sfloat;  // half-resolution volume march
 

@@ -135,6 +135,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTar
                                  .pImageInfo = &img}};
       ctx.device().updateDescriptorSets(writes, {});
       if (auto st = createSlotBuffers(ctx, target, *slot); !st) return st.error();
+      slot->slabCopies.reserve(kMaxSlabCopies);
       r->slots_.push_back(std::move(slot));
     }
     const vk::DescriptorImageInfo img{*sh.linear, *sh.dummy.view, vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -307,6 +308,7 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   const auto& pl = *pipelines_;
   const vk::Extent2D ext = target_.extent();
   cb.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+  recordVolumeSlabs(slot);
 
   const bool directVideo = frame.video != nullptr && slot.videoUploadPending && slot.videoDirect;
   if (slot.videoUploadPending && !slot.videoDirect) {
@@ -505,6 +507,7 @@ Status Renderer::submitFrame(FrameContent& frame, bool readback, bool* rendered,
     if (!acquired->has_value()) return {};  // minimised or swapchain recreated: no frame this time
     const TargetImage image = **acquired;
 
+    stageVolumeSlabs(slot);  // before prepareSlot: a volume whose last slab this frame copies is drawn
     if (auto st = prepareSlot(slot, frame); !st) return st;
     if (readback) {
       const vk::Extent2D ext = target_.extent();

@@ -35,6 +35,16 @@ struct FrameSlot {
   };
   std::vector<VolumeHalf> volumeHalf;
   vk::Extent2D volumeHalfExtent{};
+  // Slabs of streamed volume uploads (Renderer::beginVolumeUpload): staged in this slot's memory,
+  // copied by this slot's command buffer before its passes.
+  struct SlabCopy {
+    vk::Image image;
+    vk::BufferImageCopy region;
+    bool first = false;  // the image's first slab: it leaves the undefined layout
+    bool last = false;   // its last slab: it becomes readable by the fragment shaders
+  };
+  GpuBuffer volumeStaging;
+  std::vector<SlabCopy> slabCopies;  // this frame's; capacity kMaxSlabCopies, reserved with the slot
   GpuBuffer readback;
   vk::Format readbackFormat = vk::Format::eUndefined;
   vk::Extent2D readbackExtent{};
@@ -57,7 +67,21 @@ struct Renderer::VolumeGpu {
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet set{nullptr};
   float valueScale = 1.0f, valueOffset = 0.0f;
+  bool ready = false;  // every voxel and block copied (or their last copies recorded before the draw)
 };
+
+// A volume on its way up in slabs: the voxels, then the block grid, from the next row to copy.
+struct Renderer::VolumeStream {
+  VolumeHandle volume = 0;
+  PreparedVolume source;
+  std::uint64_t slabBytes = 0;
+  int part = 0;      // 0 the voxels, 1 the block grid
+  int z = 0, y = 0;  // the part's next row
+};
+
+// Copies one frame records for the streamed uploads at most (a partial slice, whole slices, the
+// rest of a slice; then the block grid): bounds the frame's work whatever the budget.
+inline constexpr std::size_t kMaxSlabCopies = 8;
 
 struct Renderer::TransferGpu {
   GpuImage table;  // RGBA32F 1D: straight colour and opacity

@@ -2,29 +2,42 @@
 // ray-marched inside an oriented box (shaders/volume.frag).
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 #include "engine/renderer.hpp"
 #include "renderer_internal.hpp"
 
 namespace ts::gfx {
-namespace {
-constexpr int kBlock = kVolumeBlock;  // voxels per block edge of the empty-space grid
-}
 
 Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {
-  if (v.nx <= 0 || v.ny <= 0 || v.nz <= 0) return makeError("volume: dimensions must be positive");
-  const std::uint64_t count =
-      static_cast<std::uint64_t>(v.nx) * static_cast<std::uint64_t>(v.ny) * static_cast<std::uint64_t>(v.nz);
-  if (count * 2 > (std::uint64_t{2} << 30)) return makeError("volume: larger than 2 GiB");
-  if (v.voxels.size() != count) {
-    return makeError("volume: " + std::to_string(v.voxels.size()) + " voxels given, " + std::to_string(v.nx) +
-                     "x" + std::to_string(v.ny) + "x" + std::to_string(v.nz) + " needs " +
-                     std::to_string(count));
-  }
+  if (auto st = checkVolume(v); !st) return st.error();
+  return addVolume(v, volumeBlocks(v));
+}
+
+Result<VolumeHandle> Renderer::addVolume(const PreparedVolume& v) { return addVolume(v.data, v.blocks); }
+
+Result<VolumeHandle> Renderer::addVolume(const VolumeData& v, const VolumeBlocks& blocks) {
+  auto gpu = createVolume(v, blocks);
+  if (!gpu) return gpu.error();
+  VolumeGpu& g = **gpu;
+  if (auto st = uploadImage(ctx_, g.voxels, v.voxels.data(), v.voxels.size() * 2); !st) return st.error();
+  if (auto st = uploadImage(ctx_, g.blocks, blocks.values.data(), blocks.values.size() * 2); !st)
+    return st.error();
+  g.ready = true;
+  countUpload();
+  volumes_.push_back(std::move(gpu).value());
+  return static_cast<VolumeHandle>(volumes_.size() - 1);
+}
+
+Result<std::unique_ptr<Renderer::VolumeGpu>> Renderer::createVolume(const VolumeData& v,
+                                                                    const VolumeBlocks& blocks) {
+  if (auto st = checkVolume(v); !st) return st.error();
   const auto limit = ctx_.physicalDevice().getProperties().limits.maxImageDimension3D;
   if (static_cast<std::uint32_t>(std::max({v.nx, v.ny, v.nz})) > limit) {
     return makeError("volume: a dimension exceeds the device's 3D texture limit of " + std::to_string(limit));
   }
+  if (blocks.values.size() != static_cast<std::size_t>(blocks.nx) * blocks.ny * blocks.nz * 2)
+    return makeError("volume: the block grid does not match its size");
   auto gpu = std::make_unique<VolumeGpu>();
   gpu->valueScale = v.valueScale * 65535.0f;  // texture returns stored/65535
   gpu->valueOffset = v.valueOffset;
@@ -34,35 +47,13 @@ Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {
       vk::Format::eR16Unorm, vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst);
   if (!img) return img.error();
   gpu->voxels = std::move(img).value();
-  if (auto st = uploadImage(ctx_, gpu->voxels, v.voxels.data(), v.voxels.size() * 2); !st) return st.error();
-
-  // Min/max per block, including a one-voxel apron so trilinear samples near block faces are covered.
-  const int bx = (v.nx + kBlock - 1) / kBlock, by = (v.ny + kBlock - 1) / kBlock,
-            bz = (v.nz + kBlock - 1) / kBlock;
-  std::vector<std::uint16_t> mm(static_cast<std::size_t>(bx) * by * bz * 2);
-  for (int k = 0; k < bz; ++k)
-    for (int j = 0; j < by; ++j)
-      for (int i = 0; i < bx; ++i) {
-        std::uint16_t lo = 65535, hi = 0;
-        for (int z = std::max(0, k * kBlock - 1); z < std::min(v.nz, (k + 1) * kBlock + 1); ++z)
-          for (int y = std::max(0, j * kBlock - 1); y < std::min(v.ny, (j + 1) * kBlock + 1); ++y) {
-            const std::uint16_t* row = v.voxels.data() + (static_cast<std::size_t>(z) * v.ny + y) * v.nx;
-            for (int x = std::max(0, i * kBlock - 1); x < std::min(v.nx, (i + 1) * kBlock + 1); ++x) {
-              lo = std::min(lo, row[x]);
-              hi = std::max(hi, row[x]);
-            }
-          }
-        const std::size_t at = ((static_cast<std::size_t>(k) * by + j) * bx + i) * 2;
-        mm[at] = lo;
-        mm[at + 1] = hi;
-      }
-  auto blocks = GpuImage::create3D(
-      ctx_, {static_cast<std::uint32_t>(bx), static_cast<std::uint32_t>(by), static_cast<std::uint32_t>(bz)},
+  auto grid = GpuImage::create3D(
+      ctx_,
+      {static_cast<std::uint32_t>(blocks.nx), static_cast<std::uint32_t>(blocks.ny),
+       static_cast<std::uint32_t>(blocks.nz)},
       vk::Format::eR16G16Unorm, vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst);
-  if (!blocks) return blocks.error();
-  gpu->blocks = std::move(blocks).value();
-  if (auto st = uploadImage(ctx_, gpu->blocks, mm.data(), mm.size() * 2); !st) return st.error();
-
+  if (!grid) return grid.error();
+  gpu->blocks = std::move(grid).value();
   try {
     const vk::DescriptorPoolSize size{vk::DescriptorType::eCombinedImageSampler, 2};
     gpu->pool = vk::raii::DescriptorPool(
@@ -95,10 +86,10 @@ Result<VolumeHandle> Renderer::addVolume(const VolumeData& v) {
   } catch (const vk::SystemError& e) {
     return makeError(std::string("volume: ") + e.what());
   }
-  countUpload();
-  volumes_.push_back(std::move(gpu));
-  return static_cast<VolumeHandle>(volumes_.size() - 1);
+  return gpu;
 }
+
+bool Renderer::drawable(const VolumeDraw& d) const { return volumes_[d.volume]->ready; }
 
 namespace {
 
@@ -142,10 +133,12 @@ const Renderer::TransferGpu& Renderer::transferOf(const VolumeDraw& d) const {
 }
 
 Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& frame) {
-  const std::size_t needed = static_cast<std::size_t>(std::count_if(
-      frame.volumes.begin(), frame.volumes.end(), [](const VolumeDraw& d) { return d.halfResolution; }));
+  const std::size_t needed = static_cast<std::size_t>(
+      std::count_if(frame.volumes.begin(), frame.volumes.end(),
+                    [this](const VolumeDraw& d) { return d.halfResolution && drawable(d); }));
   try {
     for (const auto& d : frame.volumes) {
+      if (!drawable(d)) continue;
       const int mode = std::clamp(static_cast<int>(d.mode), 0, 2);
       if (d.halfResolution) {
         (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode);
@@ -209,7 +202,7 @@ void Renderer::recordVolumeHalf(FrameSlot& slot, const FrameContent& frame) {
   const vk::Extent2D ext = target_.extent(), half = slot.volumeHalfExtent;
   std::size_t next = 0;
   for (const auto& d : frame.volumes) {
-    if (!d.halfResolution) continue;
+    if (!d.halfResolution || !drawable(d)) continue;
     const VolumeGpu& v = *volumes_[d.volume];
     const TransferGpu& tf = transferOf(d);
     const FrameSlot::VolumeHalf& h = slot.volumeHalf[next++];
@@ -254,6 +247,7 @@ void Renderer::recordVolumes(const FrameSlot& slot, const FrameContent& frame) {
   const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
   std::size_t next = 0;
   for (const auto& d : frame.volumes) {
+    if (!drawable(d)) continue;
     const VolumeGpu& v = *volumes_[d.volume];  // handles checked in prepareSlot
     const TransferGpu& tf = transferOf(d);
     const VolumePush push = volumePush(d, v.valueScale, v.valueOffset, tf.transparentUpTo, camera_, ext,

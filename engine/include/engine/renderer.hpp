@@ -73,8 +73,16 @@ class Renderer {
 
   // Uploads a mesh once (warm-up); returns its handle.
   Result<MeshHandle> addMesh(const MeshData& mesh);
-  // Uploads a volume once (3D texture + min/max block grid); refuses > 2 GiB or beyond the device's 3D limit.
+  // Uploads a volume once (3D texture + min/max block grid) and waits for the copy: drawable at once.
+  // Refuses > 2 GiB or beyond the device's 3D limit.
   Result<VolumeHandle> addVolume(const VolumeData& volume);
+  Result<VolumeHandle> addVolume(const PreparedVolume& volume);
+  // Starts a streamed upload: creates the images now (an asked upload), then each frame rendered
+  // copies at most params.slabBytes of the volume, recorded into that frame's own command buffer
+  // ahead of its passes (no wait, no other submission). A VolumeDraw of it is skipped until
+  // volumeReady(handle), which turns true with the frame that records the last slab (and draws it).
+  Result<VolumeHandle> beginVolumeUpload(PreparedVolume volume, const VolumeUploadParams& params = {});
+  bool volumeReady(VolumeHandle volume) const;
   // Uploads a transfer function once (a small 1D texture) for VolumeDraw::transfer; refuses
   // fewer than kMinEntries or more than kMaxEntries entries, or a channel outside [0, 1].
   Result<TransferHandle> addTransferFunction(const TransferFunction& transfer);
@@ -104,6 +112,10 @@ class Renderer {
   Status uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct);
   Status ensureAtlas();
   Status ensureVolumeResources(FrameSlot& slot, const FrameContent& frame);
+  Result<VolumeHandle> addVolume(const VolumeData& volume, const VolumeBlocks& blocks);
+  bool drawable(const VolumeDraw& draw) const;
+  void stageVolumeSlabs(FrameSlot& slot);
+  void recordVolumeSlabs(const FrameSlot& slot);
   void recordVolumeHalf(FrameSlot& slot, const FrameContent& frame);
   void recordVolumes(const FrameSlot& slot, const FrameContent& frame);
   void record(FrameSlot& slot, const TargetImage& image, FrameContent& frame, bool readback);
@@ -125,6 +137,9 @@ class Renderer {
   std::vector<std::unique_ptr<MeshGpu>> meshes_;
   struct VolumeGpu;
   std::vector<std::unique_ptr<VolumeGpu>> volumes_;
+  Result<std::unique_ptr<VolumeGpu>> createVolume(const VolumeData& volume, const VolumeBlocks& blocks);
+  struct VolumeStream;
+  std::vector<VolumeStream> streams_;  // in the order asked: the first one streams first
   struct TransferGpu;
   Result<std::unique_ptr<TransferGpu>> uploadTransfer(const TransferFunction& transfer);
   std::vector<std::unique_ptr<TransferGpu>> transfers_;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/result.hpp"
 #include "engine/transfer_function.hpp"
 
 namespace ts::gfx {
@@ -17,6 +18,37 @@ struct VolumeData {
   std::vector<std::uint16_t> voxels;  // nx*ny*nz stored values
   float valueScale = 1.0f;            // value = stored * valueScale + valueOffset (the volume's units)
   float valueOffset = 0.0f;
+};
+
+// The coarse min/max grid of a volume: one cell per kBlockEdge³ voxels (the last ones partial),
+// each the lowest and highest stored value over the cell plus a one-voxel apron, so trilinear
+// samples near a cell's faces are covered. values: x fastest, then y, then z; min, max per cell.
+struct VolumeBlocks {
+  // Voxels per cell edge (the ray march's skipping step): 16 beat 8, 12 and 32 on the phantom CT.
+  static constexpr int kBlockEdge = 16;
+  int nx = 0, ny = 0, nz = 0;            // cells
+  std::vector<std::uint16_t> values;     // nx*ny*nz*2
+};
+
+// Checks a volume's size against its voxels and the 2 GiB limit.
+Status checkVolume(const VolumeData& volume);
+// The min/max grid of a checked volume.
+VolumeBlocks volumeBlocks(const VolumeData& volume);
+
+// A volume checked and summarised on the host, ready for its upload. Pure CPU, no Vulkan:
+// made on any thread (a loader's worker), so the thread that renders only copies it up.
+struct PreparedVolume {
+  VolumeData data;
+  VolumeBlocks blocks;
+};
+Result<PreparedVolume> prepareVolume(VolumeData volume);
+
+// The streamed upload (Renderer::beginVolumeUpload): the voxels go up in slabs recorded into the
+// frames' own command buffers, at most slabBytes a frame (whole slices, or rows of one slice when a
+// slice is larger; at least one row). The default keeps a frame's share (a host copy into the
+// staging memory and the GPU copy) near 1 ms on lavapipe: a 256² CT slice is 128 KiB.
+struct VolumeUploadParams {
+  std::uint64_t slabBytes = std::uint64_t{2} << 20;
 };
 
 enum class VolumeMode : int { Mip = 0, Direct = 1, Iso = 2 };
