@@ -132,24 +132,28 @@ const Renderer::TransferGpu& Renderer::transferOf(const VolumeDraw& d) const {
   return d.transfer ? *transfers_[*d.transfer] : *noTransfer_;  // handles checked in prepareSlot
 }
 
-Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& frame) {
-  const std::size_t needed = static_cast<std::size_t>(
-      std::count_if(frame.volumes.begin(), frame.volumes.end(),
-                    [this](const VolumeDraw& d) { return d.halfResolution && drawable(d); }));
+Status Renderer::prepareVolumePipelines(VolumeMode mode, bool halfResolution) {
+  const int m = std::clamp(static_cast<int>(mode), 0, 2);
   try {
-    for (const auto& d : frame.volumes) {
-      if (!drawable(d)) continue;
-      const int mode = std::clamp(static_cast<int>(d.mode), 0, 2);
-      if (d.halfResolution) {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, mode);
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, mode);
-      } else {
-        (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, mode);
-      }
+    if (halfResolution) {
+      (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Half, m);
+      (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Up, m);
+    } else {
+      (void)pipelines_->volumePipeline(ctx_, Pipelines::VolumePass::Full, m);
     }
   } catch (const vk::SystemError& e) {
     return makeError(std::string("volume: pipeline: ") + e.what());
   }
+  return {};
+}
+
+Status Renderer::ensureVolumeResources(FrameSlot& slot, const FrameContent& frame) {
+  const std::size_t needed = static_cast<std::size_t>(
+      std::count_if(frame.volumes.begin(), frame.volumes.end(),
+                    [this](const VolumeDraw& d) { return d.halfResolution && drawable(d); }));
+  for (const auto& d : frame.volumes)
+    if (drawable(d))
+      if (auto st = prepareVolumePipelines(d.mode, d.halfResolution); !st) return st;
   const vk::Extent2D ext = halfExtent(target_.extent());
   if (slot.volumeHalfExtent != ext) {
     // Resized target: every half-resolution image is replaced. This slot's fence has

@@ -148,6 +148,20 @@ void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
   if (q && action != GLFW_REPEAT) q->keys.emplace_back(key, action == GLFW_PRESS);
 }
 
+// A volume read, converted to texels and summarised on a worker: what the UI thread uploads.
+struct LoadedVolume {
+  gfx::PreparedVolume volume;
+  glm::dvec3 extentMm{0.0};  // physical size along the volume's axes
+};
+
+Result<LoadedVolume> loadVolume(const std::string& source) {
+  auto series = render::loadVolumeSource(source);
+  if (!series) return series.error();
+  auto prepared = gfx::prepareVolume(render::toVolumeData(*series));
+  if (!prepared) return prepared.error();
+  return LoadedVolume{std::move(prepared).value(), render::physicalExtent(*series)};
+}
+
 }  // namespace
 
 struct ViewerSession::Impl {
@@ -173,8 +187,10 @@ struct ViewerSession::Impl {
   std::unique_ptr<VideoOutput> surgeonOut, scansOut;
   KeyQueue keys;
 
-  // Volume and catalogue: read on workers, used when ready.
-  std::future<Result<scans::SeriesVolume>> volumeLoad;
+  // Volume and catalogue: read on workers, used when ready. The worker also converts the volume
+  // to texels and builds its block grid; the UI thread only starts its upload (docs/VIEWER.md).
+  std::future<Result<LoadedVolume>> volumeLoad;
+  std::optional<gfx::TransferHandle> volumeTransfer;  // the overlay's table, uploaded at set-up
   std::optional<gfx::VolumeDraw> volume;
   std::future<Result<scans::Catalogue>> catalogueLoad;
   ScanLibrary library{scanView, [this] { scanDirty = true; }};
@@ -364,7 +380,13 @@ Status ViewerSession::Impl::setUp() {
   }
   if (!config.volume.empty()) {
     const std::string v = config.volume;
-    volumeLoad = std::async(std::launch::async, [v] { return render::loadVolumeSource(v); });
+    volumeLoad = std::async(std::launch::async, [v] { return loadVolume(v); });
+    // The overlay shows bone: the CT bone preset's table over its own window.
+    auto transfer = surgeon->addTransferFunction(
+        render::toTransferFunction(scans::transferPreset(scans::TransferPreset::CtBone)));
+    if (!transfer) return transfer.error();
+    volumeTransfer = *transfer;
+    if (auto st = surgeon->prepareVolumePipelines(gfx::VolumeMode::Direct, false); !st) return st;
     if (lockstep) volumeLoad.wait();  // lock-step runs are deterministic: the volume is there from frame 0
   }
   return openOutputs();
@@ -547,24 +569,23 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
     if (!v) {
       post("warning", "volume unavailable: " + v.message());
     } else {
-      auto handle = surgeon->addVolume(render::toVolumeData(*v));
+      // Lock-step: copied at once, drawn from this frame on (deterministic). Live: streamed in
+      // slabs by the next frames, drawn once it is up; no frame waits for it.
+      auto handle =
+          lockstep ? surgeon->addVolume(v->volume) : surgeon->beginVolumeUpload(std::move(v->volume));
       if (!handle) return handle.error();
-      const glm::dvec3 ext = render::physicalExtent(*v);
+      const glm::dvec3 ext = v->extentMm;
       // The cube carries the scan: it takes the scan's proportions, its largest side kept.
       const double scale = layer->cube().sideMm() / std::max({ext.x, ext.y, ext.z});
       writeEvents(layer->setCube(
           interaction::VirtualCube::boxOfExtent(layer->cube().centre(), layer->cube().rotation(),
                                                 Eigen::Vector3d(ext.x, ext.y, ext.z) * scale),
           tS));
-      // The overlay shows bone: the CT bone preset's table over its own window.
-      const scans::TransferTable bone = scans::transferPreset(scans::TransferPreset::CtBone);
-      auto transfer = surgeon->addTransferFunction(render::toTransferFunction(bone));
-      if (!transfer) return transfer.error();
       gfx::VolumeDraw d;
       d.volume = *handle;
       d.mode = gfx::VolumeMode::Direct;
-      d.transfer = *transfer;
-      d.window = render::toValueWindow(*bone.window);
+      d.transfer = volumeTransfer;
+      d.window = render::toValueWindow(*scans::transferPreset(scans::TransferPreset::CtBone).window);
       d.opacity = 0.6f;
       volume = d;
     }

@@ -83,6 +83,9 @@ class Renderer {
   // volumeReady(handle), which turns true with the frame that records the last slab (and draws it).
   Result<VolumeHandle> beginVolumeUpload(PreparedVolume volume, const VolumeUploadParams& params = {});
   bool volumeReady(VolumeHandle volume) const;
+  // Builds the pipelines a VolumeDraw of this mode needs (else built on its first draw): a viewer
+  // that will draw a volume calls it at set-up, so the frame that first draws it compiles nothing.
+  Status prepareVolumePipelines(VolumeMode mode, bool halfResolution);
   // Uploads a transfer function once (a small 1D texture) for VolumeDraw::transfer; refuses
   // fewer than kMinEntries or more than kMaxEntries entries, or a channel outside [0, 1].
   Result<TransferHandle> addTransferFunction(const TransferFunction& transfer);
