@@ -24,7 +24,7 @@ struct VolumeData {
 // each the lowest and highest stored value over the cell plus a one-voxel apron, so trilinear
 // samples near a cell's faces are covered. values: x fastest, then y, then z; min, max per cell.
 struct VolumeBlocks {
-  // Voxels per cell edge (the ray march's skipping step): 16 beat 8, 12 and 32 on the phantom CT.
+  // Voxels per cell edge (the ray march's skipping step): 16 beat 8, 12 and 32 (bench_volume).
   static constexpr int kBlockEdge = 16;
   int nx = 0, ny = 0, nz = 0;            // cells
   std::vector<std::uint16_t> values;     // nx*ny*nz*2
@@ -45,10 +45,11 @@ Result<PreparedVolume> prepareVolume(VolumeData volume);
 
 // The streamed upload (Renderer::beginVolumeUpload): the voxels go up in slabs recorded into the
 // frames' own command buffers, at most slabBytes a frame (whole slices, or rows of one slice when a
-// slice is larger; at least one row). The default keeps a frame's share (a host copy into the
-// staging memory and the GPU copy) near 1 ms on lavapipe: a 256² CT slice is 128 KiB.
+// slice is larger; at least one row). The frame's cost is mostly the GPU copy: on lavapipe (loaded
+// 2-core machine) a frame streaming 512 KiB took 7 ms more than an empty one, 2 MiB 20 ms, 8 MiB
+// 150 ms; 512 KiB takes a 256x256x96 volume up in 25 frames.
 struct VolumeUploadParams {
-  std::uint64_t slabBytes = std::uint64_t{2} << 20;
+  std::uint64_t slabBytes = std::uint64_t{512} << 10;
 };
 
 enum class VolumeMode : int { Mip = 0, Direct = 1, Iso = 2 };
