@@ -507,13 +507,30 @@ Status Renderer::submitFrame(FrameContent& frame, bool readback, bool* rendered,
     if (!acquired->has_value()) return {};  // minimised or swapchain recreated: no frame this time
     const TargetImage image = **acquired;
 
-    stageVolumeSlabs(slot);  // before prepareSlot: a volume whose last slab this frame copies is drawn
-    if (auto st = prepareSlot(slot, frame); !st) return st;
+    // Before prepareSlot: a volume whose last slab this frame copies is drawn. A frame that fails
+    // before its submission gives its slabs back (the next frame stages them again).
+    if (!streams_.empty() && streams_.front().at.done) streams_.erase(streams_.begin());  // submitted
+    const std::optional<VolumeStream::Cursor> streamed =
+        streams_.empty() ? std::nullopt : std::optional(streams_.front().at);
+    stageVolumeSlabs(slot);
+    auto unstage = [&] {
+      if (!streamed || streams_.empty()) return;
+      if (streams_.front().at.done) volumes_[streams_.front().volume]->ready = false;
+      streams_.front().at = *streamed;
+      slot.slabCopies.clear();
+    };
+    if (auto st = prepareSlot(slot, frame); !st) {
+      unstage();
+      return st;
+    }
     if (readback) {
       const vk::Extent2D ext = target_.extent();
       const vk::DeviceSize bytes = static_cast<vk::DeviceSize>(ext.width) * ext.height * 4;
       auto grown = ensureCapacity(ctx_, slot, slot.readback, bytes, vk::BufferUsageFlagBits::eTransferDst);
-      if (!grown) return grown.error();
+      if (!grown) {
+        unstage();
+        return grown.error();
+      }
       slot.readbackExtent = ext;
       slot.readbackFormat = target_.format();
     }

@@ -75,8 +75,11 @@ struct Renderer::VolumeStream {
   VolumeHandle volume = 0;
   PreparedVolume source;
   std::uint64_t slabBytes = 0;
-  int part = 0;      // 0 the voxels, 1 the block grid
-  int z = 0, y = 0;  // the part's next row
+  struct Cursor {
+    int part = 0;      // 0 the voxels, 1 the block grid
+    int z = 0, y = 0;  // the part's next row
+    bool done = false;  // every slab staged: dropped when the next frame stages
+  } at;
 };
 
 // Copies one frame records for the streamed uploads at most (a partial slice, whole slices, the

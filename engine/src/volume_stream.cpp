@@ -62,7 +62,7 @@ Result<VolumeHandle> Renderer::beginVolumeUpload(PreparedVolume volume, const Vo
   const auto handle = static_cast<VolumeHandle>(volumes_.size());
   volumes_.push_back(std::move(gpu).value());
   streams_.push_back(
-      VolumeStream{.volume = handle, .source = std::move(volume), .slabBytes = params.slabBytes});
+      VolumeStream{.volume = handle, .source = std::move(volume), .slabBytes = params.slabBytes, .at = {}});
   return handle;
 }
 
@@ -77,10 +77,11 @@ void Renderer::stageVolumeSlabs(FrameSlot& slot) {
   vk::DeviceSize used = 0;
   const vk::DeviceSize budget = streams_.empty() ? 0 : streams_.front().slabBytes;
   auto* staging = static_cast<std::uint8_t*>(slot.volumeStaging.mapped);
-  while (!streams_.empty() && slot.slabCopies.size() < kMaxSlabCopies) {
+  while (!streams_.empty() && !streams_.front().at.done && slot.slabCopies.size() < kMaxSlabCopies) {
     VolumeStream& s = streams_.front();
+    VolumeStream::Cursor& c = s.at;
     VolumeGpu& gpu = *volumes_[s.volume];
-    const StreamPart p = partOf(s.source, gpu.voxels, gpu.blocks, s.part);
+    const StreamPart p = partOf(s.source, gpu.voxels, gpu.blocks, c.part);
     vk::DeviceSize offset = alignUp(used);
     vk::DeviceSize rowsFit = offset < budget ? (budget - offset) / p.rowBytes() : 0;
     if (rowsFit == 0) {
@@ -88,42 +89,42 @@ void Renderer::stageVolumeSlabs(FrameSlot& slot) {
       rowsFit = 1;  // a row larger than the budget: the staging holds one
       offset = 0;
     }
-    const bool first = s.z == 0 && s.y == 0;
+    const bool first = c.z == 0 && c.y == 0;
     vk::BufferImageCopy region{.bufferOffset = offset,
                                .bufferRowLength = 0,
                                .bufferImageHeight = 0,
                                .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
-                               .imageOffset = {0, s.y, s.z}};
-    const std::size_t from = (static_cast<std::size_t>(s.z) * p.ny + s.y) * p.rowBytes();
+                               .imageOffset = {0, c.y, c.z}};
+    const std::size_t from = (static_cast<std::size_t>(c.z) * p.ny + c.y) * p.rowBytes();
     vk::DeviceSize rows = 0;
-    if (s.y == 0 && rowsFit >= static_cast<vk::DeviceSize>(p.ny)) {  // whole slices
-      const int slices = static_cast<int>(std::min<vk::DeviceSize>(rowsFit / p.ny, p.nz - s.z));
+    if (c.y == 0 && rowsFit >= static_cast<vk::DeviceSize>(p.ny)) {  // whole slices
+      const int slices = static_cast<int>(std::min<vk::DeviceSize>(rowsFit / p.ny, p.nz - c.z));
       region.imageExtent = vk::Extent3D{static_cast<std::uint32_t>(p.nx), static_cast<std::uint32_t>(p.ny),
                                         static_cast<std::uint32_t>(slices)};
       rows = static_cast<vk::DeviceSize>(slices) * p.ny;
-      s.z += slices;
+      c.z += slices;
     } else {  // rows of one slice
-      const int n = static_cast<int>(std::min<vk::DeviceSize>(rowsFit, p.ny - s.y));
+      const int n = static_cast<int>(std::min<vk::DeviceSize>(rowsFit, p.ny - c.y));
       region.imageExtent = vk::Extent3D{static_cast<std::uint32_t>(p.nx), static_cast<std::uint32_t>(n), 1};
       rows = static_cast<vk::DeviceSize>(n);
-      s.y += n;
-      if (s.y == p.ny) {
-        s.y = 0;
-        ++s.z;
+      c.y += n;
+      if (c.y == p.ny) {
+        c.y = 0;
+        ++c.z;
       }
     }
     std::memcpy(staging + offset, p.bytes + from, rows * p.rowBytes());
     used = offset + rows * p.rowBytes();
-    const bool last = s.z == p.nz;
+    const bool last = c.z == p.nz;
     slot.slabCopies.push_back({p.image, region, first, last});
     if (!last) continue;
-    if (s.part == 0) {
-      s.part = 1;
-      s.z = s.y = 0;
+    if (c.part == 0) {
+      c.part = 1;
+      c.z = c.y = 0;
       continue;
     }
     gpu.ready = true;  // the copies are recorded ahead of this frame's draws
-    streams_.erase(streams_.begin());
+    c.done = true;
     break;  // the next stream has its own budget: it starts with the next frame
   }
 }

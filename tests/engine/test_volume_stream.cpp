@@ -150,6 +150,26 @@ TEST_F(VolumeStreamTest, StreamedVolumeDrawsAsOneUploadedAtOnce) {
   }
 }
 
+// A frame that fails before its submission (a draw of an unknown handle) copies nothing: its
+// slabs go up with the next frame, and the volume is complete when drawn.
+TEST_F(VolumeStreamTest, AFailedFrameGivesItsSlabsBack) {
+  auto direct = renderer_->addVolume(cubeVolume());
+  ASSERT_TRUE(direct.ok()) << direct.message();
+  auto h = renderer_->beginVolumeUpload(prepared(cubeVolume()), {.slabBytes = kEightSlices});
+  ASSERT_TRUE(h.ok()) << h.message();
+  for (std::uint64_t i = 0; i + 1 < kFramesBeforeReady; ++i) (void)draw(std::nullopt, VolumeMode::Mip);
+  ts::gfx::FrameContent bad;
+  bad.volumes.emplace_back().volume = 99;
+  EXPECT_FALSE(renderer_->render(bad).ok());
+  (void)draw(std::nullopt, VolumeMode::Mip);  // the last slab of voxels, again
+  EXPECT_FALSE(renderer_->volumeReady(*h));
+  (void)draw(std::nullopt, VolumeMode::Mip);  // the block grid
+  ASSERT_TRUE(renderer_->volumeReady(*h));
+  const cv::Mat a = draw(*direct, VolumeMode::Mip), b = draw(*h, VolumeMode::Mip);
+  EXPECT_GT(cv::countNonZero(a.reshape(1) > 0), 1000);
+  EXPECT_TRUE(same(a, b)) << "max difference " << cv::norm(a, b, cv::NORM_INF);
+}
+
 TEST_F(VolumeStreamTest, RendererDestroyedMidUploadIsClean) {
   auto h = renderer_->beginVolumeUpload(prepared(cubeVolume()), {.slabBytes = kEightSlices});
   ASSERT_TRUE(h.ok()) << h.message();
