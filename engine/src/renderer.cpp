@@ -136,6 +136,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTar
                                  .pImageInfo = &img}};
       ctx.device().updateDescriptorSets(writes, {});
       if (auto st = createSlotBuffers(ctx, target, *slot); !st) return st.error();
+      slot->slabCopies.reserve(kMaxSlabCopies);
       r->slots_.push_back(std::move(slot));
     }
     const vk::DescriptorImageInfo img{*sh.linear, *sh.dummy.view, vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -300,6 +301,7 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
   const auto& pl = *pipelines_;
   const vk::Extent2D ext = target_.extent();
   cb.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+  recordVolumeSlabs(slot);
 
   const bool directVideo = frame.video != nullptr && slot.videoUploadPending && slot.videoDirect;
   if (slot.videoUploadPending && !slot.videoDirect) {
@@ -496,12 +498,30 @@ Status Renderer::submitFrame(FrameContent& frame, bool readback, bool* rendered,
     if (!acquired->has_value()) return {};  // minimised or swapchain recreated: no frame this time
     const TargetImage image = **acquired;
 
-    if (auto st = prepareSlot(slot, frame); !st) return st;
+    // Before prepareSlot: a volume whose last slab this frame copies is drawn. A frame that fails
+    // before its submission gives its slabs back (the next frame stages them again).
+    if (!streams_.empty() && streams_.front().at.done) streams_.erase(streams_.begin());  // submitted
+    const std::optional<VolumeStream::Cursor> streamed =
+        streams_.empty() ? std::nullopt : std::optional(streams_.front().at);
+    stageVolumeSlabs(slot);
+    auto unstage = [&] {
+      if (!streamed || streams_.empty()) return;
+      if (streams_.front().at.done) volumes_[streams_.front().volume]->ready = false;
+      streams_.front().at = *streamed;
+      slot.slabCopies.clear();
+    };
+    if (auto st = prepareSlot(slot, frame); !st) {
+      unstage();
+      return st;
+    }
     if (readback) {
       const vk::Extent2D ext = target_.extent();
       const vk::DeviceSize bytes = static_cast<vk::DeviceSize>(ext.width) * ext.height * 4;
       auto grown = ensureCapacity(ctx_, slot, slot.readback, bytes, vk::BufferUsageFlagBits::eTransferDst);
-      if (!grown) return grown.error();
+      if (!grown) {
+        unstage();
+        return grown.error();
+      }
       slot.readbackExtent = ext;
       slot.readbackFormat = target_.format();
     }
