@@ -3,6 +3,7 @@
 // check and its re-solves, and the retries from other start directions.
 #include "app/vision/marker_measurement.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -75,11 +76,12 @@ EdgeSet stripOnlySet(const EdgeSet& es) {
 // consistency check: a contradicted solve is redone on the anchored edges
 // and, when that is contradicted or fails too, on the strip's edges alone.
 // support: the last edge pass's shaft lines, and whether the check failed.
-MarkerMeasurement measureAlong(const MarkerContext& ctx, const V2& u0, bool shaftFound, bool anchorFirstPass,
-                               ShaftSupport& support) {
+MarkerMeasurement solveAlong(const MarkerContext& ctx, const V2& u0, bool shaftFound, bool anchorFirstPass,
+                             ShaftSupport& support) {
   const MarkerMeasureParams& p = ctx.params;
   const CollectedEdges col = collectEdges(ctx, u0, shaftFound, anchorFirstPass);
   support = col.support;
+  support.stripEdges = static_cast<int>(col.edges.stripLo + col.edges.stripHi);
   const auto minEdges = static_cast<std::size_t>(p.minEdgesPerSide);
   if (col.edges.lo.size() < minEdges || col.edges.hi.size() < minEdges) {
     MarkerMeasurement failed;
@@ -97,6 +99,16 @@ MarkerMeasurement measureAlong(const MarkerContext& ctx, const V2& u0, bool shaf
   if (!meas.ok) return meas;
   const CylinderSolve onStrip = solveCylinder(ctx, col.frame, stripOnlySet(col.edges));
   return onStrip.measurement.ok ? onStrip.measurement : meas;
+}
+
+MarkerMeasurement measureAlong(const MarkerContext& ctx, const V2& u0, bool shaftFound, bool anchorFirstPass,
+                               ShaftSupport& support) {
+  MarkerMeasurement m = solveAlong(ctx, u0, shaftFound, anchorFirstPass, support);
+  m.shaftLines = support.lines;
+  m.shaftEdges = support.edges;
+  const int offered = 2 * support.lines + support.stripEdges;
+  m.edgeSupport = offered > 0 ? std::min(1.0, m.edgePoints / static_cast<double>(offered)) : 0.0;
+  return m;
 }
 
 // Retries. A measurement that failed or was contradicted, and whose shaft

@@ -63,6 +63,7 @@ struct EdgeSet {
 // inside the FOV and how many silhouette edges (both sides) they accepted.
 struct ShaftSupport {
   int lines = 0, edges = 0;
+  int stripEdges = 0;         // edges the lines across the strip found (both sides)
   bool contradicted = false;  // the consistency check failed
   // Accepted edges per edge the lines should give (two each); 0 without lines.
   [[nodiscard]] double ratio() const { return lines > 0 ? edges / (2.0 * lines) : 0.0; }

@@ -6,12 +6,13 @@
 namespace ts::vision {
 
 std::string flagNames(std::uint32_t flags) {
-  static constexpr std::array<std::pair<TrackFlag, const char*>, 5> kNames{
+  static constexpr std::array<std::pair<TrackFlag, const char*>, 6> kNames{
       {{TrackFlag::Occluded, "occluded"},
        {TrackFlag::Partial, "partial"},
        {TrackFlag::Glare, "glare"},
        {TrackFlag::Predicted, "predicted"},
-       {TrackFlag::Restarted, "restarted"}}};
+       {TrackFlag::Restarted, "restarted"},
+       {TrackFlag::Uncertain, "uncertain"}}};
   std::string out;
   for (const auto& [flag, name] : kNames) {
     if ((flags & flagBit(flag)) == 0) continue;

@@ -57,6 +57,14 @@ Eigen::Matrix3d measurementNoise(const Eigen::Vector3d& p, const ToolSpec& spec,
   return r;
 }
 
+// The measurement's covariance: the nominal one, inflated where the solve stood on few of the
+// edges its scan offered (TrackerConfig::fullEdgeSupport).
+Eigen::Matrix3d supportedNoise(const MarkerMeasurement& m, const ToolSpec& spec, double fx,
+                               const TrackerConfig& config) {
+  const double share = std::clamp(m.edgeSupport / config.fullEdgeSupport, 1e-3, 1.0);
+  return measurementNoise(m.positionMm, spec, fx) / (share * share);
+}
+
 }  // namespace
 
 bool touchedByNearerTool(const Blob& blob, double depthMm, const ToolState& other, const ToolSpec& otherSpec,
@@ -146,9 +154,9 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     tr.timeMs = captureTimeMs;
 
     // Squared Mahalanobis distance of a measured position from the prediction.
-    auto innovation = [&](const Eigen::Vector3d& z) {
-      const Eigen::Vector3d nu = z - tr.x.head<3>();
-      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + measurementNoise(z, spec, camera_.fx);
+    auto innovation = [&](const MarkerMeasurement& m) {
+      const Eigen::Vector3d nu = m.positionMm - tr.x.head<3>();
+      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + supportedNoise(m, spec, camera_.fx, config_);
       return nu.dot(S.ldlt().solve(nu));
     };
     // Search: the window around the prediction, then the full frame. Each candidate's
@@ -202,7 +210,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
                 touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
           }
         }
-        if (touched && !(active && !config_.stills && innovation(m.positionMm) <= config_.gateChi2)) {
+        if (touched && !(active && !config_.stills && innovation(m) <= config_.gateChi2)) {
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }
@@ -238,14 +246,14 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     };
     if (meas) {
       const Eigen::Vector3d z = meas->positionMm;
-      const Eigen::Matrix3d R = measurementNoise(z, spec, camera_.fx);
+      const Eigen::Matrix3d R = supportedNoise(*meas, spec, camera_.fx, config_);
       if (!tr.initialised || config_.stills) {
         restartAt(z, R);
         accepted = true;
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
         const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
-        if (innovation(z) <= config_.gateChi2) {
+        if (innovation(*meas) <= config_.gateChi2) {
           const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
           tr.x += K * nu;
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
@@ -285,6 +293,11 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     st.captureTimeMs = captureTimeMs;
     st.flags = accepted ? 0u : doubt;
     if (restarted) st.flags |= flagBit(TrackFlag::Restarted);
+    if (accepted && !config_.stills) {
+      const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
+      if (std::sqrt(tr.P(2, 2)) > config_.maxTrustedSigmaRatio * nominalZ)
+        st.flags |= flagBit(TrackFlag::Uncertain);
+    }
     st.confidence = accepted ? measFit.score() : 0.0;
     if (tr.initialised) {
       if (!accepted) st.flags |= flagBit(TrackFlag::Predicted);

@@ -35,6 +35,14 @@ struct MarkerMeasurement {
   double edgeRmsPx = 0;                 // RMS residual of the silhouette fit
   int edgePoints = 0;
   double confidence = 0;  // 0..1
+  // The shaft-following lines of the edge pass measured (inside the FOV) and the
+  // silhouette edges they accepted (both sides; two per line on a whole shaft).
+  int shaftLines = 0, shaftEdges = 0;
+  // Edges the solve used per edge its scan offered (two per shaft line inside the FOV
+  // and those found across the strip), 0..1: about 1 for a whole shaft, small when
+  // the solve stood on a few edges (a hidden shaft, or a re-solve on the strip alone).
+  // Independent of the marker's size in px.
+  double edgeSupport = 0;
 };
 
 // The stages (app/src/vision/marker_stages.hpp) run from the shaft direction

@@ -14,12 +14,14 @@ enum class TrackFlag : std::uint32_t {
   Glare = 1u << 2,      // near-white glare on the strip: the frame was not measured
   Predicted = 1u << 3,  // no accepted measurement this frame: the position is the filter's prediction
   Restarted = 1u << 4,  // a confident measurement far from the prediction restarted the track here
+  Uncertain = 1u << 5,  // measured, but the filtered position's uncertainty exceeds what is trusted
 };
 
 constexpr std::uint32_t flagBit(TrackFlag f) { return static_cast<std::uint32_t>(f); }
 // The flags under which a state is not trustworthy (Restarted is information, not doubt).
 constexpr std::uint32_t kUntrustedFlags = flagBit(TrackFlag::Occluded) | flagBit(TrackFlag::Partial) |
-                                          flagBit(TrackFlag::Glare) | flagBit(TrackFlag::Predicted);
+                                          flagBit(TrackFlag::Glare) | flagBit(TrackFlag::Predicted) |
+                                          flagBit(TrackFlag::Uncertain);
 
 // "occluded|predicted" (names in the order of the enum), "" for none: track.csv's flags column.
 std::string flagNames(std::uint32_t flags);

@@ -49,6 +49,17 @@ struct TrackerConfig {
   double occluderLengthMm = 150;
   double occluderStepMm = 2;
   double occluderMarginPx = 3;
+  // Every measurement's covariance is the nominal one (measurementNoise: the accuracy on the
+  // analytic renderer, growing with depth) divided by its edge support's share of full support,
+  // squared: a solve that stood on few of the edges its scan offered (a hidden shaft, a re-solve
+  // on the strip's edges alone) slides along the axis by several mm while its model still fits
+  // the blob. The innovation gate and the update use that covariance; a state is trusted only
+  // while the filtered position's standard deviation in z stays within maxTrustedSigmaRatio of
+  // the nominal one at its depth (flag Uncertain otherwise). Not in stills: there a state is the
+  // measurement alone, and the small markers of the gesture report (breadth ~15 px) often solve
+  // on few edges (docs/TRACKING.md, "Crossings").
+  double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
+  double maxTrustedSigmaRatio = 1.2;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
   bool stills = false;
 };
