@@ -136,6 +136,37 @@ TEST(Tracking, ConfidentJumpRestartsTheTrackAtOnce) {
   }
 }
 
+// track.csv's flags column names every flag, and Uncertain is a doubt: a measured, visible state
+// carrying it is not trusted.
+TEST(Tracking, UncertainIsNamedAndNotTrusted) {
+  EXPECT_EQ(tv::flagNames(0x3fu), "occluded|partial|glare|predicted|restarted|uncertain");
+  tv::ToolState st;
+  st.visible = st.measured = true;
+  EXPECT_TRUE(st.trusted());
+  st.flags = tv::flagBit(tv::TrackFlag::Uncertain);
+  EXPECT_FALSE(st.trusted());
+}
+
+// A whole marker on a clean shaft is measured at full edge support: its covariance is the
+// nominal one, and a steady track of it stays trusted (not Uncertain) frame after frame.
+TEST(Tracking, WholeMarkerHasFullEdgeSupportAndStaysTrusted) {
+  const ts::camera::CameraModel cam = camera(640, 480);
+  const tv::TrackerConfig config;
+  tv::ToolTracker tracker(cam, specs(), config);
+  for (int f = 0; f < 6; ++f) {
+    tt::AnalyticScene sc;
+    sc.camera = cam;
+    sc.seed = 400u + static_cast<std::uint32_t>(f);
+    sc.tools = {blueTool(Eigen::Vector3d(3.0, 1.0, 80.0))};
+    const cv::Mat img = tt::renderAnalytic(sc);
+    const auto& st = tracker.process(img, f, f * 33.3);
+    EXPECT_FALSE(st[0].has(tv::TrackFlag::Uncertain)) << f;
+    if (f >= 1) {
+      EXPECT_TRUE(st[0].trusted()) << f;
+    }
+  }
+}
+
 TEST(Tracking, LostWithinOneFrameReacquiredWithinTwo) {
   const ts::camera::CameraModel cam = camera(640, 480);
   tv::ToolTracker tracker(cam, specs());
