@@ -59,7 +59,7 @@ struct TrackerConfig {
   // measurement alone, and the small markers of the gesture report (breadth ~15 px) often solve
   // on few edges (docs/TRACKING.md, "Crossings").
   double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
-  double maxTrustedSigmaRatio = 1.2;
+  double maxTrustedSigmaRatio = 1.5;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
   bool stills = false;
 };
