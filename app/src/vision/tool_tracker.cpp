@@ -22,6 +22,9 @@ struct ToolTracker::Track {
   double timeMs = 0;
   int hits = 0, misses = 0, rejects = 0;
   bool visible = false;
+  // The position is trusted (TrackerConfig::maxTrustedSigmaRatio): tight after this frame, or
+  // confirmed last frame and this frame's measurement agreed with the prediction.
+  bool confirmed = false;
   double breadthPx = 0;
   Eigen::Vector3d axis{0, 0, 0};
   cv::Rect window;
@@ -154,10 +157,19 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     tr.timeMs = captureTimeMs;
 
     // Squared Mahalanobis distance of a measured position from the prediction.
-    auto innovation = [&](const MarkerMeasurement& m) {
-      const Eigen::Vector3d nu = m.positionMm - tr.x.head<3>();
-      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + supportedNoise(m, spec, camera_.fx, config_);
+    auto innovationWith = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+      const Eigen::Vector3d nu = z - tr.x.head<3>();
+      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
       return nu.dot(S.ldlt().solve(nu));
+    };
+    // The gate and the update weigh a measurement by its own (edge-support) covariance. Whether it
+    // agrees with the prediction is judged at the nominal covariance: a weakly supported measurement
+    // claims less accuracy, which must not make it agree more easily.
+    auto innovation = [&](const MarkerMeasurement& m) {
+      return innovationWith(m.positionMm, supportedNoise(m, spec, camera_.fx, config_));
+    };
+    auto agreesWithPrediction = [&](const Eigen::Vector3d& z) {
+      return innovationWith(z, measurementNoise(z, spec, camera_.fx)) <= config_.gateChi2;
     };
     // Search: the window around the prediction, then the full frame. Each candidate's
     // measurement is judged by the strip model projected at its pose (fitMarkerModel).
@@ -210,7 +222,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
                 touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
           }
         }
-        if (touched && !(active && !config_.stills && innovation(m) <= config_.gateChi2)) {
+        if (touched && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }
@@ -234,7 +246,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
 
     // Update with gating. A measurement far outside the gate restarts the track at once
     // when the model explains it well (a fast move or a jump is not a reason to lose the tool).
-    bool accepted = false, restarted = false;
+    bool accepted = false, restarted = false, agrees = false;
     auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
       tr.x.head<3>() = z;
       tr.x.tail<3>().setZero();
@@ -254,6 +266,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         const Eigen::Vector3d nu = z - tr.x.head<3>();
         const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
         if (innovation(*meas) <= config_.gateChi2) {
+          agrees = agreesWithPrediction(z);
           const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
           tr.x += K * nu;
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
@@ -295,8 +308,11 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     if (restarted) st.flags |= flagBit(TrackFlag::Restarted);
     if (accepted && !config_.stills) {
       const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
-      if (std::sqrt(tr.P(2, 2)) > config_.maxTrustedSigmaRatio * nominalZ)
-        st.flags |= flagBit(TrackFlag::Uncertain);
+      const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
+      tr.confirmed = tight || (tr.confirmed && agrees);
+      if (!tr.confirmed) st.flags |= flagBit(TrackFlag::Uncertain);
+    } else {
+      tr.confirmed = false;
     }
     st.confidence = accepted ? measFit.score() : 0.0;
     if (tr.initialised) {
