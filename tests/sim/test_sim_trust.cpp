@@ -79,5 +79,39 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
   EXPECT_GE(trusted, 125);  // measured: 133 of 180
 }
 
+// A whole marker held still at 320x240 with tools of twice the diameter (the viewer goldens'
+// session, tests/viewer/test_viewer_goldens.cpp, where the grasper holds the cube): the strip's
+// solve is every other frame a re-solve on the strip's edges alone, weakly supported but right.
+// A live track whose measurements agree with its prediction is not doubted: once trusted, trusted
+// on every frame.
+TEST_F(SimTrust, StillWholeMarkerOnWeaklySupportedFramesStaysTrusted) {
+  auto s = parseMotionScript(
+      "duration_s = 0.5\nfps = 30\nwidth = 320\nheight = 240\n[scene]\nsupersample = 2\n"
+      "[[tool]]\nname = \"grasper\"\nkeyframes = [\n"
+      "  { t = 0, tip = [8, -5, 75], entry = [-80, -50, 0], jaw_deg = 0, switch = [false, false] },\n]\n",
+      "still-320");
+  ASSERT_TRUE(s.ok()) << s.message();
+  std::vector<tv::ToolSpec> tools = specs();
+  for (tv::ToolSpec& t : tools) {
+    t.diameterMm = 10;
+    t.markerWidthMm = 4;
+  }
+  auto sim = Simulator::create(ctx(), *s, tools, camera::defaultCamera(320, 240));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  tv::ToolTracker tracker((*sim)->camera(), tools);
+  int firstTrusted = -1;
+  for (int i = 0; i < (*sim)->frameCount(); ++i) {
+    auto f = (*sim)->frame(i);
+    ASSERT_TRUE(f.ok()) << f.message();
+    const tv::ToolState& st = tracker.process(f->image, f->index, f->timeMs)[0];
+    if (firstTrusted < 0 && st.trusted()) firstTrusted = i;
+    if (firstTrusted >= 0) {
+      EXPECT_TRUE(st.trusted()) << "frame " << i << ": flags " << tv::flagNames(st.flags);
+    }
+  }
+  EXPECT_GE(firstTrusted, 1);  // visible after two accepted frames
+  EXPECT_LE(firstTrusted, 3);  // an acquisition on weakly supported frames earns its trust
+}
+
 }  // namespace
 }  // namespace ts::sim

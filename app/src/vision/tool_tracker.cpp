@@ -162,9 +162,9 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
       return nu.dot(S.ldlt().solve(nu));
     };
-    // The gate and the update weigh a measurement by its own (edge-support) covariance. Whether it
-    // agrees with the prediction is judged at the nominal covariance: a weakly supported measurement
-    // claims less accuracy, which must not make it agree more easily.
+    // The gate weighs a measurement by its own (edge-support) covariance. Whether it agrees with
+    // the prediction is judged at the nominal covariance: a weakly supported measurement claims
+    // less accuracy, which must not make it agree more easily.
     auto innovation = [&](const MarkerMeasurement& m) {
       return innovationWith(m.positionMm, supportedNoise(m, spec, camera_.fx, config_));
     };
@@ -264,9 +264,12 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         accepted = true;
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
-        const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
         if (innovation(*meas) <= config_.gateChi2) {
+          // An agreeing measurement is weighed at the nominal covariance, as a whole marker's is;
+          // one the gate lets in only for its weak support barely moves the track.
           agrees = agreesWithPrediction(z);
+          const Eigen::Matrix3d S =
+              tr.P.block<3, 3>(0, 0) + (agrees ? measurementNoise(z, spec, camera_.fx) : R);
           const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
           tr.x += K * nu;
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;

@@ -53,15 +53,16 @@ struct TrackerConfig {
   // analytic renderer, growing with depth) divided by its edge support's share of full support,
   // squared: a solve that stood on few of the edges its scan offered (a hidden shaft, a re-solve
   // on the strip's edges alone) may slide along the axis by several mm while its model still fits
-  // the blob. The innovation gate and the update use that covariance. A video state is trusted
+  // the blob. The innovation gate uses that covariance, and so does the update of a measurement
+  // that does not agree with the prediction at the nominal covariance (inside gateChi2; an
+  // agreeing one updates at the nominal covariance, as a whole marker's). A video state is trusted
   // (not flagged Uncertain) when the filtered position's standard deviation in z is within
   // maxTrustedSigmaRatio of the nominal one at its depth, or when the previous state was trusted
-  // and this measurement agrees with the prediction at the nominal covariance (inside gateChi2;
-  // also the test for a blob a nearer tool touches): a live track of a moving marker keeps its
-  // trust through weakly supported but agreeing frames; an acquisition, a restart or a
-  // disagreeing measurement must earn it. Not in stills: there a state is the measurement alone,
-  // and the small markers of the gesture report (breadth ~15 px) often solve on few edges
-  // (docs/TRACKING.md, "Crossings").
+  // and this measurement agrees (also the test for a blob a nearer tool touches): a live track of
+  // a moving marker keeps its trust through weakly supported but agreeing frames; an acquisition,
+  // a restart or a disagreeing measurement must earn it. Not in stills: there a state is the
+  // measurement alone, and the small markers of the gesture report (breadth ~15 px) often solve
+  // on few edges (docs/TRACKING.md, "Crossings").
   double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
   double maxTrustedSigmaRatio = 1.5;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
