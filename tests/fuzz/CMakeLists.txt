@@ -39,3 +39,6 @@ toolsight_fuzz_harness(NAME viewer_config SOURCES viewer/viewer_config.cpp viewe
   LIBS toolsight_interaction toolsight_camera toolsight_frames toolsight_toml)
 toolsight_fuzz_harness(NAME recording SOURCES viewer/replay_source.cpp viewer/viewer_config.cpp
   viewer/session_recorder.cpp LIBS toolsight_interaction toolsight_camera toolsight_frames toolsight_toml)
+toolsight_fuzz_harness(NAME session_events SOURCES report/session_report.cpp
+  LIBS toolsight_core nlohmann_json::nlohmann_json)
+toolsight_fuzz_harness(NAME pose_csv LIBS toolsight_compare)

@@ -154,6 +154,8 @@ TEST(PoseCsv, ErrorsNameTheFileLineAndReason) {
   EXPECT_EQ(tr::parsePoseCsv(h + "x,g,1,0,0,1\n", "a.csv").message(),
             "a.csv:2: frame 'x' is not a frame index");
   EXPECT_EQ(tr::parsePoseCsv(h + "0,g,2,0,0,1\n", "a.csv").message(), "a.csv:2: visible '2' is not 0 or 1");
+  EXPECT_EQ(tr::parsePoseCsv(h + "0,grasper\xff,1,0,0,1\n", "a.csv").message(),
+            "a.csv:2: the tool name is not UTF-8");
   EXPECT_EQ(tr::parsePoseCsv(h + "0,g,1,0,,1\n", "a.csv").message(),
             "a.csv:2: x_mm, y_mm, z_mm: give all three or none");
   EXPECT_EQ(tr::parsePoseCsv(h + "0,g,1,0,0\n", "a.csv").message(), "a.csv:2: 5 fields, the header has 6");

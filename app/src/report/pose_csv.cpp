@@ -35,6 +35,17 @@ bool parseFinite(const std::string& text, double& v) {
   return !text.empty() && end == text.c_str() + text.size() && std::isfinite(v);
 }
 
+// Tool names reach --json, whose strings must be UTF-8 (RFC 8259 §8.1): the
+// test is the JSON writer's own, which throws on anything else.
+bool isUtf8(const std::string& text) {
+  try {
+    (void)nlohmann::json(text).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 Result<std::vector<PoseRow>> parsePoseCsv(const std::string& text, const std::string& name) {
@@ -66,6 +77,7 @@ Result<std::vector<PoseRow>> parsePoseCsv(const std::string& text, const std::st
       return makeError(where + "frame '" + f[column[0]] + "' is not a frame index");
     r.tool = f[column[1]];
     if (r.tool.empty()) return makeError(where + "empty tool name");
+    if (!isUtf8(r.tool)) return makeError(where + "the tool name is not UTF-8");
     const std::string& visible = f[column[2]];
     if (visible != "0" && visible != "1") return makeError(where + "visible '" + visible + "' is not 0 or 1");
     r.visible = visible == "1";
