@@ -334,6 +334,19 @@ TEST(CameraFile, GarbageIsOneLineNamingTheFile) {
   EXPECT_EQ(m.message().find('\n'), std::string::npos);
 }
 
+// Found by fuzzing (corpus/calibration_yaml/length_error.yml): OpenCV's YAML parser threw
+// std::length_error, not a cv::Exception, out of FileStorage::open.
+TEST(CameraFile, AParserExceptionThatIsNotOpenCvsIsOneLine) {
+  const auto dir = scratchDir("length_error");
+  writeText(
+      dir / "cam.yml",
+      std::string(
+          "%YAML:1.0\n-- cols: 3\n   :tdd \n   daix\n   rows: 1\n\xe5  cols: 540. 0. 0. 1.</data><: 12\n"));
+  auto m = loadCameraModel(dir / "cam.yml");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.message(), (dir / "cam.yml").string() + ": not a valid OpenCV FileStorage file");
+}
+
 // docs/OUTPUTS.md: missing parent folders are created; a parent that is a file
 // fails, naming it, with no partial file left.
 TEST(CameraFile, SaveCreatesMissingFoldersAndFailsUnderAFileWithoutPartialFile) {

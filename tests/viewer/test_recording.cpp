@@ -102,6 +102,16 @@ TEST(Recording, TheSwitchIsTheRecordedFramesStateAtOrBeforeATime) {
   EXPECT_EQ(bad.message(), (d / "bad.csv").string() + ":2: button1,button2,link: expected 0 or 1");
 }
 
+// A manifest that is not TOML is refused in one line, even where toml++ quotes a line break.
+TEST(Recording, AManifestSyntaxErrorIsOneLine) {
+  const fs::path d = freshDir("manifest");
+  std::ofstream(d / "recording.toml") << "format = 1\nvideo = f\nfps = 30\n";
+  auto m = viewer::readRecordingManifest(d);
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.message(),
+            (d / "recording.toml").string() + ":2: Error while parsing boolean: expected 'false', saw '\\n'");
+}
+
 // What the recorder stores as config.toml: layout keys of [menu], scripted key times and the cube
 // exactly, so the replay's state machines are configured as the session's were.
 TEST(Recording, ThePrintedConfigurationKeepsTheMenuLayoutAndExactNumbers) {

@@ -161,6 +161,8 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
       return makeError(file + ": cannot open as an OpenCV FileStorage file");
   } catch (const cv::Exception& e) {
     return makeError(file + ": not a valid OpenCV FileStorage file (" + e.err + ")");
+  } catch (const std::exception&) {  // the YAML parser also lets std::length_error through
+    return makeError(file + ": not a valid OpenCV FileStorage file");
   }
   const cv::FileNode root = fs.root();
 

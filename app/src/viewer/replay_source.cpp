@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "app/frames/recording_source.hpp"
+#include "app/toml_document.hpp"
+#include "core/text_file.hpp"
 
 namespace ts::viewer {
 
@@ -71,12 +73,11 @@ Result<RecordingManifest> readRecordingManifest(const fs::path& dir) {
     return makeError("--replay: " + dir.string() + ": no such recording folder");
   if (!fs::exists(file, ec))
     return makeError(file.string() + ": missing (not a recording, or an unfinished one)");
-  toml::table t;
-  try {
-    t = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    return makeError(file.string() + ": " + std::string(e.description()));
-  }
+  const auto text = readTextFile(file);
+  if (!text) return makeError(file.string() + ": cannot be read");
+  auto parsed = parseTomlDocument(*text, file.string());
+  if (!parsed) return parsed.error();
+  const toml::table t = std::move(*parsed);
   RecordingManifest m;
   if (t["format"].value<std::int64_t>() != 1) return makeError(file.string() + ": format: expected 1");
   auto source = t["source"].value<std::string>();
