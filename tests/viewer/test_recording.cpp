@@ -108,8 +108,8 @@ TEST(Recording, AManifestSyntaxErrorIsOneLine) {
   std::ofstream(d / "recording.toml") << "format = 1\nvideo = f\nfps = 30\n";
   auto m = viewer::readRecordingManifest(d);
   ASSERT_FALSE(m);
-  EXPECT_EQ(m.message(),
-            (d / "recording.toml").string() + ":2: Error while parsing boolean: expected 'false', saw '\\n'");
+  EXPECT_EQ(m.message(), (d / "recording.toml").string() +
+                             ":2: Error while parsing boolean: expected 'false', saw 'f\\n'");
 }
 
 // What the recorder stores as config.toml: layout keys of [menu], scripted key times and the cube
