@@ -308,6 +308,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"fov_no_radius", kHeader + kK + kD + "fov_center: [ 320., 240. ]\n",
                 "fov_radius: missing (fov_center and fov_radius go together)"},
         BadFile{"bad_rms", kHeader + kK + kD + "rms: fast\n", "rms: expected a number"},
+        // Found by fuzzing (corpus/calibration_yaml/cols_beyond_data.xml): OpenCV allocated rows x cols
+        // first.
+        BadFile{"cols_beyond_data",
+                kHeader + kK + matrix("distortion_coefficients", 1, 2000000000, "0., 0., 0., 0."),
+                "distortion_coefficients: rows and cols do not match the data's 4 values"},
         BadFile{"bad_views", kHeader + kK + kD + "views: -3\n", "views: expected a non-negative integer"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

@@ -99,6 +99,10 @@ TEST(SessionReport, AFolderIsReadThroughItsEventsFileAndABadLineIsNamed) {
   auto untyped = parseSessionEvents("{\"t\":\"0\",\"type\":\"a\"}\n", "log.jsonl");
   ASSERT_FALSE(untyped);
   EXPECT_EQ(untyped.message(), "log.jsonl:1: expected the fields t (number) and type (string)");
+  // Found by fuzzing (corpus/session_events/seeds_out_of_range.jsonl): converted to int unchecked (UB).
+  auto seeds = parseSessionEvents("{\"t\":1,\"type\":\"contour_closed\",\"seeds\":6e114}\n", "log.jsonl");
+  ASSERT_FALSE(seeds);
+  EXPECT_EQ(seeds.message(), "log.jsonl:1: seeds: expected a count of seeds");
   auto missing = ts::report::readSessionEvents(dir / "none.jsonl");
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.message(), (dir / "none.jsonl").string() + ": no such file");

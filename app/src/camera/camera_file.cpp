@@ -24,6 +24,14 @@ Result<cv::Mat> readMatrix(const cv::FileNode& node, const std::string& where) {
       }
       m = cv::Mat(values, true).reshape(1, 1);
     } else if (node.isMap()) {
+      // OpenCV allocates rows x cols before it reads data: a size the data does not have is refused first.
+      const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+      if (!rows.isInt() || !cols.isInt() || !data.isSeq() || static_cast<int>(rows) <= 0 ||
+          static_cast<int>(cols) <= 0 ||
+          static_cast<double>(static_cast<int>(rows)) * static_cast<int>(cols) !=
+              static_cast<double>(data.size()))
+        return makeError(where + ": rows and cols do not match the data's " + std::to_string(data.size()) +
+                         " values");
       node >> m;
     } else {
       return makeError(where + ": expected a matrix");

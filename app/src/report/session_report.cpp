@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -110,7 +111,10 @@ Result<SessionTrials> parseSessionEvents(std::string_view jsonLines, const std::
       if (firstSeedS < 0) firstSeedS = t;
     } else if (type == "contour_closed") {
       ContourTrial c;
-      c.seeds = static_cast<int>(number(e, "seeds"));
+      const double seeds = number(e, "seeds");
+      if (!(seeds >= 0 && seeds <= std::numeric_limits<int>::max()))
+        return makeError(where + ": seeds: expected a count of seeds");
+      c.seeds = static_cast<int>(seeds);
       c.areaPx = number(e, "area_px");
       c.areaMm2 = number(e, "area_mm2");
       c.trigger = text(e, "trigger");
