@@ -1,6 +1,7 @@
 // Header extraction: ScanHeader from a GDCM file (read up to Pixel Data).
 #include <gdcmImageHelper.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmPhotometricInterpretation.h>
 #include <gdcmReader.h>
 #include <gdcmSequenceOfItems.h>
 #include <gdcmTransferSyntax.h>
@@ -202,6 +203,11 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
     return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
   if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
+  // PS3.3 C.7.6.3.1.2's defined terms, as GDCM knows them: its raw codec asserts on any other.
+  if (const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());
+      pi == gdcm::PhotometricInterpretation::UNKNOWN || pi == gdcm::PhotometricInterpretation::PI_END)
+    return makeError("Photometric Interpretation \"" + h.photometric +
+                     "\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 
   // Rescale: classic tags, else (enhanced multi-frame) what GDCM finds in
   // the functional groups.

@@ -121,6 +121,20 @@ TEST(BadInput, UnknownVrIsRefusedBeforeGdcm) {
   expectError(dir / "vr", "element (0008,103e) at byte " + std::to_string(at) + " has the unknown VR 'TI'");
 }
 
+// Found by fuzzing (corpus dicom/unknown_photometric.dcm): GDCM's raw codec asserts
+// (gdcmRAWCodec.cxx:111) on a Photometric Interpretation it does not know.
+TEST(BadInput, UnknownPhotometricInterpretationIsRefusedBeforeDecoding) {
+  const fs::path dir = test::tempDir("bad-photometric");
+  auto bytes = test::readBytes(goodFile(dir));
+  const std::size_t at = findElement(bytes, 0x0028, 0x0004, "CS");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(std::string(bytes.begin() + at + 8, bytes.begin() + at + 19), "MONOCHROME2");
+  bytes[at + 18] = '4';
+  test::writeBytes(dir / "pi", bytes);
+  expectError(dir / "pi",
+              "Photometric Interpretation \"MONOCHROME4\" is not a defined term (PS3.3 C.7.6.3.1.2)");
+}
+
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
 // pixmap reader aborts on some files that break it: corpus dicom/out_of_order.dcm),
 // so the pre-flight refuses the first element that does not ascend.
