@@ -173,8 +173,14 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
     gdcm::UIDs sop;
     if (!kind.empty() && sop.SetFromUID(kind.c_str()) && sop.GetName() != nullptr) kind = sop.GetName();
     if (kind.empty()) kind = "unknown SOP class";
-    return makeError("not an image: no Pixel Data (" + kind +
-                     (h.modality.empty() ? "" : ", modality " + h.modality) + ")");
+    // The file's own strings may hold control characters: the message stays one line.
+    auto printable = [](std::string text) {
+      for (char& c : text)
+        if (static_cast<unsigned char>(c) < 0x20) c = '?';
+      return text;
+    };
+    return makeError("not an image: no Pixel Data (" + printable(kind) +
+                     (h.modality.empty() ? "" : ", modality " + printable(h.modality)) + ")");
   }
 
   h.photometric = stringValue(ds, gdcm::Tag(0x0028, 0x0004));

@@ -352,6 +352,17 @@ TEST(CameraFile, AParserExceptionThatIsNotOpenCvsIsOneLine) {
   EXPECT_EQ(m.message(), (dir / "cam.yml").string() + ": not a valid OpenCV FileStorage file");
 }
 
+// Found by fuzzing (corpus/calibration_yaml/top_level_not_a_map.yml): FileStorage's
+// operator[] on a top-level sequence threw out of loadCameraModel.
+TEST(CameraFile, ATopLevelSequenceIsOneLine) {
+  const auto dir = scratchDir("top_sequence");
+  writeText(dir / "cam.yml", "%YAML:1.0\n---\n- 1\n- 2\n");
+  auto m = loadCameraModel(dir / "cam.yml");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.message(),
+            (dir / "cam.yml").string() + ": expected keys at the top level (camera_matrix, ...)");
+}
+
 // docs/OUTPUTS.md: missing parent folders are created; a parent that is a file
 // fails, naming it, with no partial file left.
 TEST(CameraFile, SaveCreatesMissingFoldersAndFailsUnderAFileWithoutPartialFile) {

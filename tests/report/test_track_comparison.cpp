@@ -150,7 +150,10 @@ TEST(PoseCsv, ErrorsNameTheFileLineAndReason) {
   EXPECT_EQ(tr::parsePoseCsv("frame,tool,visible,x_mm,y_mm\n", "a.csv").message(),
             "a.csv:1: no column 'z_mm'");
   EXPECT_EQ(tr::parsePoseCsv(h + "0,g,1,0,0,nan\n", "a.csv").message(),
-            "a.csv:2: z_mm 'nan' is not a finite number");
+            "a.csv:2: z_mm 'nan' is not a position within 1e6 mm");
+  // Found by fuzzing (corpus/pose_csv/z_beyond_range.csv): the depth bin of z = 7e74 overflowed.
+  EXPECT_EQ(tr::parsePoseCsv(h + "0,g,1,0,0,7e74\n", "a.csv").message(),
+            "a.csv:2: z_mm '7e74' is not a position within 1e6 mm");
   EXPECT_EQ(tr::parsePoseCsv(h + "x,g,1,0,0,1\n", "a.csv").message(),
             "a.csv:2: frame 'x' is not a frame index");
   EXPECT_EQ(tr::parsePoseCsv(h + "0,g,2,0,0,1\n", "a.csv").message(), "a.csv:2: visible '2' is not 0 or 1");

@@ -173,6 +173,7 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
     return makeError(file + ": not a valid OpenCV FileStorage file");
   }
   const cv::FileNode root = fs.root();
+  if (!root.isMap()) return makeError(file + ": expected keys at the top level (camera_matrix, ...)");
 
   const cv::FileNode k_node = root["camera_matrix"];
   if (k_node.empty()) return makeError(file + ": camera_matrix: missing");

@@ -29,10 +29,14 @@ bool parseWhole(const std::string& text, std::int64_t& v) {
   return !text.empty() && end == text.c_str() + text.size() && errno == 0;
 }
 
-bool parseFinite(const std::string& text, double& v) {
+// Positions beyond 1 km are not a camera's: refused, so depth bins stay countable.
+constexpr double kMaxPositionMm = 1e6;
+
+bool parsePosition(const std::string& text, double& v) {
   char* end = nullptr;
   v = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(v);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) &&
+         std::abs(v) <= kMaxPositionMm;
 }
 
 // Tool names reach --json, whose strings must be UTF-8 (RFC 8259 §8.1): the
@@ -87,8 +91,8 @@ Result<std::vector<PoseRow>> parsePoseCsv(const std::string& text, const std::st
     if (given == 3) {
       double* out[3] = {&r.x, &r.y, &r.z};
       for (int a = 0; a < 3; ++a)
-        if (!parseFinite(*xyz[a], *out[a]))
-          return makeError(where + kColumns[3 + a] + " '" + *xyz[a] + "' is not a finite number");
+        if (!parsePosition(*xyz[a], *out[a]))
+          return makeError(where + kColumns[3 + a] + " '" + *xyz[a] + "' is not a position within 1e6 mm");
       r.hasPosition = true;
     }
     const auto [it, fresh] = seen.emplace(std::pair{r.frame, r.tool}, lineNo);
