@@ -308,6 +308,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"fov_no_radius", kHeader + kK + kD + "fov_center: [ 320., 240. ]\n",
                 "fov_radius: missing (fov_center and fov_radius go together)"},
         BadFile{"bad_rms", kHeader + kK + kD + "rms: fast\n", "rms: expected a number"},
+        // Found by fuzzing (corpus/calibration_yaml/cols_beyond_data.xml): OpenCV allocated rows x cols
+        // first.
+        BadFile{"cols_beyond_data",
+                kHeader + kK + matrix("distortion_coefficients", 1, 2000000000, "0., 0., 0., 0."),
+                "distortion_coefficients: rows and cols do not match the data's 4 values"},
         BadFile{"bad_views", kHeader + kK + kD + "views: -3\n", "views: expected a non-negative integer"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
@@ -332,6 +337,30 @@ TEST(CameraFile, GarbageIsOneLineNamingTheFile) {
   EXPECT_EQ(m.message().rfind((dir / "cam.yml").string() + ": not a valid OpenCV FileStorage file (", 0), 0U)
       << m.message();
   EXPECT_EQ(m.message().find('\n'), std::string::npos);
+}
+
+// Found by fuzzing (corpus/calibration_yaml/length_error.yml): OpenCV's YAML parser threw
+// std::length_error, not a cv::Exception, out of FileStorage::open.
+TEST(CameraFile, AParserExceptionThatIsNotOpenCvsIsOneLine) {
+  const auto dir = scratchDir("length_error");
+  writeText(
+      dir / "cam.yml",
+      std::string(
+          "%YAML:1.0\n-- cols: 3\n   :tdd \n   daix\n   rows: 1\n\xe5  cols: 540. 0. 0. 1.</data><: 12\n"));
+  auto m = loadCameraModel(dir / "cam.yml");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.message(), (dir / "cam.yml").string() + ": not a valid OpenCV FileStorage file");
+}
+
+// Found by fuzzing (corpus/calibration_yaml/top_level_not_a_map.yml): FileStorage's
+// operator[] on a top-level sequence threw out of loadCameraModel.
+TEST(CameraFile, ATopLevelSequenceIsOneLine) {
+  const auto dir = scratchDir("top_sequence");
+  writeText(dir / "cam.yml", "%YAML:1.0\n---\n- 1\n- 2\n");
+  auto m = loadCameraModel(dir / "cam.yml");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.message(),
+            (dir / "cam.yml").string() + ": expected keys at the top level (camera_matrix, ...)");
 }
 
 // docs/OUTPUTS.md: missing parent folders are created; a parent that is a file
