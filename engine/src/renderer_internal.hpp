@@ -76,8 +76,8 @@ struct Renderer::VolumeStream {
   PreparedVolume source;
   std::uint64_t slabBytes = 0;
   struct Cursor {
-    int part = 0;      // 0 the voxels, 1 the block grid
-    int z = 0, y = 0;  // the part's next row
+    int part = 0;       // 0 the voxels, 1 the block grid
+    int z = 0, y = 0;   // the part's next row
     bool done = false;  // every slab staged: dropped when the next frame stages
   } at;
 };

@@ -25,6 +25,27 @@ std::string tagName(std::uint16_t g, std::uint16_t e) { return "(" + hex4(g) + "
 
 bool isVrChar(unsigned char c) { return c >= 'A' && c <= 'Z'; }
 
+// The Image Pixel module's US elements (PS3.3 C.7.6.3, PS3.6): Samples per
+// Pixel, Planar Configuration, Rows, Columns, Bits Allocated/Stored, High Bit,
+// Pixel Representation. GDCM asserts their VR when it reads the pixels (a
+// file whose explicit VR says otherwise aborts it: corpus dicom/high_bit_wrong_vr.dcm).
+bool isImagePixelUsElement(std::uint16_t group, std::uint16_t element) {
+  if (group != 0x0028) return false;
+  switch (element) {
+    case 0x0002:
+    case 0x0006:
+    case 0x0010:
+    case 0x0011:
+    case 0x0100:
+    case 0x0101:
+    case 0x0102:
+    case 0x0103:
+      return true;
+    default:
+      return false;
+  }
+}
+
 // The VRs of PS3.5 table 6.2-1. GDCM reads any other pair as a VR with a
 // 32-bit length, so a walker that read it with a 16-bit one would check a
 // different length than GDCM then allocates.
@@ -152,6 +173,10 @@ class Walker {
           if (!read(l.data(), 2)) return fail("truncated: file ends inside element " + tagName(g, e));
           len = u16(l.data(), sx.bigEndian);
         }
+        // UN: a VR the writer did not know, read by the dictionary's.
+        if (isImagePixelUsElement(g, e) && !(a == 'U' && (b == 'S' || b == 'N')))
+          return fail("element " + tagName(g, e) + " at byte " + std::to_string(start) + " has the VR '" +
+                      std::string{a, b} + "', not US (PS3.6; corrupt)");
         sequence = (a == 'S' && b == 'Q');
         unknownVr = (a == 'U' && b == 'N');
       } else {

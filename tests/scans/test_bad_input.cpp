@@ -135,6 +135,19 @@ TEST(BadInput, UnknownPhotometricInterpretationIsRefusedBeforeDecoding) {
               "Photometric Interpretation \"MONOCHROME4\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
+// PS3.6: the Image Pixel module's counts and bit depths are US. GDCM asserts
+// it when it decodes (High Bit as SS aborted it: corpus dicom/high_bit_wrong_vr.dcm),
+// so the pre-flight refuses another explicit VR, with the element and its byte.
+TEST(BadInput, ImagePixelElementWithAnotherVrIsRefusedBeforeGdcm) {
+  const fs::path dir = test::tempDir("bad-high-bit-vr");
+  auto bytes = test::readBytes(goodFile(dir));
+  const std::size_t at = findElement(bytes, 0x0028, 0x0102, "US");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 4] = 'S';  // SS: same length field, another type
+  test::writeBytes(dir / "hb", bytes);
+  expectError(dir / "hb", "element (0028,0102) at byte " + std::to_string(at) + " has the VR 'SS', not US");
+}
+
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
 // pixmap reader aborts on some files that break it: corpus dicom/out_of_order.dcm),
 // so the pre-flight refuses the first element that does not ascend.

@@ -26,8 +26,8 @@ struct VolumeData {
 struct VolumeBlocks {
   // Voxels per cell edge (the ray march's skipping step): 16 beat 8, 12 and 32 (bench_volume).
   static constexpr int kBlockEdge = 16;
-  int nx = 0, ny = 0, nz = 0;            // cells
-  std::vector<std::uint16_t> values;     // nx*ny*nz*2
+  int nx = 0, ny = 0, nz = 0;         // cells
+  std::vector<std::uint16_t> values;  // nx*ny*nz*2
 };
 
 // Checks a volume's size against its voxels and the 2 GiB limit.
