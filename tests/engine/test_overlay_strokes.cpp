@@ -8,6 +8,7 @@
 
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
+#include "engine_pinhole.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace {
@@ -15,15 +16,7 @@ namespace {
 using ts::gfx::FrameContent;
 using ts::gfx::Intrinsics;
 
-Intrinsics camera320() {
-  Intrinsics k;
-  k.width = 320;
-  k.height = 240;
-  k.fx = k.fy = 250;
-  k.cx = 159.5;
-  k.cy = 119.5;
-  return k;
-}
+Intrinsics camera320() { return ts::testing::centredPinhole(320, 240, 250); }
 
 cv::Mat draw(ts::gfx::Context& ctx, const FrameContent& content) {
   const Intrinsics k = camera320();

@@ -7,6 +7,7 @@
 
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
+#include "engine_pinhole.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace {
@@ -14,15 +15,7 @@ namespace {
 using ts::gfx::FrameContent;
 using ts::gfx::Intrinsics;
 
-Intrinsics smallCamera() {
-  Intrinsics k;
-  k.width = 320;
-  k.height = 240;
-  k.fx = k.fy = 250;
-  k.cx = 159.5;
-  k.cy = 119.5;
-  return k;
-}
+Intrinsics smallCamera() { return ts::testing::centredPinhole(320, 240, 250); }
 
 class RenderNumbers : public ts::testing::VulkanTest {
  protected:

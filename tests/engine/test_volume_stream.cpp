@@ -8,6 +8,7 @@
 
 #include "engine/offscreen_target.hpp"
 #include "engine/renderer.hpp"
+#include "engine_pinhole.hpp"
 #include "vulkan_fixture.hpp"
 
 namespace {
@@ -59,11 +60,7 @@ class VolumeStreamTest : public ts::testing::VulkanTest {
  protected:
   void SetUp() override {
     VulkanTest::SetUp();
-    k_.width = 160;
-    k_.height = 120;
-    k_.fx = k_.fy = 140;
-    k_.cx = 79.5;
-    k_.cy = 59.5;
+    k_ = ts::testing::centredPinhole(160, 120, 140);
     auto t = ts::gfx::OffscreenTarget::create(ctx(), {160, 120});
     ASSERT_TRUE(t.ok());
     target_ = std::move(t).value();
