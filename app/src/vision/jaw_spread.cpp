@@ -28,19 +28,31 @@ bool steelAt(const cv::Mat& bgr, const Eigen::Vector2d& p, const JawSpreadParams
 
 namespace {
 
-// Reach (px) of steel from `centre` along `dir`, ended by a gap longer than maxGapPx.
-double reach(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen::Vector2d& dir, double maxPx,
-             double maxGapPx, const JawSpreadParams& params) {
-  double last = -1, gap = 0;
-  for (double s = 0; s <= maxPx; s += kStepPx) {
+// The extent (px, from the lowest to the highest offset) of the steel runs at least minRunPx
+// long on the line centre + s·dir, |s| <= reachPx, gaps up to bridgePx inside a run bridged;
+// 0 when there is none.
+double steelExtent(const cv::Mat& bgr, const Eigen::Vector2d& centre, const Eigen::Vector2d& dir,
+                   double reachPx, double minRunPx, double bridgePx, const JawSpreadParams& params) {
+  double lo = 0, hi = 0, runStart = 0, lastSteel = 0;
+  bool inRun = false, any = false;
+  const auto closeRun = [&] {
+    inRun = false;
+    if (lastSteel - runStart < minRunPx) return;
+    lo = any ? std::min(lo, runStart) : runStart;
+    hi = any ? std::max(hi, lastSteel) : lastSteel;
+    any = true;
+  };
+  for (double s = -reachPx; s <= reachPx; s += kStepPx) {
     if (steelAt(bgr, centre + s * dir, params)) {
-      last = s;
-      gap = 0;
-    } else if ((gap += kStepPx) > maxGapPx) {
-      break;
+      if (!inRun) runStart = s;
+      inRun = true;
+      lastSteel = s;
+    } else if (inRun && s - lastSteel > bridgePx) {
+      closeRun();
     }
   }
-  return std::max(0.0, last);
+  if (inRun) closeRun();
+  return hi - lo;
 }
 
 }  // namespace
@@ -53,7 +65,8 @@ std::optional<double> measureJawSpread(const cv::Mat& bgr, const Eigen::Vector2d
     return std::nullopt;
   const Eigen::Vector2d ahead = -shaftDirPx.normalized();
   const Eigen::Vector2d across(-ahead.y(), ahead.x());
-  const double maxPx = params.reachBreadths * breadthPx, maxGapPx = params.maxGapBreadths * breadthPx;
+  const double reachPx = params.reachBreadths * breadthPx, minRunPx = params.minRunBreadths * breadthPx,
+               bridgePx = params.bridgeBreadths * breadthPx;
   int used = 0;
   double best = 0;
   for (int i = 0; i < params.sections; ++i) {
@@ -62,9 +75,7 @@ std::optional<double> measureJawSpread(const cv::Mat& bgr, const Eigen::Vector2d
     const Eigen::Vector2d centre = tipPx + along * ahead;
     if (!inside(bgr, centre)) continue;
     ++used;
-    const double span = reach(bgr, centre, across, maxPx, maxGapPx, params) +
-                        reach(bgr, centre, -across, maxPx, maxGapPx, params);
-    best = std::max(best, span / breadthPx);
+    best = std::max(best, steelExtent(bgr, centre, across, reachPx, minRunPx, bridgePx, params) / breadthPx);
   }
   if (used < params.minSections) return std::nullopt;
   return best;
