@@ -15,6 +15,7 @@ add_library(toolsight_engine STATIC
   src/window_target.cpp
   src/pipelines.cpp
   src/video_layer.cpp
+  src/renderer_warm_up.cpp
   src/volume_layer.cpp
   src/volume_prepare.cpp
   src/volume_stream.cpp

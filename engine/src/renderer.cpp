@@ -65,6 +65,19 @@ void Renderer::waitIdle() {
   if (*ctx_.device()) ctx_.device().waitIdle();
 }
 
+Status Renderer::waitLastFrame() {
+  if (frameNumber_ == 0) return {};
+  const FrameSlot& slot = *slots_[(frameNumber_ - 1) % kFramesInFlight];
+  if (!slot.submitted) return {};
+  try {
+    const auto r = ctx_.device().waitForFences(*slot.fence, VK_TRUE, UINT64_MAX);
+    if (r != vk::Result::eSuccess) return makeError("waiting for a frame fence failed: " + vk::to_string(r));
+  } catch (const vk::SystemError& e) {
+    return makeError(std::string("waiting for a frame fence failed: ") + e.what());
+  }
+  return {};
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create(const Context& ctx, RenderTarget& target,
                                                    const Intrinsics& camera) {
   std::unique_ptr<Renderer> r(new Renderer(ctx, target));

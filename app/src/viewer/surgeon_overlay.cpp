@@ -6,7 +6,7 @@
 namespace ts::viewer {
 namespace {
 
-constexpr float kTextPx = 14.0f;
+constexpr float kTextPx = kSurgeonTextPx;
 constexpr float kMarkerLineWidthPx = 2.0f;
 constexpr double kMarkerMinRadiusPx = 6.0, kMarkerRadiusPerBreadth = 0.6;
 constexpr int kShaftSegments = 8;         // the projected shaft bends under distortion

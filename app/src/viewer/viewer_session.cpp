@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -630,7 +631,12 @@ Status ViewerSession::Impl::show(const vision::TrackedFrame& frame, bool stale) 
       if (gfx::writeImage(name, *img)) log::info("view: screenshot " + name);
     }
   } else {
-    if (auto st = surgeon->render(content); !st) return st;
+    // Composite done = the frame's fence signalled, not its submission (lavapipe rasterises
+    // on its own threads after the submit returns).
+    bool rendered = false;
+    if (auto st = surgeon->render(content, &rendered); !st) return st;
+    if (rendered)
+      if (auto st = surgeon->waitLastFrame(); !st) return st;
   }
   const double t2 = frames::steadyNowMs();
   if (!stale) {
@@ -687,6 +693,15 @@ Status ViewerSession::Impl::runLockstep() {
 }
 
 Status ViewerSession::Impl::runThreaded() {
+  // lavapipe compiles a pipeline on its first draw (the first frame took 0.2-0.7 s and the display
+  // dropped the frames tracked meanwhile): one invisible frame per view before the stream starts.
+  const std::array<float, 2> surgeonText{kSurgeonTextPx, InteractionLayer::kLabelPx};
+  if (auto st = surgeon->warmUp(surgeonText); !st) return st;
+  if (auto st = scanRenderer->warmUp(); !st) return st;
+  // The scan view's first content too (its text, its canvas): drawn again, for real, on frame 0.
+  scanView.compose(config.scanWidth, config.scanHeight, scanCanvas, scanContent);
+  for (std::uint32_t k = 0; k < gfx::Renderer::kFramesInFlight; ++k)
+    if (auto st = scanRenderer->render(scanContent); !st || !(st = scanRenderer->waitLastFrame())) return st;
   vision::TrackingThread tracking(std::make_unique<vision::ToolTracker>(camera, tools));
   std::atomic<bool> stop{false}, captureDone{false};
   std::atomic<std::int64_t> lastSubmitted{-1}, captured{0};

@@ -9,6 +9,7 @@
 #include <functional>
 #include <glm/glm.hpp>
 #include <memory>
+#include <span>
 #include <opencv2/core.hpp>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
@@ -100,6 +101,14 @@ class Renderer {
   Result<cv::Mat> renderAndRead(FrameContent& frame);
   // Waits until every submitted frame is done.
   void waitIdle();
+  // Waits until the last frame submitted by render() is done (its fence signalled): the viewer's
+  // "composite done" stamp. Nothing submitted yet: returns at once.
+  Status waitLastFrame();
+  // Renders and waits for an invisible frame in each frame slot (black video of the target's size,
+  // every overlay pipeline drawn with zero alpha, text at each of the sizes given): lavapipe compiles a
+  // pipeline's code on its first draw and a text size's first use re-uploads the glyph atlas, so
+  // a live viewer calls this before its stream starts (engine/src/renderer_warm_up.cpp).
+  Status warmUp(std::span<const float> textSizesPx = {});
 
   std::uint64_t framesRendered() const { return frameNumber_; }
   // Resources created while rendering after warm-up (growth of buffers, resized images): 0 in steady state.

@@ -13,7 +13,12 @@ namespace ts::frames {
 
 class FramePool {
  public:
-  static constexpr std::size_t kBuffers = 6;  // capture + tracker input + tracker + display + slack
+  // The most frames the viewer's threads hold at once: the one being read, the tracker's input,
+  // the one it measures, its newest result, the display's frame and its last frame, and with
+  // --predict the frame the states are carried to; one more so that a frame read while all of
+  // those are held is still kept. With 6, 1080p video allocated (and page-faulted) about one
+  // frame in four.
+  static constexpr std::size_t kBuffers = 8;
 
   [[nodiscard]] cv::Mat take() const {
     for (const cv::Mat& m : buffers_)

@@ -27,6 +27,8 @@ enum class ToolMode { Cube, Contour };
 
 class InteractionLayer {
  public:
+  static constexpr float kLabelPx = 15.0f;  // text size of the menu, contour and cube labels
+
   InteractionLayer(const interaction::MenuConfig& menu, const interaction::FovCircle& fov,
                    interaction::ScanNavigator& scans, const std::string& pointerTool,
                    const gfx::Intrinsics& camera, const interaction::VirtualCube& cube,

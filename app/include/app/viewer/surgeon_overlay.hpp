@@ -13,6 +13,9 @@
 
 namespace ts::viewer {
 
+// Text size of the status line, the tool labels, the key help and NO VIDEO SIGNAL (px).
+inline constexpr float kSurgeonTextPx = 14.0f;
+
 struct StatusLine {
   double streamFps = 0;                 // from the frame stamps
   double latencyMs = -1;                // added latency of the last frame; < 0: not shown (lock-step)
