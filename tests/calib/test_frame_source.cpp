@@ -99,3 +99,23 @@ TEST(FramePool, HandsOutOnlyBuffersNobodyElseHolds) {
   held.release();
   EXPECT_EQ(pool.take().data, data);
 }
+
+// A buffer that came free while the source allocated a new frame stays in the pool beside it:
+// both are handed out again (the pool grows to what the threads hold, then allocates nothing).
+TEST(FramePool, KeepsANewBufferBesideOneThatCameFree) {
+  ts::frames::FramePool pool;
+  cv::Mat a(4, 4, CV_8UC3, cv::Scalar(1, 2, 3));
+  pool.keep(a);
+  const uchar* first = a.data;
+  cv::Mat b(4, 4, CV_8UC3, cv::Scalar(4, 5, 6));  // read while `a` was still held
+  const uchar* second = b.data;
+  a.release();  // `a` comes free before `b` is kept
+  pool.keep(b);
+  b.release();
+  cv::Mat one = pool.take();
+  cv::Mat two = pool.take();
+  ASSERT_FALSE(one.empty());
+  ASSERT_FALSE(two.empty());
+  EXPECT_NE(one.data, two.data);
+  EXPECT_TRUE((one.data == first && two.data == second) || (one.data == second && two.data == first));
+}

@@ -16,8 +16,7 @@ class FramePool {
   // The most frames the viewer's threads hold at once: the one being read, the tracker's input,
   // the one it measures, its newest result, the display's frame and its last frame, and with
   // --predict the frame the states are carried to; one more so that a frame read while all of
-  // those are held is still kept. With 6, 1080p video allocated (and page-faulted) about one
-  // frame in four.
+  // those are held is still kept.
   static constexpr std::size_t kBuffers = 8;
 
   [[nodiscard]] cv::Mat take() const {
@@ -29,12 +28,19 @@ class FramePool {
     if (frame.empty() || frame.u == nullptr) return;
     for (const cv::Mat& m : buffers_)
       if (m.u == frame.u) return;
-    for (cv::Mat& m : buffers_) {
-      if (m.empty() || free(m)) {
+    // An empty slot first: a buffer that came free while the source allocated this frame is
+    // handed out next time, not dropped (replacing it kept the pool at two or three buffers and
+    // 1080p video allocated, and page-faulted, one frame in four).
+    for (cv::Mat& m : buffers_)
+      if (m.empty()) {
         m = frame;
         return;
       }
-    }
+    for (cv::Mat& m : buffers_)
+      if (free(m)) {
+        m = frame;
+        return;
+      }
   }
 
  private:
