@@ -236,6 +236,23 @@ void checkAnEstimateIsTheTrackersOnThatPose(gfx::Context& ctx, const TrackingRep
   EXPECT_NEAR(st.breadthPx, p.breadthPx, 1e-9);
 }
 
+// A pose tracked alone by trackPosesOf, at its place in its set's run: the
+// run's estimate (the SimTracking tests track the report's traced poses so).
+void checkAPoseTrackedAloneIsTheRunsPose(gfx::Context& ctx, const TrackingReport& r) {
+  const std::size_t index = 22;  // grid, 100 mm, the centre point
+  const PoseResult& p = r.sets[0].poses.at(index);
+  ASSERT_EQ(p.pose.depthBin, 100);
+  ASSERT_TRUE(p.tracked);
+  const auto poses = gridPoses(PoseSet::Grid, protocolDepths(PoseSet::Grid, true));
+  auto alone = trackPosesOf(ctx, protocolCamera(false), poses, {index}, r.options);
+  ASSERT_TRUE(alone.ok()) << alone.message();
+  ASSERT_EQ(alone->size(), 1u);
+  ASSERT_TRUE(alone->at(0).tracked);
+  EXPECT_EQ(alone->at(0).pose.tip, p.pose.tip);
+  EXPECT_NEAR((alone->at(0).estimateMm - p.estimateMm).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(alone->at(0).breadthPx, p.breadthPx, 1e-9);
+}
+
 void checkTextHasEveryTableBesideTheThesisAndTargets(const TrackingReport& r) {
   const std::string text = formatTrackingReport(r);
   for (const char* head : {"[grid]", "[rods]", "[distorted]", "[random]", "Pixel -> mm factor",
@@ -331,6 +348,10 @@ TEST_F(Report, QuickReport) {
   {
     SCOPED_TRACE("an estimate is the tracker's on that pose");
     checkAnEstimateIsTheTrackersOnThatPose(ctx(), r);
+  }
+  {
+    SCOPED_TRACE("a pose tracked alone is the run's pose");
+    checkAPoseTrackedAloneIsTheRunsPose(ctx(), r);
   }
   {
     SCOPED_TRACE("text beside the thesis and targets");

@@ -67,15 +67,27 @@ sim::MotionScript protocolScript(const camera::CameraModel& camera, const std::v
 Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera::CameraModel& camera,
                                            const std::vector<ProtocolPose>& poses,
                                            const ProtocolOptions& options) {
+  std::vector<std::size_t> all(poses.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return trackPosesOf(ctx, camera, poses, all, options);
+}
+
+Result<std::vector<PoseResult>> trackPosesOf(const gfx::Context& ctx, const camera::CameraModel& camera,
+                                             const std::vector<ProtocolPose>& poses,
+                                             const std::vector<std::size_t>& only,
+                                             const ProtocolOptions& options) {
+  for (const std::size_t i : only) {
+    if (i >= poses.size()) return makeError("report tracking: pose index out of range");
+  }
   const vision::ToolSpec tool = protocolTool();
   auto sim = sim::Simulator::create(ctx, protocolScript(camera, poses, options, tool), {tool}, camera);
   if (!sim) return makeError("report tracking: " + sim.message());
   sim::Simulator& s = **sim;
   std::vector<PoseResult> out;
-  int frame = 0;
-  Progress progress("report tracking: poses", static_cast<std::int64_t>(poses.size()));
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    progress.update(static_cast<std::int64_t>(i));
+  Progress progress("report tracking: poses", static_cast<std::int64_t>(only.size()));
+  for (std::size_t n = 0; n < only.size(); ++n) {
+    progress.update(static_cast<std::int64_t>(n));
+    const std::size_t i = only[n];
     const double t = kHoldS * static_cast<double>(i) + kSampleS;
     auto radiance = s.renderRadiance(t);
     if (!radiance) return makeError("report tracking: " + radiance.message());
@@ -85,7 +97,9 @@ Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera
     vision::ToolTracker tracker(s.camera(), {tool});
     const vision::ToolState* st = nullptr;
     for (int k = 0; k < options.exposures; ++k) {
-      st = &tracker.process(s.expose(*radiance, frame++), k, k * 1000.0 / 30.0).at(0);
+      // Pose i's frames are numbered exposures·i + k whichever poses are tracked.
+      const int frame = options.exposures * static_cast<int>(i) + k;
+      st = &tracker.process(s.expose(*radiance, frame), k, k * 1000.0 / 30.0).at(0);
     }
     if (st && st->visible) {
       r.tracked = true;

@@ -127,6 +127,13 @@ std::vector<ProtocolPose> randomPoses(const camera::CameraModel& camera, int cou
 Result<std::vector<PoseResult>> trackPoses(const gfx::Context& ctx, const camera::CameraModel& camera,
                                            const std::vector<ProtocolPose>& poses,
                                            const ProtocolOptions& options);
+// Only the poses `only` (indices into `poses`) of that run, each at its own place in
+// the script with its own frame numbers: the same render, noise and estimate as in
+// trackPoses of all `poses` (the tests' traced poses without the rest of their set).
+Result<std::vector<PoseResult>> trackPosesOf(const gfx::Context& ctx, const camera::CameraModel& camera,
+                                             const std::vector<ProtocolPose>& poses,
+                                             const std::vector<std::size_t>& only,
+                                             const ProtocolOptions& options);
 
 // Per depth bin, ascending.
 std::vector<DepthRow> summarise(const std::vector<PoseResult>& poses);
