@@ -258,18 +258,44 @@ void expectEveryRowWithinTargets(const std::vector<report::PoseResult>& res, con
   }
 }
 
+// Indices of `poses` in the depth rows `rows`, and of the single poses `single`
+// (tip x, y, depth bin in mm), in set order: the report's traced poses tracked
+// with the renders and noise of the whole set (report::trackPosesOf).
+struct GridPoint {
+  double x, y;
+  int depth;
+};
+std::vector<std::size_t> posesOf(const std::vector<report::ProtocolPose>& poses, std::vector<int> rows,
+                                 std::vector<GridPoint> single = {}) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const report::ProtocolPose& p = poses[i];
+    const bool inRow = std::find(rows.begin(), rows.end(), p.depthBin) != rows.end();
+    const bool picked = std::any_of(single.begin(), single.end(), [&](const GridPoint& g) {
+      return g.depth == p.depthBin && std::abs(g.x - p.tip.x()) < 1e-9 && std::abs(g.y - p.tip.y()) < 1e-9;
+    });
+    if (inRow || picked) out.push_back(i);
+  }
+  return out;
+}
+
 // The report's grid at 40 mm: on this broad shaft ~20 deg of directions are all
 // grey and the first of them (the run's edge, ~10 deg off) was the start; the
 // shaft lines drifted off the silhouette (12 edges of ~220) and pose (-8, 0, 40)
 // was 4.1 mm off in z (RMS z 1.37 at 40 mm). Since the weak-support re-measure
 // (a contradicted measurement with under 20 % of its shaft edges is measured
-// again from other start directions): 0.017 mm. The whole grid set is tracked
-// as the report does (its noise follows the sequence; the 40 mm poses alone do
-// not show it); every 40 mm pose within the targets.
+// again from other start directions): 0.03 mm. The poses are tracked at their
+// places in the whole grid set's sequence, as the report does (its noise
+// follows the sequence: the 40 mm poses alone, renumbered from 0, do not show
+// it); every 40 mm pose within the targets.
 TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   const auto poses =
       report::gridPoses(report::PoseSet::Grid, report::protocolDepths(report::PoseSet::Grid, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(false), poses, report::ProtocolOptions{});
+  // The 40 mm row, the 100 mm row and the pose (10, -10) at 90 mm of the whole grid set.
+  const auto only = posesOf(poses, {40, 100}, {{10, -10, 90}});
+  ASSERT_EQ(only.size(), 19u);
+  auto res =
+      report::trackPosesOf(ctx(), report::protocolCamera(false), poses, only, report::ProtocolOptions{});
   ASSERT_TRUE(res.ok()) << res.message();
   double sz = 0;
   int n = 0;
@@ -287,8 +313,9 @@ TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   }
   ASSERT_EQ(n, 9);
   EXPECT_LE(std::sqrt(sz / 9.0), kTargetZ);
-  // The whole set: before the anchored re-fit (2026-12-16) the pose (10, -10)
-  // was lost at 90 and at 100 mm (see ReportDistortedOrganEdgeBesideTheShaft).
+  // Before the anchored re-fit the pose (10, -10) was lost at 90 and at 100 mm
+  // (see ReportDistortedOrganEdgeBesideTheShaft); the full set is `toolsight
+  // report tracking`.
   expectEveryRowWithinTargets(*res, "grid");
 }
 
