@@ -319,17 +319,22 @@ TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   expectEveryRowWithinTargets(*res, "grid");
 }
 
-// The report's distorted set (k1 = -0.28) tracked whole. The pose (10, -10,
+// The report's distorted set (k1 = -0.28). The pose (10, -10,
 // 100) has the gallbladder's edge running along the shaft's upper silhouette
 // from the strip on: the shaft lines follow it, a plain fit of that side takes
 // the organ's edge (46 of 64 edges), the strip's edges lie 14 px off it and
 // the strip meets no cylinder: 2.37 mm in z (row RMS z 0.835), and at 90 mm
 // that pose was lost. The contradicted measurement is now fitted again through
-// the strip's edges (anchoredEdges): that pose 0.63 mm, the row 0.34.
+// the strip's edges (anchoredEdges): that pose 0.49 mm, the row 0.33. Tracked:
+// the 100 mm row and that pose at 90 mm, in the whole set's sequence (the full
+// set is `toolsight report tracking`).
 TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
   const auto poses = report::gridPoses(report::PoseSet::Distorted,
                                        report::protocolDepths(report::PoseSet::Distorted, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, report::ProtocolOptions{});
+  const auto only = posesOf(poses, {100}, {{10, -10, 90}});
+  ASSERT_EQ(only.size(), 10u);
+  auto res =
+      report::trackPosesOf(ctx(), report::protocolCamera(true), poses, only, report::ProtocolOptions{});
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted");
 }
