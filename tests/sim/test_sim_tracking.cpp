@@ -340,16 +340,20 @@ TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
 }
 
 // The report's random set (64 poses over 80 % of the FOV, shaft 50-90° from
-// the view ray) tracked whole. Its 100 mm row was RMS z 0.541 mm, mostly pose
+// the view ray), its far row. Its 100 mm row was RMS z 0.541 mm, mostly pose
 // 14 (1.06 mm): near the FOV edge, the edges of the shaft's far part on one
 // side drift 0.3-0.9 px off the silhouette (an organ's shading beside it),
 // inside the line fit's 3-sigma cut; with 2 sigma (fitLine, kRejectSigmas)
-// the row is 0.446.
-TEST_F(SimTracking, ReportRandomSetWhole) {
+// the row is 0.40. Tracked: that 100 mm row (7 poses) in the whole set's
+// sequence (the full set is `toolsight report tracking`).
+TEST_F(SimTracking, ReportRandomSetFarRow) {
   const report::ProtocolOptions options{};
   const auto camera = report::protocolCamera(false);
   const auto poses = report::randomPoses(camera, options.randomPoses, options.seed);
-  auto res = report::trackPoses(ctx(), camera, poses, options);
+  const auto only = posesOf(poses, {100});
+  ASSERT_EQ(only.size(), 7u);
+  ASSERT_EQ(only[1], 14u);
+  auto res = report::trackPosesOf(ctx(), camera, poses, only, options);
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "random");
 }
