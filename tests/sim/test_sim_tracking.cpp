@@ -363,13 +363,16 @@ TEST_F(SimTracking, ReportRandomSetFarRow) {
 // shaft and turned the direction 20 deg off, weakly supported (19 of 126 shaft
 // edges), and so did the re-measures from other starts: 2.06 mm in z, row RMS
 // z 0.58 (grid 100 mm with jaws: 0.78). The re-measure now also fits the first
-// pass through the strip's edges: 0.29 (grid 0.33).
+// pass through the strip's edges: 0.29 (grid 0.33). Tracked: the 100 mm row
+// in the whole set's sequence (the full set is `toolsight report tracking --jaws`).
 TEST_F(SimTracking, ReportWithJawsDistortedOrganEdgeTurnsNoDirection) {
   report::ProtocolOptions options;
   options.jaws = true;
   const auto poses = report::gridPoses(report::PoseSet::Distorted,
                                        report::protocolDepths(report::PoseSet::Distorted, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, options);
+  const auto only = posesOf(poses, {100});
+  ASSERT_EQ(only.size(), 9u);
+  auto res = report::trackPosesOf(ctx(), report::protocolCamera(true), poses, only, options);
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted, jaws");
 }
