@@ -326,10 +326,13 @@ void checkCsvFilesReadBackToTheReport(const TrackingReport& r) {
   EXPECT_NEAR(std::stod(split(scale[1])[4]), 500.0 / 30.0, 1e-6);
 }
 
-// The quick report is computed once (about 25 s) and every check runs on it.
+// The quick report is computed once and every check runs on it. It checks
+// the report's plumbing, not its accuracy: one render per pose (the accuracy
+// tests, SimTracking, render with the protocol's 4 rotated-grid passes).
 TEST_F(Report, QuickReport) {
   ProtocolOptions o;
   o.quick = true;
+  o.subpixelPasses = 1;
   auto got = runTrackingReport(ctx(), o);
   ASSERT_TRUE(got.ok()) << got.message();
   const TrackingReport& r = *got;
