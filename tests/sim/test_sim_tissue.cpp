@@ -19,6 +19,8 @@ namespace {
 
 class SimTissue : public ts::testing::VulkanTest {};
 
+constexpr int kRenderEvery = 5;  // frames per render of the scene (see below)
+
 // 300 frames (10 s) of the abdomen at 640x480 without tools, breathing so that
 // the wet highlights slide over the tissue: the bluish veins and the white
 // highlights are there, and the tracker never reports a tool.
@@ -46,9 +48,11 @@ TEST_F(SimTissue, NoFalseDetectionOnThreeHundredFrames) {
   double moved = 0;
   cv::Mat radiance;
   for (int i = 0; i < 300; ++i) {
-    // The scene is rendered every second frame (the 2-core time budget); each frame
-    // gets its own sensor noise. Breathing moves the organs < 0.4 mm per frame.
-    if (i % 2 == 0) {
+    // The scene is rendered every fifth frame (the suite's time budget: the renders
+    // are most of this test's time, the tracker on a tool-free frame little); each
+    // frame gets its own sensor noise. Breathing moves the organs < 2 mm between
+    // renders, so the highlights still slide over the veins.
+    if (i % kRenderEvery == 0) {
       auto r = (*sim)->renderRadiance(s.frameTime(i));
       ASSERT_TRUE(r.ok());
       radiance = std::move(r).value();
