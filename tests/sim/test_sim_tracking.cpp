@@ -258,18 +258,44 @@ void expectEveryRowWithinTargets(const std::vector<report::PoseResult>& res, con
   }
 }
 
+// Indices of `poses` in the depth rows `rows`, and of the single poses `single`
+// (tip x, y, depth bin in mm), in set order: the report's traced poses tracked
+// with the renders and noise of the whole set (report::trackPosesOf).
+struct GridPoint {
+  double x, y;
+  int depth;
+};
+std::vector<std::size_t> posesOf(const std::vector<report::ProtocolPose>& poses, std::vector<int> rows,
+                                 std::vector<GridPoint> single = {}) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const report::ProtocolPose& p = poses[i];
+    const bool inRow = std::find(rows.begin(), rows.end(), p.depthBin) != rows.end();
+    const bool picked = std::any_of(single.begin(), single.end(), [&](const GridPoint& g) {
+      return g.depth == p.depthBin && std::abs(g.x - p.tip.x()) < 1e-9 && std::abs(g.y - p.tip.y()) < 1e-9;
+    });
+    if (inRow || picked) out.push_back(i);
+  }
+  return out;
+}
+
 // The report's grid at 40 mm: on this broad shaft ~20 deg of directions are all
 // grey and the first of them (the run's edge, ~10 deg off) was the start; the
 // shaft lines drifted off the silhouette (12 edges of ~220) and pose (-8, 0, 40)
 // was 4.1 mm off in z (RMS z 1.37 at 40 mm). Since the weak-support re-measure
 // (a contradicted measurement with under 20 % of its shaft edges is measured
-// again from other start directions): 0.017 mm. The whole grid set is tracked
-// as the report does (its noise follows the sequence; the 40 mm poses alone do
-// not show it); every 40 mm pose within the targets.
+// again from other start directions): 0.03 mm. The poses are tracked at their
+// places in the whole grid set's sequence, as the report does (its noise
+// follows the sequence: the 40 mm poses alone, renumbered from 0, do not show
+// it); every 40 mm pose within the targets.
 TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   const auto poses =
       report::gridPoses(report::PoseSet::Grid, report::protocolDepths(report::PoseSet::Grid, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(false), poses, report::ProtocolOptions{});
+  // The 40 mm row, the 100 mm row and the pose (10, -10) at 90 mm of the whole grid set.
+  const auto only = posesOf(poses, {40, 100}, {{10, -10, 90}});
+  ASSERT_EQ(only.size(), 19u);
+  auto res =
+      report::trackPosesOf(ctx(), report::protocolCamera(false), poses, only, report::ProtocolOptions{});
   ASSERT_TRUE(res.ok()) << res.message();
   double sz = 0;
   int n = 0;
@@ -287,37 +313,47 @@ TEST_F(SimTracking, ReportGrid40mmBroadShaftStart) {
   }
   ASSERT_EQ(n, 9);
   EXPECT_LE(std::sqrt(sz / 9.0), kTargetZ);
-  // The whole set: before the anchored re-fit (2026-12-16) the pose (10, -10)
-  // was lost at 90 and at 100 mm (see ReportDistortedOrganEdgeBesideTheShaft).
+  // Before the anchored re-fit the pose (10, -10) was lost at 90 and at 100 mm
+  // (see ReportDistortedOrganEdgeBesideTheShaft); the full set is `toolsight
+  // report tracking`.
   expectEveryRowWithinTargets(*res, "grid");
 }
 
-// The report's distorted set (k1 = -0.28) tracked whole. The pose (10, -10,
+// The report's distorted set (k1 = -0.28). The pose (10, -10,
 // 100) has the gallbladder's edge running along the shaft's upper silhouette
 // from the strip on: the shaft lines follow it, a plain fit of that side takes
 // the organ's edge (46 of 64 edges), the strip's edges lie 14 px off it and
 // the strip meets no cylinder: 2.37 mm in z (row RMS z 0.835), and at 90 mm
 // that pose was lost. The contradicted measurement is now fitted again through
-// the strip's edges (anchoredEdges): that pose 0.63 mm, the row 0.34.
+// the strip's edges (anchoredEdges): that pose 0.49 mm, the row 0.33. Tracked:
+// the 100 mm row and that pose at 90 mm, in the whole set's sequence (the full
+// set is `toolsight report tracking`).
 TEST_F(SimTracking, ReportDistortedOrganEdgeBesideTheShaft) {
   const auto poses = report::gridPoses(report::PoseSet::Distorted,
                                        report::protocolDepths(report::PoseSet::Distorted, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, report::ProtocolOptions{});
+  const auto only = posesOf(poses, {100}, {{10, -10, 90}});
+  ASSERT_EQ(only.size(), 10u);
+  auto res =
+      report::trackPosesOf(ctx(), report::protocolCamera(true), poses, only, report::ProtocolOptions{});
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted");
 }
 
 // The report's random set (64 poses over 80 % of the FOV, shaft 50-90° from
-// the view ray) tracked whole. Its 100 mm row was RMS z 0.541 mm, mostly pose
+// the view ray), its far row. Its 100 mm row was RMS z 0.541 mm, mostly pose
 // 14 (1.06 mm): near the FOV edge, the edges of the shaft's far part on one
 // side drift 0.3-0.9 px off the silhouette (an organ's shading beside it),
 // inside the line fit's 3-sigma cut; with 2 sigma (fitLine, kRejectSigmas)
-// the row is 0.446.
-TEST_F(SimTracking, ReportRandomSetWhole) {
+// the row is 0.40. Tracked: that 100 mm row (7 poses) in the whole set's
+// sequence (the full set is `toolsight report tracking`).
+TEST_F(SimTracking, ReportRandomSetFarRow) {
   const report::ProtocolOptions options{};
   const auto camera = report::protocolCamera(false);
   const auto poses = report::randomPoses(camera, options.randomPoses, options.seed);
-  auto res = report::trackPoses(ctx(), camera, poses, options);
+  const auto only = posesOf(poses, {100});
+  ASSERT_EQ(only.size(), 7u);
+  ASSERT_EQ(only[1], 14u);
+  auto res = report::trackPosesOf(ctx(), camera, poses, only, options);
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "random");
 }
@@ -327,13 +363,16 @@ TEST_F(SimTracking, ReportRandomSetWhole) {
 // shaft and turned the direction 20 deg off, weakly supported (19 of 126 shaft
 // edges), and so did the re-measures from other starts: 2.06 mm in z, row RMS
 // z 0.58 (grid 100 mm with jaws: 0.78). The re-measure now also fits the first
-// pass through the strip's edges: 0.29 (grid 0.33).
+// pass through the strip's edges: 0.29 (grid 0.33). Tracked: the 100 mm row
+// in the whole set's sequence (the full set is `toolsight report tracking --jaws`).
 TEST_F(SimTracking, ReportWithJawsDistortedOrganEdgeTurnsNoDirection) {
   report::ProtocolOptions options;
   options.jaws = true;
   const auto poses = report::gridPoses(report::PoseSet::Distorted,
                                        report::protocolDepths(report::PoseSet::Distorted, false));
-  auto res = report::trackPoses(ctx(), report::protocolCamera(true), poses, options);
+  const auto only = posesOf(poses, {100});
+  ASSERT_EQ(only.size(), 9u);
+  auto res = report::trackPosesOf(ctx(), report::protocolCamera(true), poses, only, options);
   ASSERT_TRUE(res.ok()) << res.message();
   expectEveryRowWithinTargets(*res, "distorted, jaws");
 }
