@@ -224,7 +224,7 @@ TEST_F(WindowTest, RenderingWhileIconifiedDoesNotFail) {
 // 30 fps, paced in real time), validation on (any message would make the
 // binary exit 3); returns the session's `session_ended` event.
 nlohmann::json runViewerInTwoWindows(std::string& out) {
-  // One folder per process: ctest runs the two tests that call this in parallel.
+  // One folder per process: ctest may run it beside other windowed tests.
   const std::filesystem::path dir =
       std::filesystem::path(TOOLSIGHT_BINARY_DIR) / ("test-window-view-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
@@ -257,24 +257,19 @@ nlohmann::json runViewerInTwoWindows(std::string& out) {
   return ended;
 }
 
-TEST_F(WindowTest, ViewerRunsFiveSecondsInTwoWindows) {
+// One windowed session carries both checks: it runs its 5 s to the end (every
+// frame captured, some shown), and it allocates nothing on the GPU after warm-up
+// — the engineering standard, hardest on the windowed path (both renderers are
+// marked warm after the surgeon view's second frame shown): the scan view draws
+// only when it changes (its second frame slot is first used after warm-up), the
+// status line's latency figures change every frame (new digits), and on a loaded
+// machine "NO VIDEO SIGNAL" (a new text size, a larger overlay) comes and goes.
+TEST_F(WindowTest, ViewerRunsFiveSecondsInTwoWindowsAllocatingNothingAfterWarmUp) {
   std::string out;
   const nlohmann::json ended = runViewerInTwoWindows(out);
   ASSERT_FALSE(ended.is_null()) << out;
   EXPECT_EQ(ended["frames_captured"], 150) << out;
   EXPECT_GT(ended["frames_shown"].get<int>(), 0) << out;
-}
-
-// The engineering standard: no GPU allocation after warm-up (both renderers are
-// marked warm after the surgeon view's second frame shown). The windowed path
-// is where it is hardest: the scan view draws only when it changes (its second
-// frame slot is first used after warm-up), the status line's latency figures
-// change every frame (new digits), and on a loaded machine "NO VIDEO SIGNAL"
-// (a new text size, a larger overlay) comes and goes.
-TEST_F(WindowTest, WindowedViewerAllocatesNothingAfterWarmUp) {
-  std::string out;
-  const nlohmann::json ended = runViewerInTwoWindows(out);
-  ASSERT_FALSE(ended.is_null()) << out;
   EXPECT_EQ(ended["late_gpu_allocations"], 0) << out;
 }
 
