@@ -9,8 +9,8 @@
 #include <functional>
 #include <glm/glm.hpp>
 #include <memory>
-#include <span>
 #include <opencv2/core.hpp>
+#include <span>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
