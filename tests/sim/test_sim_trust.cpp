@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "app/sim/simulator.hpp"
 #include "app/vision/tool_tracker.hpp"
@@ -111,6 +112,36 @@ TEST_F(SimTrust, StillWholeMarkerOnWeaklySupportedFramesStaysTrusted) {
   }
   EXPECT_GE(firstTrusted, 1);  // visible after two accepted frames
   EXPECT_LE(firstTrusted, 3);  // an acquisition on weakly supported frames earns its trust
+}
+
+// The built-in demo session (examples/demo, tools/demo) while the grasper drags the cube by its
+// centre (t = 15.8-16.8 s): the shaft runs along the liver's border beside the strip, and on
+// frame 496 (16.53 s) the edge pass on one side follows that border, so the first solve fails.
+// A failed measurement is re-measured from the other start directions
+// (MarkerMeasureParams::weakSupport): the whole marker is measured and trusted on every frame
+// once acquired, so the grab is not released in the middle of the manipulation.
+TEST_F(SimTrust, DemoCubeDragAlongTheLiverBorderIsMeasuredEveryFrame) {
+  const std::filesystem::path demo = std::filesystem::path(TOOLSIGHT_SOURCE_DIR) / "examples" / "demo";
+  auto s = loadMotionScript(demo / "session.toml");
+  ASSERT_TRUE(s.ok()) << s.message();
+  auto tools = tv::loadToolSpecs(demo / "tools.toml");
+  ASSERT_TRUE(tools.ok()) << tools.message();
+  auto sim = Simulator::create(ctx(), *s, *tools, camera::defaultCamera(s->width, s->height));
+  ASSERT_TRUE(sim.ok()) << sim.message();
+  tv::ToolTracker tracker((*sim)->camera(), *tools);
+  constexpr int kFirst = 490, kTrustedFrom = 493, kLast = 500;
+  for (int i = kFirst; i <= kLast; ++i) {
+    auto f = (*sim)->frame(i);
+    ASSERT_TRUE(f.ok()) << f.message();
+    const tv::ToolState& st = tracker.process(f->image, f->index, f->timeMs)[0];
+    ASSERT_EQ(st.tool, "grasper");
+    ASSERT_EQ(f->truth[0].tool, "grasper");
+    if (i < kTrustedFrom) continue;
+    EXPECT_TRUE(st.trusted()) << "frame " << i << ": flags " << tv::flagNames(st.flags);
+    const Eigen::Vector3d e = st.positionMm - f->truth[0].positionMm;
+    EXPECT_LT(std::abs(e.z()), 3.0) << "frame " << i;
+    EXPECT_LT(std::hypot(e.x(), e.y()), 1.0) << "frame " << i;
+  }
 }
 
 }  // namespace

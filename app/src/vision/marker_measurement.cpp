@@ -111,10 +111,12 @@ MarkerMeasurement measureAlong(const MarkerContext& ctx, const V2& u0, bool shaf
   return m;
 }
 
-// Retries. A measurement that failed or was contradicted, and whose shaft
-// lines accepted under params.weakSupport of the edges they should give,
-// started off the shaft: a broad shaft makes a run of all-grey directions
-// and findShaftDirection takes its first, at the shaft's edge, where the
+// Retries. A measurement that failed has nothing to lose and is always
+// measured again from the other starts (a side's edge pass may have followed
+// an organ's border beside the shaft, which no support count shows). One that
+// was contradicted, and whose shaft lines accepted under params.weakSupport
+// of the edges they should give, started off the shaft: a broad shaft makes
+// a run of all-grey directions and findShaftDirection takes its first, at the shaft's edge, where the
 // lines drift off the silhouette; or the first edge pass turned onto an
 // organ's edge beside the shaft. Measure again from the middle of that run
 // and from across the blob's long axis, each also with the first passes'
@@ -124,9 +126,8 @@ MarkerMeasurement measureAlong(const MarkerContext& ctx, const V2& u0, bool shaf
 MarkerMeasurement retryWeakStarts(const MarkerContext& ctx, const edges::ShaftDirection& shaft,
                                   MarkerMeasurement out, const ShaftSupport& support) {
   const MarkerMeasureParams& p = ctx.params;
-  if (!shaft.found || !(support.contradicted || !out.ok) || support.lines < p.minShaftLinesForRetry ||
-      !(support.ratio() < p.weakSupport))
-    return out;
+  const bool weak = support.lines >= p.minShaftLinesForRetry && support.ratio() < p.weakSupport;
+  if (!shaft.found || !(!out.ok || (support.contradicted && weak))) return out;
   double bestRatio = out.ok ? support.ratio() : -1;
   auto retry = [&](const V2& d, bool anchorFirstPass) {
     ShaftSupport s;

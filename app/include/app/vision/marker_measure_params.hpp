@@ -141,9 +141,10 @@ struct MarkerMeasureParams {
   double edgeRmsScalePx = 2.0;    // edge RMS that costs a factor e, px
 
   // --- Retries from other start directions -----------------------------------
-  // A measurement that failed or was contradicted is re-measured when its
-  // shaft lines accepted under this fraction of the two edges each should
-  // give: the start direction was then off the shaft.
+  // A measurement that failed is always re-measured from the other starts; one
+  // that was contradicted is re-measured when its shaft lines accepted under
+  // this fraction of the two edges each should give: the start direction was
+  // then off the shaft.
   double weakSupport = 0.2;
   // ... and only when at least this many shaft lines lay inside the FOV:
   // over fewer lines the fraction says nothing about the start direction.
