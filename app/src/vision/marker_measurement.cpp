@@ -129,12 +129,14 @@ MarkerMeasurement retryWeakStarts(const MarkerContext& ctx, const edges::ShaftDi
   const bool weak = support.lines >= p.minShaftLinesForRetry && support.ratio() < p.weakSupport;
   if (!shaft.found || !(!out.ok || (support.contradicted && weak))) return out;
   double bestRatio = out.ok ? support.ratio() : -1;
+  const bool firstFailed = !out.ok;
   auto retry = [&](const V2& d, bool anchorFirstPass) {
     ShaftSupport s;
     const MarkerMeasurement alt = measureAlong(ctx, d, true, anchorFirstPass, s);
     if (alt.ok && s.ratio() > bestRatio) {
       bestRatio = s.ratio();
       out = alt;
+      out.retried = firstFailed;
     }
   };
   retry(shaft.dir, true);  // the plain first pass from shaft.dir is `out`

@@ -175,6 +175,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     // measurement is judged by the strip model projected at its pose (fitMarkerModel).
     std::optional<MarkerMeasurement> meas;
     MarkerModelFit measFit;
+    const Blob* measBlob = nullptr;
     std::uint32_t doubt = 0;  // why candidates were refused: Glare, Partial, Occluded
     auto search = [&](cv::Rect window) {
       tr.window = window & frame;
@@ -207,7 +208,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }
-        if (fit.coverage < config_.minCoverage) {
+        if (fit.coverage < (m.retried ? config_.minRetriedCoverage : config_.minCoverage)) {
           doubt |= flagBit(TrackFlag::Partial);
           continue;
         }
@@ -228,6 +229,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         }
         meas = m;
         measFit = fit;
+        measBlob = cands[k];
         return;
       }
     };
@@ -256,6 +258,15 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       tr.initialised = true;
       tr.rejects = 0;
     };
+    // Analysis by synthesis against the prediction: the strip projected at the predicted position
+    // (on the last measured axis) explains the blob. A measurement outside the gate is then no
+    // evidence of a jump: the blob is where the track says the marker is, and the measurement
+    // that disagrees has read a cut or hidden strip (a cut strip looks like a whole one further away).
+    auto predictionExplains = [&](const Blob& blob) {
+      if (!(tr.x(2) > 0) || tr.axis.squaredNorm() < 0.5) return false;
+      const MarkerModelFit at = fitMarkerModel(blob, tr.x.head<3>(), tr.axis, spec, camera_);
+      return at.tipInBlob && at.explained >= config_.minExplained;
+    };
     if (meas) {
       const Eigen::Vector3d z = meas->positionMm;
       const Eigen::Matrix3d R = supportedNoise(*meas, spec, camera_.fx, config_);
@@ -265,16 +276,17 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
         if (innovation(*meas) <= config_.gateChi2) {
-          // An agreeing measurement is weighed at the nominal covariance, as a whole marker's is;
-          // one the gate lets in only for its weak support barely moves the track.
+          // Every measurement is weighed by its own covariance: a weakly supported one barely
+          // moves the track, even where it agrees with the prediction.
           agrees = agreesWithPrediction(z);
-          const Eigen::Matrix3d S =
-              tr.P.block<3, 3>(0, 0) + (agrees ? measurementNoise(z, spec, camera_.fx) : R);
+          const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
           const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
           tr.x += K * nu;
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
           tr.rejects = 0;
           accepted = true;
+        } else if (predictionExplains(*measBlob)) {
+          doubt |= flagBit(TrackFlag::Occluded);
         } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
           restartAt(z, R);
           accepted = restarted = true;
@@ -312,7 +324,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     if (accepted && !config_.stills) {
       const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
       const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
-      tr.confirmed = tight || (tr.confirmed && agrees);
+      tr.confirmed = restarted ? tight : agrees && (tight || tr.confirmed);
       if (!tr.confirmed) st.flags |= flagBit(TrackFlag::Uncertain);
     } else {
       tr.confirmed = false;

@@ -43,6 +43,9 @@ struct MarkerMeasurement {
   // the solve stood on a few edges (a hidden shaft, or a re-solve on the strip alone).
   // Independent of the marker's size in px.
   double edgeSupport = 0;
+  // The first solve failed and this one is from another start direction (measureMarker's
+  // retries): it stands on edges the first pass did not choose.
+  bool retried = false;
 };
 
 // The stages (app/src/vision/marker_stages.hpp) run from the shaft direction

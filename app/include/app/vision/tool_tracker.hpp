@@ -39,6 +39,10 @@ struct TrackerConfig {
   // projected at its pose fills the blob (explained) and the blob fills it (coverage).
   double minExplained = 0.8;  // below: the pose contradicts its own blob (depth, tilt, tip outside)
   double minCoverage = 0.7;   // below: the blob is cut (an occluder, the jaws): flagged Partial
+  // A measurement recovered from another start direction after its first solve failed
+  // (MarkerMeasurement::retried) is taken only on a whole strip: on a cut one, the other start's
+  // edges may be the occluder's (a 4 mm depth error at 75 mm, inside the innovation gate).
+  double minRetriedCoverage = 0.95;
   // A measurement outside the innovation gate restarts the track at once when its model score
   // (coverage x explained) reaches this; below, it takes rejectsToReset such frames.
   double restartScore = 0.8;
@@ -53,16 +57,16 @@ struct TrackerConfig {
   // analytic renderer, growing with depth) divided by its edge support's share of full support,
   // squared: a solve that stood on few of the edges its scan offered (a hidden shaft, a re-solve
   // on the strip's edges alone) may slide along the axis by several mm while its model still fits
-  // the blob. The innovation gate uses that covariance, and so does the update of a measurement
-  // that does not agree with the prediction at the nominal covariance (inside gateChi2; an
-  // agreeing one updates at the nominal covariance, as a whole marker's). A video state is trusted
-  // (not flagged Uncertain) when the filtered position's standard deviation in z is within
-  // maxTrustedSigmaRatio of the nominal one at its depth, or when the previous state was trusted
-  // and this measurement agrees (also the test for a blob a nearer tool touches): a live track of
-  // a moving marker keeps its trust through weakly supported but agreeing frames; an acquisition,
-  // a restart or a disagreeing measurement must earn it. Not in stills: there a state is the
-  // measurement alone, and the small markers of the gesture report (breadth ~15 px) often solve
-  // on few edges (docs/TRACKING.md, "Crossings").
+  // the blob. The innovation gate and the update use that covariance: a weakly supported
+  // measurement barely moves the track. A video state is trusted (not flagged Uncertain) when
+  // the filtered position's standard deviation in z is within maxTrustedSigmaRatio of the
+  // nominal one at its depth (tight), or the previous state was trusted, and in both cases this
+  // measurement agrees with the prediction at the nominal covariance (inside gateChi2; also the
+  // test for a blob a nearer tool touches); a restarted state when it is tight. A live track of a
+  // moving marker keeps its trust through weakly supported but agreeing frames; an acquisition or
+  // a restart must earn it; a measurement the gate lets in only for its weak support never gives
+  // trust. Not in stills: there a state is the measurement alone, and the small markers of the
+  // gesture report (breadth ~15 px) often solve on few edges (docs/TRACKING.md, "Crossings").
   double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
   double maxTrustedSigmaRatio = 1.5;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
