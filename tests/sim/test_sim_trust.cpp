@@ -77,7 +77,7 @@ TEST_F(SimTrust, ShaftSweepingAcrossTheMarkerNeverGivesAWrongTrustedPose) {
       trusted, truthVisible, wrong, mostlySeenTrusted, mostlySeen);
   EXPECT_EQ(wrong, 0);
   // The grasper's marker is hidden or cut by the scissors' shaft in frames 43-76; the rest is tracked.
-  EXPECT_GE(trusted, 125);  // measured: 133 of 180
+  EXPECT_GE(trusted, 125);  // measured: 136 of 180
 }
 
 // A whole marker held still at 320x240 with tools of twice the diameter (the viewer goldens'
