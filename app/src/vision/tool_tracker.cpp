@@ -248,7 +248,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
 
     // Update with gating. A measurement far outside the gate restarts the track at once
     // when the model explains it well (a fast move or a jump is not a reason to lose the tool).
-    bool accepted = false, restarted = false, agrees = false;
+    // started: the track (re)starts on this measurement (an acquisition or a restart).
+    bool accepted = false, restarted = false, started = false, agrees = false;
     auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
       tr.x.head<3>() = z;
       tr.x.tail<3>().setZero();
@@ -272,7 +273,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       const Eigen::Matrix3d R = supportedNoise(*meas, spec, camera_.fx, config_);
       if (!tr.initialised || config_.stills) {
         restartAt(z, R);
-        accepted = true;
+        accepted = started = true;
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
         if (innovation(*meas) <= config_.gateChi2) {
@@ -289,7 +290,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           doubt |= flagBit(TrackFlag::Occluded);
         } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
           restartAt(z, R);
-          accepted = restarted = true;
+          accepted = restarted = started = true;
         }
       }
     }
@@ -324,7 +325,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     if (accepted && !config_.stills) {
       const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
       const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
-      tr.confirmed = restarted ? tight : agrees && (tight || tr.confirmed);
+      tr.confirmed = started ? tight : agrees && (tight || tr.confirmed);
       if (!tr.confirmed) st.flags |= flagBit(TrackFlag::Uncertain);
     } else {
       tr.confirmed = false;

@@ -62,11 +62,12 @@ struct TrackerConfig {
   // the filtered position's standard deviation in z is within maxTrustedSigmaRatio of the
   // nominal one at its depth (tight), or the previous state was trusted, and in both cases this
   // measurement agrees with the prediction at the nominal covariance (inside gateChi2; also the
-  // test for a blob a nearer tool touches); a restarted state when it is tight. A live track of a
-  // moving marker keeps its trust through weakly supported but agreeing frames; an acquisition or
-  // a restart must earn it; a measurement the gate lets in only for its weak support never gives
-  // trust. Not in stills: there a state is the measurement alone, and the small markers of the
-  // gesture report (breadth ~15 px) often solve on few edges (docs/TRACKING.md, "Crossings").
+  // test for a blob a nearer tool touches); a state that (re)started the track on this
+  // measurement when it is tight. A live track of a moving marker keeps its trust through weakly
+  // supported but agreeing frames; an acquisition or a restart must earn it; a measurement the
+  // gate lets in only for its weak support never gives trust. Not in stills: there a state is
+  // the measurement alone, and the small markers of the gesture report (breadth ~15 px) often
+  // solve on few edges (docs/TRACKING.md, "Crossings").
   double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
   double maxTrustedSigmaRatio = 1.5;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
