@@ -52,7 +52,8 @@ Result<std::vector<std::filesystem::path>> dicomdirFiles(const std::filesystem::
       const std::size_t end = id.find('\\', start);
       const std::string part = id.substr(start, end == std::string::npos ? std::string::npos : end - start);
       if (part == ".." || part == ".")
-        return makeError(dicomdir.string() + ": Referenced File ID \"" + id + "\" leaves the folder");
+        return makeError(dicomdir.string() + ": Referenced File ID \"" + detail::printable(id) +
+                         "\" leaves the folder");
       if (!part.empty()) p /= part;
       if (end == std::string::npos) break;
       start = end + 1;

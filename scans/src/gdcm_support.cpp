@@ -38,6 +38,12 @@ std::string stringValue(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return s.substr(b);
 }
 
+std::string printable(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f') c = '?';
+  return text;
+}
+
 std::vector<double> numberValues(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   const std::string s = stringValue(ds, tag);
   std::vector<double> out;

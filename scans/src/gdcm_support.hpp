@@ -15,6 +15,9 @@ void quietGdcm();
 
 // Value of an element as text, trailing spaces/NULs trimmed; "" when absent.
 std::string stringValue(const gdcm::DataSet& ds, const gdcm::Tag& tag);
+// A string read from a file, fit to quote in a one-line message: control
+// characters (a line break, ESC of ISO 2022, ...) become '?'.
+std::string printable(std::string text);
 // Backslash-separated decimal values (DS/IS); empty when absent or unparsable.
 std::vector<double> numberValues(const gdcm::DataSet& ds, const gdcm::Tag& tag);
 std::optional<double> firstNumber(const gdcm::DataSet& ds, const gdcm::Tag& tag);

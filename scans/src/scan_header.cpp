@@ -173,12 +173,6 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
     gdcm::UIDs sop;
     if (!kind.empty() && sop.SetFromUID(kind.c_str()) && sop.GetName() != nullptr) kind = sop.GetName();
     if (kind.empty()) kind = "unknown SOP class";
-    // The file's own strings may hold control characters: the message stays one line.
-    auto printable = [](std::string text) {
-      for (char& c : text)
-        if (static_cast<unsigned char>(c) < 0x20) c = '?';
-      return text;
-    };
     return makeError("not an image: no Pixel Data (" + printable(kind) +
                      (h.modality.empty() ? "" : ", modality " + printable(h.modality)) + ")");
   }
@@ -212,7 +206,7 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   // PS3.3 C.7.6.3.1.2's defined terms, as GDCM knows them: its raw codec asserts on any other.
   if (const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());
       pi == gdcm::PhotometricInterpretation::UNKNOWN || pi == gdcm::PhotometricInterpretation::PI_END)
-    return makeError("Photometric Interpretation \"" + h.photometric +
+    return makeError("Photometric Interpretation \"" + printable(h.photometric) +
                      "\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 
   // Rescale: classic tags, else (enhanced multi-frame) what GDCM finds in
@@ -234,8 +228,8 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (h.modality == "RTDOSE" && ds.FindDataElement(gdcm::Tag(0x3004, 0x000E))) {
     const auto scaling = firstNumber(ds, gdcm::Tag(0x3004, 0x000E));
     if (!scaling || *scaling <= 0.0 || !std::isfinite(*scaling))
-      return makeError("Dose Grid Scaling (3004,000e) \"" + stringValue(ds, gdcm::Tag(0x3004, 0x000E)) +
-                       "\" is not a positive number");
+      return makeError("Dose Grid Scaling (3004,000e) \"" +
+                       printable(stringValue(ds, gdcm::Tag(0x3004, 0x000E))) + "\" is not a positive number");
     h.doseGridScaling = *scaling;
   }
 
@@ -311,11 +305,10 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
 
 }  // namespace detail
 
-Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
-  detail::quietGdcm();
+namespace detail {
+
+Result<ScanHeader> readHeaderAfterPreflight(const std::filesystem::path& path, const PreflightInfo& pre) {
   const std::string name = path.string();
-  auto pre = detail::preflight(path);
-  if (!pre) return makeError(name + ": " + pre.message());
   gdcm::Reader reader;
   reader.SetFileName(name.c_str());
   bool ok = false;
@@ -327,9 +320,18 @@ Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
   if (!ok) return makeError(name + ": not a readable DICOM file (GDCM could not parse the header)");
   // ReadUpToTag stops before Pixel Data, so its presence comes from the preflight
   // (a deflated data set cannot be walked: assume present, the full read checks).
-  auto h = detail::headerFromFile(reader.GetFile(), path, pre->hasPixelData || pre->deflated);
+  auto h = headerFromFile(reader.GetFile(), path, pre.hasPixelData || pre.deflated);
   if (!h) return makeError(name + ": " + h.message());
   return h;
+}
+
+}  // namespace detail
+
+Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
+  detail::quietGdcm();
+  auto pre = detail::preflight(path);
+  if (!pre) return makeError(path.string() + ": " + pre.message());
+  return detail::readHeaderAfterPreflight(path, *pre);
 }
 
 }  // namespace ts::scans

@@ -106,12 +106,11 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
 
   auto pre = preflight(path);
   if (!pre) return fail(pre.message());
-  if (!pre->deflated && !pre->hasPixelData) {
-    // Identify the object for the message (RT plan, SR, ...).
-    auto h = readScanHeader(path);
-    if (!h) return makeError(h.message());
-    return fail("not an image: no Pixel Data");
-  }
+  // GDCM's pixmap reader asserts on Image Pixel values it cannot hold (Samples
+  // per Pixel above 4, ...): the header is validated before it runs. A
+  // non-image is named here (RT plan, SR, ...).
+  if (auto checked = readHeaderAfterPreflight(path, *pre); !checked) return makeError(checked.message());
+  if (!pre->deflated && !pre->hasPixelData) return fail("not an image: no Pixel Data");
   OpenedImage o;
   o.pre = *pre;
   o.reader = std::make_unique<gdcm::ImageReader>();

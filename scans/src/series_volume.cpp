@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/log.hpp"
+#include "gdcm_support.hpp"
 #include "scan_image_decode.hpp"
 
 namespace ts::scans {
@@ -88,7 +89,8 @@ struct SeriesPlan {
 Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   if (headers.empty()) return makeError("series has no images");
   const ScanHeader& first = *headers.front();
-  const std::string& series = first.seriesInstanceUid;
+  // Quoted in messages: the file's string, made one-line.
+  const std::string series = detail::printable(first.seriesInstanceUid);
   for (const ScanHeader* hp : headers) {
     const ScanHeader& h = *hp;
     if (h.isColour()) return makeError(fileName(h) + ": colour images cannot form a volume");
@@ -96,7 +98,7 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
     if (!h.geometry.hasPosition || !h.geometry.hasOrientation)
       return makeError(fileName(h) +
                        ": no Image Position/Orientation (Patient): cannot place the slice in a volume");
-    if (h.seriesInstanceUid != series)
+    if (h.seriesInstanceUid != first.seriesInstanceUid)
       return makeError(fileName(h) + ": belongs to another series than " + fileName(first));
     if (h.rows != first.rows || h.columns != first.columns)
       return makeError("series " + series + " mixes image sizes: " + fileName(first) + " is " +
@@ -136,7 +138,7 @@ Result<SeriesPlan> planSeries(const std::vector<const ScanHeader*>& headers) {
   const auto& order = plan.order;
 
   SeriesVolume& v = plan.volume;
-  v.seriesInstanceUid = series;
+  v.seriesInstanceUid = first.seriesInstanceUid;
   v.modality = first.modality;
   v.seriesDescription = first.seriesDescription;
   v.columns = first.columns;
@@ -270,11 +272,12 @@ Result<SeriesVolume> loadSeriesVolume(const std::vector<std::filesystem::path>& 
     auto h = readScanHeader(f);
     if (!h) return makeError(h.message());
     if (!headers.empty() && h->seriesInstanceUid != headers.front().seriesInstanceUid)
-      return makeError(f.string() + ": belongs to series " + h->seriesInstanceUid + ", not " +
-                       headers.front().seriesInstanceUid);
+      return makeError(f.string() + ": belongs to series " + detail::printable(h->seriesInstanceUid) +
+                       ", not " + detail::printable(headers.front().seriesInstanceUid));
     bytes += std::uint64_t{h->rows} * h->columns * h->frames * sizeof(float);
     if (bytes > kMaxDecodedBytes)
-      return makeError("series " + h->seriesInstanceUid + ": volume exceeds the 2 GiB limit");
+      return makeError("series " + detail::printable(h->seriesInstanceUid) +
+                       ": volume exceeds the 2 GiB limit");
     headers.push_back(std::move(h.value()));
   }
   std::vector<const ScanHeader*> fileHeaders;

@@ -6,11 +6,18 @@ target_compile_definitions(toolsight_scans_testsupport PRIVATE TOOLSIGHT_BINARY_
 # test processes (see scan_test_support.cpp).
 toolsight_test(NAME test_scans
   SOURCES test_transfer_syntax.cpp test_phantom.cpp test_series_volume.cpp test_pixel_formats.cpp
-          test_bad_input.cpp test_scan_cli.cpp
+          test_scan_cli.cpp
   LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm toolsight_opencv nlohmann_json::nlohmann_json
   LABELS unit)
 # The CLI tests run the real binary.
 add_dependencies(test_scans toolsight)
+
+# Bad files refused in one line: library only, so it builds without the
+# toolsight binary.
+toolsight_test(NAME test_scans_bad_input
+  SOURCES test_bad_input.cpp
+  LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
+  LABELS unit)
 
 # Pixel Data byte order, length rule and RT dose scaling: library only, so it
 # builds without the toolsight binary.

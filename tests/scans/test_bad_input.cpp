@@ -148,6 +148,20 @@ TEST(BadInput, ImagePixelElementWithAnotherVrIsRefusedBeforeGdcm) {
   expectError(dir / "hb", "element (0028,0102) at byte " + std::to_string(at) + " has the VR 'SS', not US");
 }
 
+// Found by fuzzing (corpus dicom/samples_per_pixel_129.dcm): GDCM's pixmap
+// reader asserts on Samples per Pixel above 4 (gdcmPixelFormat.h:94), so the
+// header is validated before GDCM reads the image.
+TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
+  const fs::path dir = test::tempDir("bad-samples");
+  auto bytes = test::readBytes(goodFile(dir));
+  const std::size_t at = findElement(bytes, 0x0028, 0x0002, "US");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 8] = 129;
+  test::writeBytes(dir / "spp", bytes);
+  for (const auto& message : {readScanImage(dir / "spp").message(), readScanHeader(dir / "spp").message()})
+    EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
+}
+
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
 // pixmap reader aborts on some files that break it: corpus dicom/out_of_order.dcm),
 // so the pre-flight refuses the first element that does not ascend.
@@ -227,6 +241,31 @@ TEST(BadInput, NonImageObjects) {
     expectError(f, "not an image");
     expectError(f, k.expect);
   }
+}
+
+// Found by fuzzing (corpus dicom/sop_class_with_newline.dcm): a file's own
+// strings quoted in a refusal may hold control characters; they print as '?'
+// so that the message stays one line.
+TEST(BadInput, ControlCharactersOfTheFileAreQuotedAsQuestionMarks) {
+  const fs::path dir = test::tempDir("bad-control-chars");
+  const fs::path nonImage = goodFile(dir, "non_image");
+  ASSERT_TRUE(test::editDataSet(nonImage, [](gdcm::DataSet& ds) {
+    ds.Remove(gdcm::Tag(0x7FE0, 0x0010));
+    for (std::uint16_t e : {0x0002, 0x0004, 0x0010, 0x0011, 0x0100, 0x0101, 0x0102, 0x0103})
+      ds.Remove(gdcm::Tag(0x0028, e));
+    test::putElement(ds, 0x0008, 0x0016, "UI", std::string("1.2.3\n4\0", 8));
+    test::putElement(ds, 0x0008, 0x0060, "CS", "O\r\x1b ");
+  }));
+  for (const auto& message : {readScanImage(nonImage).message(), readScanHeader(nonImage).message()})
+    EXPECT_EQ(message, nonImage.string() + ": not an image: no Pixel Data (1.2.3?4, modality O?\?)");
+
+  const fs::path image = goodFile(dir, "image");
+  ASSERT_TRUE(test::editDataSet(
+      image, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "MONO\nCHROME2"); }));
+  for (const auto& message : {readScanImage(image).message(), readScanHeader(image).message()})
+    EXPECT_EQ(message,
+              image.string() +
+                  ": Photometric Interpretation \"MONO?CHROME2\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
 TEST(BadInput, UnsupportedTransferSyntax) {
