@@ -1,5 +1,9 @@
 #include "preflight.hpp"
 
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
+#include <gdcmVR.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -25,25 +29,20 @@ std::string tagName(std::uint16_t g, std::uint16_t e) { return "(" + hex4(g) + "
 
 bool isVrChar(unsigned char c) { return c >= 'A' && c <= 'Z'; }
 
-// The Image Pixel module's US elements (PS3.3 C.7.6.3, PS3.6): Samples per
-// Pixel, Planar Configuration, Rows, Columns, Bits Allocated/Stored, High Bit,
-// Pixel Representation. GDCM asserts their VR when it reads the pixels (a
-// file whose explicit VR says otherwise aborts it: corpus dicom/high_bit_wrong_vr.dcm).
-bool isImagePixelUsElement(std::uint16_t group, std::uint16_t element) {
-  if (group != 0x0028) return false;
-  switch (element) {
-    case 0x0002:
-    case 0x0006:
-    case 0x0010:
-    case 0x0011:
-    case 0x0100:
-    case 0x0101:
-    case 0x0102:
-    case 0x0103:
-      return true;
-    default:
-      return false;
-  }
+// The VR PS3.6 defines for a public element (GDCM's dictionary), when the
+// file's explicit VR does not fit it; nullopt when it fits, or the element is
+// private or unknown, or the file says UN. GDCM asserts this fit wherever it
+// reads an element as a typed gdcm::Attribute (High Bit as SS, Image
+// Orientation as CS aborted it: corpus dicom/high_bit_wrong_vr.dcm,
+// iop_as_cs.dcm), so the pre-flight refuses a misfit before GDCM reads it.
+std::optional<std::string> dictionaryVrIfMisfit(std::uint16_t group, std::uint16_t element, char a, char b) {
+  if (group % 2 == 1) return std::nullopt;
+  const gdcm::VR expected =
+      gdcm::Global::GetInstance().GetDicts().GetDictEntry(gdcm::Tag(group, element)).GetVR();
+  if (expected == gdcm::VR::INVALID) return std::nullopt;
+  const char vr[3] = {a, b, '\0'};
+  if (expected.Compatible(gdcm::VR(gdcm::VR::GetVRType(vr)))) return std::nullopt;
+  return std::string(gdcm::VR::GetVRString(expected));
 }
 
 // The VRs of PS3.5 table 6.2-1. GDCM reads any other pair as a VR with a
@@ -173,10 +172,9 @@ class Walker {
           if (!read(l.data(), 2)) return fail("truncated: file ends inside element " + tagName(g, e));
           len = u16(l.data(), sx.bigEndian);
         }
-        // UN: a VR the writer did not know, read by the dictionary's.
-        if (isImagePixelUsElement(g, e) && !(a == 'U' && (b == 'S' || b == 'N')))
+        if (const auto expected = dictionaryVrIfMisfit(g, e, a, b))
           return fail("element " + tagName(g, e) + " at byte " + std::to_string(start) + " has the VR '" +
-                      std::string{a, b} + "', not US (PS3.6; corrupt)");
+                      std::string{a, b} + "', not " + *expected + " (PS3.6; corrupt)");
         sequence = (a == 'S' && b == 'Q');
         unknownVr = (a == 'U' && b == 'N');
       } else {

@@ -34,6 +34,7 @@ toolsight_fuzz_harness(NAME motion_script SOURCES sim/motion_script.cpp
 toolsight_fuzz_harness(NAME calibration_yaml LIBS toolsight_camera)
 toolsight_fuzz_harness(NAME seeds_csv LIBS toolsight_interaction)
 toolsight_fuzz_harness(NAME dicom LIBS toolsight_scans)
+toolsight_fuzz_harness(NAME dicom_series LIBS toolsight_scans)
 toolsight_fuzz_harness(NAME switch_bytes LIBS toolsight_input)
 toolsight_fuzz_harness(NAME viewer_config SOURCES viewer/viewer_config.cpp viewer/session_recorder.cpp
   LIBS toolsight_interaction toolsight_camera toolsight_frames toolsight_toml)

@@ -162,6 +162,23 @@ TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
     EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
 }
 
+// Found by fuzzing (corpus dicom/iop_as_cs.dcm): GDCM asserts that an element it
+// reads as a typed attribute has its dictionary VR (Image Orientation (Patient)
+// as CS aborted it in ImageHelper::GetDirectionCosinesFromDataSet), so the
+// pre-flight refuses any public element whose explicit VR does not fit PS3.6.
+TEST(BadInput, ElementWithAnotherVrThanTheDictionarysIsRefusedBeforeGdcm) {
+  const fs::path dir = test::tempDir("bad-iop-vr");
+  auto bytes = test::readBytes(goodFile(dir));
+  const std::size_t at = findElement(bytes, 0x0020, 0x0037, "DS");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 4] = 'C';  // CS: same length field, another type
+  bytes[at + 5] = 'S';
+  test::writeBytes(dir / "iop", bytes);
+  const std::string reason = "element (0020,0037) at byte " + std::to_string(at) + " has the VR 'CS', not DS";
+  for (const auto& message : {readScanImage(dir / "iop").message(), readScanHeader(dir / "iop").message()})
+    EXPECT_EQ(message, (dir / "iop").string() + ": " + reason + " (PS3.6; corrupt)");
+}
+
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
 // pixmap reader aborts on some files that break it: corpus dicom/out_of_order.dcm),
 // so the pre-flight refuses the first element that does not ascend.
