@@ -135,19 +135,6 @@ TEST(BadInput, UnknownPhotometricInterpretationIsRefusedBeforeDecoding) {
               "Photometric Interpretation \"MONOCHROME4\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
-// PS3.6: the Image Pixel module's counts and bit depths are US. GDCM asserts
-// it when it decodes (High Bit as SS aborted it: corpus dicom/high_bit_wrong_vr.dcm),
-// so the pre-flight refuses another explicit VR, with the element and its byte.
-TEST(BadInput, ImagePixelElementWithAnotherVrIsRefusedBeforeGdcm) {
-  const fs::path dir = test::tempDir("bad-high-bit-vr");
-  auto bytes = test::readBytes(goodFile(dir));
-  const std::size_t at = findElement(bytes, 0x0028, 0x0102, "US");
-  ASSERT_NE(at, std::string::npos);
-  bytes[at + 4] = 'S';  // SS: same length field, another type
-  test::writeBytes(dir / "hb", bytes);
-  expectError(dir / "hb", "element (0028,0102) at byte " + std::to_string(at) + " has the VR 'SS', not US");
-}
-
 // Found by fuzzing (corpus dicom/samples_per_pixel_129.dcm): GDCM's pixmap
 // reader asserts on Samples per Pixel above 4 (gdcmPixelFormat.h:94), so the
 // header is validated before GDCM reads the image.
@@ -162,21 +149,32 @@ TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
     EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
 }
 
-// Found by fuzzing (corpus dicom/iop_as_cs.dcm): GDCM asserts that an element it
-// reads as a typed attribute has its dictionary VR (Image Orientation (Patient)
-// as CS aborted it in ImageHelper::GetDirectionCosinesFromDataSet), so the
+// Found by fuzzing (corpus dicom/high_bit_wrong_vr.dcm, iop_as_cs.dcm): GDCM
+// asserts that an element it reads as a typed attribute has its dictionary VR
+// (High Bit as SS, Image Orientation (Patient) as CS aborted it), so the
 // pre-flight refuses any public element whose explicit VR does not fit PS3.6.
 TEST(BadInput, ElementWithAnotherVrThanTheDictionarysIsRefusedBeforeGdcm) {
-  const fs::path dir = test::tempDir("bad-iop-vr");
-  auto bytes = test::readBytes(goodFile(dir));
-  const std::size_t at = findElement(bytes, 0x0020, 0x0037, "DS");
-  ASSERT_NE(at, std::string::npos);
-  bytes[at + 4] = 'C';  // CS: same length field, another type
-  bytes[at + 5] = 'S';
-  test::writeBytes(dir / "iop", bytes);
-  const std::string reason = "element (0020,0037) at byte " + std::to_string(at) + " has the VR 'CS', not DS";
-  for (const auto& message : {readScanImage(dir / "iop").message(), readScanHeader(dir / "iop").message()})
-    EXPECT_EQ(message, (dir / "iop").string() + ": " + reason + " (PS3.6; corrupt)");
+  const fs::path dir = test::tempDir("bad-vr");
+  struct Case {
+    std::uint16_t group, element;
+    const char* tag;
+    const char* vr;     // PS3.6's
+    const char* other;  // same length field, another type
+  };
+  for (const Case& c :
+       {Case{0x0028, 0x0102, "(0028,0102)", "US", "SS"}, Case{0x0020, 0x0037, "(0020,0037)", "DS", "CS"}}) {
+    auto bytes = test::readBytes(goodFile(dir));
+    const std::size_t at = findElement(bytes, c.group, c.element, c.vr);
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 4] = static_cast<unsigned char>(c.other[0]);
+    bytes[at + 5] = static_cast<unsigned char>(c.other[1]);
+    const fs::path f = dir / c.other;
+    test::writeBytes(f, bytes);
+    const std::string reason = std::string("element ") + c.tag + " at byte " + std::to_string(at) +
+                               " has the VR '" + c.other + "', not " + c.vr + " (PS3.6; corrupt)";
+    for (const auto& message : {readScanImage(f).message(), readScanHeader(f).message()})
+      EXPECT_EQ(message, f.string() + ": " + reason);
+  }
 }
 
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
