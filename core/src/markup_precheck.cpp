@@ -149,6 +149,54 @@ DepthExceeded xmlDepth(std::string_view text, int maxDepth) {
   return std::nullopt;
 }
 
+// OpenCV's YAML reader (a file that starts with "%YAML") loops forever on
+// some text after its first document: its document loop skips three
+// characters past the end of the top-level collection and then spins on a '-'
+// that does not start "---" (opencv persistence_yml.cpp, YAMLParser::parse;
+// corpus calibration_yaml/second_document_dash.yml). So a YAML file is one
+// document whose top level is a block collection at column 0: then the
+// collection ends only at the end of the file. The reason for the first line
+// that breaks this, with its 1-based number.
+std::optional<std::string> yamlDocumentProblem(std::string_view text) {
+  if (text.substr(0, 5) != "%YAML") return std::nullopt;
+  const auto blankOrComment = [](std::string_view rest) {
+    const std::size_t i = rest.find_first_not_of(" \t\r");
+    return i == std::string_view::npos || rest[i] == '#';
+  };
+  bool marker = false, content = false, ended = false;
+  std::size_t lineNo = 1;
+  for (std::size_t start = text.find('\n'); start < text.size(); ++lineNo) {
+    ++start;
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end;
+    const std::string at = "line " + std::to_string(lineNo + 1) + ": ";
+    if (blankOrComment(line)) continue;
+    if (ended) return at + "text after the YAML document's end marker '...' (one document per file)";
+    if (line.substr(0, 3) == "...") {
+      ended = true;
+      if (!blankOrComment(line.substr(3))) return at + "text after the YAML document's end marker '...'";
+      continue;
+    }
+    if (line.substr(0, 3) == "---") {
+      if (marker || content) return at + "a second YAML document ('---'; one document per file)";
+      if (!blankOrComment(line.substr(3)))
+        return at + "text after the YAML document marker '---' (the top level starts on the next line)";
+      marker = true;
+      continue;
+    }
+    if (!content && line[0] == '%' && !marker) continue;  // another directive
+    if (!content) {
+      if (isBlank(line[0]))
+        return at + "the top level of the YAML document is indented (it starts at column 0)";
+      if (line[0] == '[' || line[0] == '{')
+        return at + "the top level of the YAML document is a flow collection (expected key: value lines)";
+      content = true;
+    }
+  }
+  return std::nullopt;
+}
+
 std::string sizeReason(std::uintmax_t bytes, const MarkupLimits& limits) {
   return std::to_string(bytes) + " bytes, over the limit of " + std::to_string(limits.maxBytes) +
          " bytes for a YAML, XML or JSON file";
@@ -161,6 +209,7 @@ Status precheckMarkupText(std::string_view text, const std::string& name, const 
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
     return makeError(name + ": binary data (a NUL byte at offset " + std::to_string(nul) +
                      "), not a YAML, XML or JSON text file");
+  if (const auto problem = yamlDocumentProblem(text)) return makeError(name + ": " + *problem);
   DepthExceeded line = YamlDepth(limits.maxDepth).scan(text);
   if (!line) line = xmlDepth(text, limits.maxDepth);
   if (line)

@@ -83,6 +83,34 @@ TEST(MarkupPrecheck, BracketsInStringsAndCommentsDoNotCount) {
   EXPECT_FALSE(precheckMarkupText("a: it's" + brackets + "\n", "f").ok());
 }
 
+// Found by fuzzing (corpus calibration_yaml/second_document_dash.yml): OpenCV's
+// YAML reader spins forever on a '-' after its first document, so a "%YAML"
+// file is one document with a block top level at column 0.
+TEST(MarkupPrecheck, AYamlFileIsOneDocumentWithABlockTopLevel) {
+  const auto reason = [](const std::string& text) {
+    const Status s = precheckMarkupText(text, "cam.yml");
+    return s ? std::string("accepted") : s.error().message;
+  };
+  EXPECT_EQ(reason(kOpenCvYaml), "accepted");
+  EXPECT_EQ(reason("%YAML:1.0\n# written by hand\n\na: 1\n- b\n...\n\n# end\n"), "accepted");
+  EXPECT_EQ(
+      reason("%YAML:1.\n----i\n-\n"),
+      "cam.yml: line 2: text after the YAML document marker '---' (the top level starts on the next line)");
+  EXPECT_EQ(reason("%YAML:1.0\n---\na: 1\n...\n-\n"),
+            "cam.yml: line 5: text after the YAML document's end marker '...' (one document per file)");
+  EXPECT_EQ(reason("%YAML:1.0\na: 1\n...--\n"),
+            "cam.yml: line 3: text after the YAML document's end marker '...'");
+  EXPECT_EQ(reason("%YAML:1.0\n---\na: 1\n---\nb: 2\n"),
+            "cam.yml: line 4: a second YAML document ('---'; one document per file)");
+  EXPECT_EQ(
+      reason("%YAML:1.0\n---\n{a: 1}xyz-\n"),
+      "cam.yml: line 3: the top level of the YAML document is a flow collection (expected key: value lines)");
+  EXPECT_EQ(reason("%YAML:1.0\n  a: 1\n"),
+            "cam.yml: line 2: the top level of the YAML document is indented (it starts at column 0)");
+  // Without the signature OpenCV reads no YAML document loop: not this rule's.
+  EXPECT_EQ(reason("a: 1\n...\n-\n"), "accepted");
+}
+
 TEST(MarkupPrecheck, DeepXmlIsRefusedWithItsLine) {
   const std::string xml = "<?xml version=\"1.0\"?>\n" + repeat("<a x=\"1\">\n", 70);
   const Status s = precheckMarkupText(xml, "deep.xml");
