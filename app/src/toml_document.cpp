@@ -3,10 +3,6 @@
 #include <sstream>
 
 namespace ts {
-namespace {
-
-// toml++ quotes the offending character, which may be a line break: written
-// as an escape so that the message stays one line.
 std::string escapeControls(std::string_view text) {
   std::string out;
   for (const char c : text) {
@@ -28,13 +24,12 @@ std::string escapeControls(std::string_view text) {
   return out;
 }
 
-}  // namespace
-
 Result<toml::table> parseTomlDocument(std::string_view text, const std::string& sourceName) {
   try {
     return toml::parse(text, sourceName);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
+    // toml++ quotes the offending character, which may be a line break.
     os << sourceName << ":" << e.source().begin.line << ": " << escapeControls(e.description());
     return makeError(os.str());
   }

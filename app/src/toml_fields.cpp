@@ -1,6 +1,9 @@
 #include "app/toml_fields.hpp"
 
+#include <algorithm>
 #include <cstdio>
+
+#include "app/toml_document.hpp"
 
 namespace ts {
 
@@ -11,7 +14,8 @@ std::string tomlNumberText(double v) {
 }
 
 Error TomlFields::error(const std::string& key, const std::string& why) const {
-  return makeError(where_ + key + ": " + why);
+  // Keys, names and values quoted from the file may hold control characters.
+  return makeError(escapeControls(where_ + key + ": " + why));
 }
 
 Status TomlFields::onlyKnownKeys(const std::set<std::string>& known) const {
@@ -65,7 +69,12 @@ Result<std::string> TomlFields::name(const std::string& key) const {
   const toml::node* n = table_.get(key);
   if (!n) return error(key, "missing");
   if (!n->is_string() || n->value<std::string>()->empty()) return error(key, "expected a non-empty string");
-  return *n->value<std::string>();
+  std::string text = *n->value<std::string>();
+  // A name is one line of a CSV column, a log line and an overlay label.
+  if (std::any_of(text.begin(), text.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    return error(key, "'" + text + "' holds a control character (a name is one line of text)");
+  return text;
 }
 
 }  // namespace ts

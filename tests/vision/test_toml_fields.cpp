@@ -50,6 +50,19 @@ TEST(TomlFields, FirstUnknownKeyIsNamed) {
 
 // toml++ quotes the character it choked on; a line break is written as \n so
 // the error stays one line (found by tools/fuzz, corpus tool_spec/newline_in_boolean.toml).
+// Found by fuzzing tool_spec (corpus tool_spec/name_with_line_break.toml): a
+// name with a "\n" escape made a two-line message. A name is one line of text,
+// and whatever a message quotes from the file is written with escapes.
+TEST(TomlFields, NamesAreOneLineAndMessagesQuoteControlsAsEscapes) {
+  const toml::table t = parse("name = \"gm\\n_x\"\nrole = \"per\\tx\"\n\"k\\ry\" = 1\n");
+  const ts::TomlFields f(t, "tools.toml: tool '#1': ");
+  EXPECT_EQ(f.name("name").message(),
+            "tools.toml: tool '#1': name: 'gm\\n_x' holds a control character (a name is one line of text)");
+  EXPECT_EQ(f.error("role", "'per\tx' is not one of grasper | scissors | other").message,
+            "tools.toml: tool '#1': role: 'per\\tx' is not one of grasper | scissors | other");
+  EXPECT_EQ(f.onlyKnownKeys({"name", "role"}).message(), "tools.toml: tool '#1': k\\ry: unknown key");
+}
+
 TEST(TomlDocument, SyntaxErrorsAreOneLine) {
   const auto r = ts::parseTomlDocument("hue = [200,[t\n.\n", "tools.toml");
   ASSERT_FALSE(r.ok());

@@ -11,6 +11,10 @@
 
 namespace ts {
 
+// Text from a file fit to quote in a one-line message: a line break, tab or
+// other control character written as an escape ("\\n", "\\t", "\\x1b").
+std::string escapeControls(std::string_view text);
+
 // The document's root table, or "sourceName:LINE: description" for a syntax error.
 Result<toml::table> parseTomlDocument(std::string_view text, const std::string& sourceName);
 

@@ -48,7 +48,7 @@ Result<std::vector<ToolSpec>> parseToolSpecs(std::string_view text, const std::s
   for (auto&& [k, v] : root) {
     (void)v;
     if (k.str() != "tool")
-      return makeError(sourceName + ": unknown top-level key '" + std::string(k.str()) + "'");
+      return makeError(sourceName + ": unknown top-level key '" + escapeControls(k.str()) + "'");
   }
   const toml::array* tools = root["tool"].as_array();
   if (!tools || tools->empty()) return makeError(sourceName + ": tool: no [[tool]] entries");
