@@ -202,6 +202,12 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
                      std::to_string(h.bitsAllocated));
   if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
     return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
+  // Enumerated values (PS3.3 C.7.6.3.1.3, C.7.6.3.1): GDCM asserts on others.
+  if (h.planarConfiguration > 1)
+    return makeError("Planar Configuration " + std::to_string(h.planarConfiguration) +
+                     " is not 0 or 1 (PS3.3 C.7.6.3.1.3)");
+  if (const unsigned pr = unsignedValue(ds, gdcm::Tag(0x0028, 0x0103), 0); pr > 1)
+    return makeError("Pixel Representation " + std::to_string(pr) + " is not 0 or 1 (PS3.3 C.7.6.3.1)");
   if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
   // PS3.3 C.7.6.3.1.2's defined terms, as GDCM knows them: its raw codec asserts on any other.
   if (const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());

@@ -149,6 +149,25 @@ TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
     EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
 }
 
+// Found by fuzzing (corpus dicom/planar_configuration_128.dcm): GDCM asserts on a
+// Planar Configuration other than 0 or 1 (gdcmBitmap.cxx:148); the header
+// refuses values outside the enumerated ones first.
+TEST(BadInput, PlanarConfigurationAndPixelRepresentationBeyondTheirValuesAreRefused) {
+  const fs::path dir = test::tempDir("bad-enumerated");
+  const fs::path planar = goodFile(dir, "planar");
+  ASSERT_TRUE(test::editDataSet(
+      planar, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0006, "US", test::u16s({128})); }));
+  const fs::path representation = goodFile(dir, "representation");
+  ASSERT_TRUE(test::editDataSet(representation, [](gdcm::DataSet& ds) {
+    test::putElement(ds, 0x0028, 0x0103, "US", test::u16s({2}));
+  }));
+  for (const auto& message : {readScanImage(planar).message(), readScanHeader(planar).message()})
+    EXPECT_EQ(message, planar.string() + ": Planar Configuration 128 is not 0 or 1 (PS3.3 C.7.6.3.1.3)");
+  for (const auto& message :
+       {readScanImage(representation).message(), readScanHeader(representation).message()})
+    EXPECT_EQ(message, representation.string() + ": Pixel Representation 2 is not 0 or 1 (PS3.3 C.7.6.3.1)");
+}
+
 // Found by fuzzing (corpus dicom/high_bit_wrong_vr.dcm, iop_as_cs.dcm): GDCM
 // asserts that an element it reads as a typed attribute has its dictionary VR
 // (High Bit as SS, Image Orientation (Patient) as CS aborted it), so the
