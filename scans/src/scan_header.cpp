@@ -195,11 +195,12 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (h.bitsAllocated != 1 && h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
     return makeError("Bits Allocated " + std::to_string(h.bitsAllocated) +
                      " is not supported (1, 8, 16 or 32)");
-  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit >= h.bitsAllocated ||
-      h.highBit + 1 < h.bitsStored)
+  // PS3.5 8.1.1: High Bit is Bits Stored - 1 (GDCM's raw codec asserts on some
+  // other pairs: tests/fuzz/corpus/dicom/bits_stored_1_high_bit_7.dcm).
+  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit + 1 != h.bitsStored)
     return makeError("Bits Stored " + std::to_string(h.bitsStored) + " / High Bit " +
                      std::to_string(h.highBit) + " inconsistent with Bits Allocated " +
-                     std::to_string(h.bitsAllocated));
+                     std::to_string(h.bitsAllocated) + " (PS3.5 8.1.1: High Bit is Bits Stored - 1)");
   if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
     return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
   // Enumerated values (PS3.3 C.7.6.3.1.3, C.7.6.3.1): GDCM asserts on others.

@@ -168,6 +168,20 @@ TEST(BadInput, PlanarConfigurationAndPixelRepresentationBeyondTheirValuesAreRefu
     EXPECT_EQ(message, representation.string() + ": Pixel Representation 2 is not 0 or 1 (PS3.3 C.7.6.3.1)");
 }
 
+// Found by fuzzing (corpus dicom/bits_stored_1_high_bit_7.dcm): GDCM's raw codec
+// asserts on Bits Stored 1 with High Bit 7; PS3.5 8.1.1 fixes High Bit at
+// Bits Stored - 1.
+TEST(BadInput, HighBitOtherThanBitsStoredMinusOneIsRefused) {
+  const fs::path dir = test::tempDir("bad-high-bit");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0101, "US", test::u16s({1})); }));
+  for (const auto& message : {readScanImage(f).message(), readScanHeader(f).message()})
+    EXPECT_EQ(message, f.string() +
+                           ": Bits Stored 1 / High Bit 15 inconsistent with Bits Allocated 16 (PS3.5 8.1.1: "
+                           "High Bit is Bits Stored - 1)");
+}
+
 // Found by fuzzing (corpus dicom/high_bit_wrong_vr.dcm, iop_as_cs.dcm): GDCM
 // asserts that an element it reads as a typed attribute has its dictionary VR
 // (High Bit as SS, Image Orientation (Patient) as CS aborted it), so the
