@@ -173,12 +173,6 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
     gdcm::UIDs sop;
     if (!kind.empty() && sop.SetFromUID(kind.c_str()) && sop.GetName() != nullptr) kind = sop.GetName();
     if (kind.empty()) kind = "unknown SOP class";
-    // The file's own strings may hold control characters: the message stays one line.
-    auto printable = [](std::string text) {
-      for (char& c : text)
-        if (static_cast<unsigned char>(c) < 0x20) c = '?';
-      return text;
-    };
     return makeError("not an image: no Pixel Data (" + printable(kind) +
                      (h.modality.empty() ? "" : ", modality " + printable(h.modality)) + ")");
   }
@@ -201,18 +195,25 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (h.bitsAllocated != 1 && h.bitsAllocated != 8 && h.bitsAllocated != 16 && h.bitsAllocated != 32)
     return makeError("Bits Allocated " + std::to_string(h.bitsAllocated) +
                      " is not supported (1, 8, 16 or 32)");
-  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit >= h.bitsAllocated ||
-      h.highBit + 1 < h.bitsStored)
+  // PS3.5 8.1.1: High Bit is Bits Stored - 1 (GDCM's raw codec asserts on some
+  // other pairs: tests/fuzz/corpus/dicom/bits_stored_1_high_bit_7.dcm).
+  if (h.bitsStored == 0 || h.bitsStored > h.bitsAllocated || h.highBit + 1 != h.bitsStored)
     return makeError("Bits Stored " + std::to_string(h.bitsStored) + " / High Bit " +
                      std::to_string(h.highBit) + " inconsistent with Bits Allocated " +
-                     std::to_string(h.bitsAllocated));
+                     std::to_string(h.bitsAllocated) + " (PS3.5 8.1.1: High Bit is Bits Stored - 1)");
   if (h.samplesPerPixel != 1 && h.samplesPerPixel != 3)
     return makeError("Samples per Pixel " + std::to_string(h.samplesPerPixel) + " is not supported (1 or 3)");
+  // Enumerated values (PS3.3 C.7.6.3.1.3, C.7.6.3.1): GDCM asserts on others.
+  if (h.planarConfiguration > 1)
+    return makeError("Planar Configuration " + std::to_string(h.planarConfiguration) +
+                     " is not 0 or 1 (PS3.3 C.7.6.3.1.3)");
+  if (const unsigned pr = unsignedValue(ds, gdcm::Tag(0x0028, 0x0103), 0); pr > 1)
+    return makeError("Pixel Representation " + std::to_string(pr) + " is not 0 or 1 (PS3.3 C.7.6.3.1)");
   if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
   // PS3.3 C.7.6.3.1.2's defined terms, as GDCM knows them: its raw codec asserts on any other.
   if (const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());
       pi == gdcm::PhotometricInterpretation::UNKNOWN || pi == gdcm::PhotometricInterpretation::PI_END)
-    return makeError("Photometric Interpretation \"" + h.photometric +
+    return makeError("Photometric Interpretation \"" + printable(h.photometric) +
                      "\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 
   // Rescale: classic tags, else (enhanced multi-frame) what GDCM finds in
@@ -234,8 +235,8 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (h.modality == "RTDOSE" && ds.FindDataElement(gdcm::Tag(0x3004, 0x000E))) {
     const auto scaling = firstNumber(ds, gdcm::Tag(0x3004, 0x000E));
     if (!scaling || *scaling <= 0.0 || !std::isfinite(*scaling))
-      return makeError("Dose Grid Scaling (3004,000e) \"" + stringValue(ds, gdcm::Tag(0x3004, 0x000E)) +
-                       "\" is not a positive number");
+      return makeError("Dose Grid Scaling (3004,000e) \"" +
+                       printable(stringValue(ds, gdcm::Tag(0x3004, 0x000E))) + "\" is not a positive number");
     h.doseGridScaling = *scaling;
   }
 
@@ -311,11 +312,10 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
 
 }  // namespace detail
 
-Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
-  detail::quietGdcm();
+namespace detail {
+
+Result<ScanHeader> readHeaderAfterPreflight(const std::filesystem::path& path, const PreflightInfo& pre) {
   const std::string name = path.string();
-  auto pre = detail::preflight(path);
-  if (!pre) return makeError(name + ": " + pre.message());
   gdcm::Reader reader;
   reader.SetFileName(name.c_str());
   bool ok = false;
@@ -327,9 +327,18 @@ Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
   if (!ok) return makeError(name + ": not a readable DICOM file (GDCM could not parse the header)");
   // ReadUpToTag stops before Pixel Data, so its presence comes from the preflight
   // (a deflated data set cannot be walked: assume present, the full read checks).
-  auto h = detail::headerFromFile(reader.GetFile(), path, pre->hasPixelData || pre->deflated);
+  auto h = headerFromFile(reader.GetFile(), path, pre.hasPixelData || pre.deflated);
   if (!h) return makeError(name + ": " + h.message());
   return h;
+}
+
+}  // namespace detail
+
+Result<ScanHeader> readScanHeader(const std::filesystem::path& path) {
+  detail::quietGdcm();
+  auto pre = detail::preflight(path);
+  if (!pre) return makeError(path.string() + ": " + pre.message());
+  return detail::readHeaderAfterPreflight(path, *pre);
 }
 
 }  // namespace ts::scans

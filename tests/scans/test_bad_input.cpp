@@ -135,17 +135,79 @@ TEST(BadInput, UnknownPhotometricInterpretationIsRefusedBeforeDecoding) {
               "Photometric Interpretation \"MONOCHROME4\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
-// PS3.6: the Image Pixel module's counts and bit depths are US. GDCM asserts
-// it when it decodes (High Bit as SS aborted it: corpus dicom/high_bit_wrong_vr.dcm),
-// so the pre-flight refuses another explicit VR, with the element and its byte.
-TEST(BadInput, ImagePixelElementWithAnotherVrIsRefusedBeforeGdcm) {
-  const fs::path dir = test::tempDir("bad-high-bit-vr");
+// Found by fuzzing (corpus dicom/samples_per_pixel_129.dcm): GDCM's pixmap
+// reader asserts on Samples per Pixel above 4 (gdcmPixelFormat.h:94), so the
+// header is validated before GDCM reads the image.
+TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
+  const fs::path dir = test::tempDir("bad-samples");
   auto bytes = test::readBytes(goodFile(dir));
-  const std::size_t at = findElement(bytes, 0x0028, 0x0102, "US");
+  const std::size_t at = findElement(bytes, 0x0028, 0x0002, "US");
   ASSERT_NE(at, std::string::npos);
-  bytes[at + 4] = 'S';  // SS: same length field, another type
-  test::writeBytes(dir / "hb", bytes);
-  expectError(dir / "hb", "element (0028,0102) at byte " + std::to_string(at) + " has the VR 'SS', not US");
+  bytes[at + 8] = 129;
+  test::writeBytes(dir / "spp", bytes);
+  for (const auto& message : {readScanImage(dir / "spp").message(), readScanHeader(dir / "spp").message()})
+    EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
+}
+
+// Found by fuzzing (corpus dicom/planar_configuration_128.dcm): GDCM asserts on a
+// Planar Configuration other than 0 or 1 (gdcmBitmap.cxx:148); the header
+// refuses values outside the enumerated ones first.
+TEST(BadInput, PlanarConfigurationAndPixelRepresentationBeyondTheirValuesAreRefused) {
+  const fs::path dir = test::tempDir("bad-enumerated");
+  const fs::path planar = goodFile(dir, "planar");
+  ASSERT_TRUE(test::editDataSet(
+      planar, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0006, "US", test::u16s({128})); }));
+  const fs::path representation = goodFile(dir, "representation");
+  ASSERT_TRUE(test::editDataSet(representation, [](gdcm::DataSet& ds) {
+    test::putElement(ds, 0x0028, 0x0103, "US", test::u16s({2}));
+  }));
+  for (const auto& message : {readScanImage(planar).message(), readScanHeader(planar).message()})
+    EXPECT_EQ(message, planar.string() + ": Planar Configuration 128 is not 0 or 1 (PS3.3 C.7.6.3.1.3)");
+  for (const auto& message :
+       {readScanImage(representation).message(), readScanHeader(representation).message()})
+    EXPECT_EQ(message, representation.string() + ": Pixel Representation 2 is not 0 or 1 (PS3.3 C.7.6.3.1)");
+}
+
+// Found by fuzzing (corpus dicom/bits_stored_1_high_bit_7.dcm): GDCM's raw codec
+// asserts on Bits Stored 1 with High Bit 7; PS3.5 8.1.1 fixes High Bit at
+// Bits Stored - 1.
+TEST(BadInput, HighBitOtherThanBitsStoredMinusOneIsRefused) {
+  const fs::path dir = test::tempDir("bad-high-bit");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0101, "US", test::u16s({1})); }));
+  for (const auto& message : {readScanImage(f).message(), readScanHeader(f).message()})
+    EXPECT_EQ(message, f.string() +
+                           ": Bits Stored 1 / High Bit 15 inconsistent with Bits Allocated 16 (PS3.5 8.1.1: "
+                           "High Bit is Bits Stored - 1)");
+}
+
+// Found by fuzzing (corpus dicom/high_bit_wrong_vr.dcm, iop_as_cs.dcm): GDCM
+// asserts that an element it reads as a typed attribute has its dictionary VR
+// (High Bit as SS, Image Orientation (Patient) as CS aborted it), so the
+// pre-flight refuses any public element whose explicit VR does not fit PS3.6.
+TEST(BadInput, ElementWithAnotherVrThanTheDictionarysIsRefusedBeforeGdcm) {
+  const fs::path dir = test::tempDir("bad-vr");
+  struct Case {
+    std::uint16_t group, element;
+    const char* tag;
+    const char* vr;     // PS3.6's
+    const char* other;  // same length field, another type
+  };
+  for (const Case& c :
+       {Case{0x0028, 0x0102, "(0028,0102)", "US", "SS"}, Case{0x0020, 0x0037, "(0020,0037)", "DS", "CS"}}) {
+    auto bytes = test::readBytes(goodFile(dir));
+    const std::size_t at = findElement(bytes, c.group, c.element, c.vr);
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 4] = static_cast<unsigned char>(c.other[0]);
+    bytes[at + 5] = static_cast<unsigned char>(c.other[1]);
+    const fs::path f = dir / c.other;
+    test::writeBytes(f, bytes);
+    const std::string reason = std::string("element ") + c.tag + " at byte " + std::to_string(at) +
+                               " has the VR '" + c.other + "', not " + c.vr + " (PS3.6; corrupt)";
+    for (const auto& message : {readScanImage(f).message(), readScanHeader(f).message()})
+      EXPECT_EQ(message, f.string() + ": " + reason);
+  }
 }
 
 // PS3.5 7.1: elements ascend by tag, each at most once. GDCM assumes it (its
@@ -227,6 +289,31 @@ TEST(BadInput, NonImageObjects) {
     expectError(f, "not an image");
     expectError(f, k.expect);
   }
+}
+
+// Found by fuzzing (corpus dicom/sop_class_with_newline.dcm): a file's own
+// strings quoted in a refusal may hold control characters; they print as '?'
+// so that the message stays one line.
+TEST(BadInput, ControlCharactersOfTheFileAreQuotedAsQuestionMarks) {
+  const fs::path dir = test::tempDir("bad-control-chars");
+  const fs::path nonImage = goodFile(dir, "non_image");
+  ASSERT_TRUE(test::editDataSet(nonImage, [](gdcm::DataSet& ds) {
+    ds.Remove(gdcm::Tag(0x7FE0, 0x0010));
+    for (std::uint16_t e : {0x0002, 0x0004, 0x0010, 0x0011, 0x0100, 0x0101, 0x0102, 0x0103})
+      ds.Remove(gdcm::Tag(0x0028, e));
+    test::putElement(ds, 0x0008, 0x0016, "UI", std::string("1.2.3\n4\0", 8));
+    test::putElement(ds, 0x0008, 0x0060, "CS", "O\r\x1b ");
+  }));
+  for (const auto& message : {readScanImage(nonImage).message(), readScanHeader(nonImage).message()})
+    EXPECT_EQ(message, nonImage.string() + ": not an image: no Pixel Data (1.2.3?4, modality O?\?)");
+
+  const fs::path image = goodFile(dir, "image");
+  ASSERT_TRUE(test::editDataSet(
+      image, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "MONO\nCHROME2"); }));
+  for (const auto& message : {readScanImage(image).message(), readScanHeader(image).message()})
+    EXPECT_EQ(message,
+              image.string() +
+                  ": Photometric Interpretation \"MONO?CHROME2\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
 TEST(BadInput, UnsupportedTransferSyntax) {
