@@ -68,8 +68,10 @@ const fs::path& phantomDir() {
       if (!files) std::abort();
       std::ofstream(base / "phantom.stamp") << stamp << '\n';
     }
-    ::flock(lock, LOCK_UN);
-    ::close(lock);
+    // Read under a shared lock held until the process exits: another test binary
+    // (another stamp) regenerates the folder only under the exclusive lock, so
+    // never while this one reads it (ctest runs the scan suites side by side).
+    if (::flock(lock, LOCK_SH) != 0) std::abort();
     return d;
   }();
   return dir;
