@@ -157,24 +157,54 @@ TEST(CubeGrab, ResizeAlongTheDiagonalAndClampWarnsOnce) {
   EXPECT_TRUE(d.step(Eigen::Vector3d(1.2, 1.2, 50), true).empty());  // same warning: not repeated
 }
 
-TEST(CubeGrab, ToolLostReleases) {
+// A gap in the pointer of at most lostTimeoutS (0.1 s: two frames at 25 fps)
+// keeps the grab with the cube still; the frame past it releases (tool_lost).
+TEST(CubeGrab, ToolLostForAtMostTheTimeoutHoldsTheCubeStill) {
   Driver d;
   d.step(Eigen::Vector3d(1, 0, 100), false);
   d.step(Eigen::Vector3d(1, 0, 100), true);
   d.step(Eigen::Vector3d(11, 0, 100), true);
-  const EventList lost = d.step(Eigen::Vector3d(31, 0, 100), true, /*trusted=*/false);
+  EXPECT_TRUE(d.step(Eigen::Vector3d(31, 0, 100), true, /*trusted=*/false).empty());  // gap 0
+  EXPECT_TRUE(d.step(std::nullopt, true).empty());                                    // 0.04 s
+  EXPECT_TRUE(d.step(Eigen::Vector3d(31, 0, 100), true, /*trusted=*/false).empty());  // 0.08 s
+  ASSERT_TRUE(d.grab.grabbed());
+  expectNear(d.grab.cube().centre(), {10, 0, 100});                // the untrusted samples did not move it
+  EXPECT_TRUE(d.step(Eigen::Vector3d(21, 0, 100), true).empty());  // back: follows the tip again
+  expectNear(d.grab.cube().centre(), {20, 0, 100});
+}
+
+TEST(CubeGrab, ToolLostForLongerThanTheTimeoutReleases) {
+  Driver d;
+  d.step(Eigen::Vector3d(1, 0, 100), false);
+  d.step(Eigen::Vector3d(1, 0, 100), true);
+  d.step(Eigen::Vector3d(11, 0, 100), true);
+  for (int gapFrame = 0; gapFrame < 3; ++gapFrame)  // 0, 0.04, 0.08 s into the gap
+    EXPECT_TRUE(d.step(Eigen::Vector3d(31, 0, 100), true, /*trusted=*/false).empty());
+  const EventList lost = d.step(Eigen::Vector3d(31, 0, 100), true, /*trusted=*/false);  // 0.12 s
   ASSERT_EQ(lost.size(), 1u);
   EXPECT_EQ(lost[0].type, "cube_released");
   EXPECT_EQ(lost[0].fields["reason"], "tool_lost");
-  expectNear(d.grab.cube().centre(), {10, 0, 100});  // the untrusted sample did not move it
+  expectNear(d.grab.cube().centre(), {10, 0, 100});
   EXPECT_FALSE(d.grab.grabbed());
 
   d.step(Eigen::Vector3d(11, 0, 100), false);
   d.step(Eigen::Vector3d(11, 0, 100), true);
   ASSERT_TRUE(d.grab.grabbed());
+  for (int gapFrame = 0; gapFrame < 3; ++gapFrame) EXPECT_TRUE(d.step(std::nullopt, true).empty());
   const EventList absent = d.step(std::nullopt, true);
   ASSERT_EQ(absent.size(), 1u);
   EXPECT_EQ(absent[0].fields["reason"], "tool_lost");
+}
+
+// Releasing the button during a gap lets go at once: the switch is not the tracker.
+TEST(CubeGrab, ButtonReleasedDuringAGapReleasesAtOnce) {
+  Driver d;
+  d.step(Eigen::Vector3d(1, 0, 100), false);
+  d.step(Eigen::Vector3d(1, 0, 100), true);
+  EXPECT_TRUE(d.step(Eigen::Vector3d(5, 0, 100), true, /*trusted=*/false).empty());
+  const EventList released = d.step(Eigen::Vector3d(5, 0, 100), false, /*trusted=*/false);
+  ASSERT_EQ(released.size(), 1u);
+  EXPECT_EQ(released[0].fields["reason"], "button_released");
 }
 
 TEST(CubeGrab, LinkLostReleases) {

@@ -5,7 +5,9 @@
 // in the image (both projected through the pinhole); the point's "Here <index>"
 // label shows. A rising edge of button 1 while hovering grabs that point;
 // holding moves the cube (cube_manipulation.hpp); releasing button 1, losing
-// the tool (absent or untrusted) or losing the switch link lets go. The offset
+// the tool (absent or untrusted for longer than lostTimeoutS; the cube holds
+// still meanwhile and never follows an untrusted tip) or losing the switch link
+// lets go. The offset
 // from the tip to the grabbed point is taken at grab time and every motion is
 // computed from the pose at grab time, so nothing jumps on the grab frame.
 //
@@ -31,6 +33,9 @@ struct CubeGrabParams {
   double grabRadiusMm = 8;   // tip to point, camera frame
   double grabRadiusPx = 20;  // tip to point in the image; used when no point is within grabRadiusMm
   bool edgeHandles = true;   // edge midpoints can be grabbed (linear deformation, fig. 5.6)
+  // The pointer absent or untrusted for at most this long keeps the grab (the cube
+  // holds still); longer releases it. The menus' dwell uses the same rule and value.
+  double lostTimeoutS = 0.1;
   CubeLimits limits;
 };
 
@@ -57,9 +62,10 @@ class CubeGrab {
  private:
   struct Grab {
     CubePoint point;
-    VirtualCube atGrab;            // pose when grabbed: motions are relative to it
-    Eigen::Vector3d tipToPoint;    // grabbed point minus tip at grab time, mm
-    std::set<std::string> warned;  // warnings already emitted during this grab
+    VirtualCube atGrab;                    // pose when grabbed: motions are relative to it
+    Eigen::Vector3d tipToPoint;            // grabbed point minus tip at grab time, mm
+    std::set<std::string> warned;          // warnings already emitted during this grab
+    std::optional<double> toolLostSinceS;  // first frame of the current gap in the pointer
   };
 
   [[nodiscard]] std::optional<CubePoint> pointNear(const ToolSample& tip) const;

@@ -11,6 +11,10 @@
 
 namespace ts::interaction {
 
+// Frame stamps are doubles of seconds; a duration of exactly 1.0 s measured as
+// 0.99999999 after summing frame periods must still count (dwells, holds, gaps).
+inline constexpr double kTimeEpsilonS = 1e-6;
+
 struct ToolSample {
   std::string name;                  // tools.toml name
   std::string role;                  // tools.toml role: "grasper", "scissors" or "other"

@@ -17,13 +17,10 @@
 #include <cstddef>
 #include <optional>
 
+#include "app/interaction/frame_input.hpp"
 #include "app/interaction/ring_layout.hpp"
 
 namespace ts::interaction {
-
-// Frame stamps are doubles of seconds; a dwell of exactly 1.0 s measured as
-// 0.99999999 after summing frame periods must still count.
-inline constexpr double kTimeEpsilonS = 1e-6;
 
 struct SectorDwellParams {
   double hysteresisDeg = 2;

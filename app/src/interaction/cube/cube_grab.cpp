@@ -85,10 +85,20 @@ EventList CubeGrab::update(const FrameInput& frame) {
   button1Before_ = button1;
 
   if (grab_) {
-    const char* reason = !toolOk                 ? "tool_lost"
-                         : !frame.buttons.linkOk ? "link_lost"
-                         : !button1              ? "button_released"
-                                                 : nullptr;
+    if (toolOk) {
+      grab_->toolLostSinceS.reset();
+    } else if (!grab_->toolLostSinceS) {
+      grab_->toolLostSinceS = frame.tS;
+    }
+    const bool toolGone = !toolOk && frame.tS - *grab_->toolLostSinceS > params_.lostTimeoutS + kTimeEpsilonS;
+    const char* reason = !frame.buttons.linkOk ? "link_lost"
+                         : !button1            ? "button_released"
+                         : toolGone            ? "tool_lost"
+                                               : nullptr;
+    if (reason == nullptr && !toolOk) {  // a short gap: the cube holds still
+      hovered_ = grab_->point;
+      return events;
+    }
     if (reason == nullptr) {
       const CubeMotion motion =
           moveGrabbed(grab_->atGrab, grab_->point, tool->tipMm + grab_->tipToPoint, params_.limits);
@@ -108,7 +118,7 @@ EventList CubeGrab::update(const FrameInput& frame) {
 
   hovered_ = toolOk && frame.buttons.linkOk ? pointNear(*tool) : std::nullopt;
   if (hovered_ && pressed) {
-    grab_ = Grab{*hovered_, cube_, hovered_->on(cube_) - tool->tipMm, {}};
+    grab_ = Grab{*hovered_, cube_, hovered_->on(cube_) - tool->tipMm, {}, std::nullopt};
     Event e{frame.tS, "cube_grabbed", {}};
     e.fields["tool"] = pointerTool_;
     e.fields["point"] = hovered_->kindName();
