@@ -1,5 +1,7 @@
 #include "core/log.hpp"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdio>
 #include <mutex>
@@ -10,6 +12,22 @@ namespace {
 std::atomic<Level> g_level{Level::Warn};
 std::mutex g_mutex;
 Sink g_sink;
+
+// The log's own copy of stderr, so that a LibraryOutputToLog scope (fd 2 pointed at a
+// file) never captures ToolSight's lines; stderr itself when no copy can be made.
+std::FILE* ownStderr() {
+  static std::FILE* const out = [] {
+    const int fd = ::dup(STDERR_FILENO);
+    std::FILE* f = fd >= 0 ? ::fdopen(fd, "w") : nullptr;
+    if (f == nullptr) {
+      if (fd >= 0) ::close(fd);
+      return stderr;
+    }
+    std::setvbuf(f, nullptr, _IONBF, 0);  // unbuffered like stderr: lines interleave in order
+    return f;
+  }();
+  return out;
+}
 
 const char* name(Level l) {
   switch (l) {
@@ -26,6 +44,8 @@ const char* name(Level l) {
 }
 }  // namespace
 
+void keepOwnStderr() { (void)ownStderr(); }
+
 void setLevel(Level l) { g_level = l; }
 Level level() { return g_level; }
 
@@ -41,7 +61,8 @@ void write(Level l, std::string_view message) {
     return;
   }
   if (l < g_level.load()) return;
-  std::fprintf(stderr, "toolsight %s: %.*s\n", name(l), static_cast<int>(message.size()), message.data());
+  std::fprintf(ownStderr(), "toolsight %s: %.*s\n", name(l), static_cast<int>(message.size()),
+               message.data());
 }
 
 }  // namespace ts::log

@@ -183,6 +183,10 @@ class Walker {
         len = u32(l.data(), sx.bigEndian);
       }
       const bool pixelData = (g == 0x7FE0 && e == 0x0010);
+      if (info != nullptr && depth == 0) {
+        info->hasNumberOfFrames = info->hasNumberOfFrames || (g == 0x0028 && e == 0x0008);
+        info->hasGridFrameOffsetVector = info->hasGridFrameOffsetVector || (g == 0x3004 && e == 0x000C);
+      }
       if (len == kUndefined) {
         Syntax inner = sx;
         if (unknownVr) inner = Syntax{false, false};  // PS3.5 6.2.2: UN of undefined length is implicit LE

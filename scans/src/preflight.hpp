@@ -20,7 +20,9 @@ struct PreflightInfo {
   bool deflated = false;          // dataset not walked (compressed stream)
   bool hasPixelData = false;
   bool pixelDataEncapsulated = false;
-  std::uint64_t pixelDataLength = 0;  // native Pixel Data value length
+  std::uint64_t pixelDataLength = 0;      // native Pixel Data value length
+  bool hasNumberOfFrames = false;         // (0028,0008) at the top level
+  bool hasGridFrameOffsetVector = false;  // (3004,000C) at the top level
 };
 
 // Returns the reason without the file name (the caller prefixes it).

@@ -239,6 +239,13 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
                        printable(stringValue(ds, gdcm::Tag(0x3004, 0x000E))) + "\" is not a positive number");
     h.doseGridScaling = *scaling;
   }
+  // Grid Frame Offset Vector: VM 2-n (PS3.3 C.8.8.3.2); GDCM's image reader asserts on fewer.
+  if (ds.FindDataElement(gdcm::Tag(0x3004, 0x000C))) {
+    const std::size_t n = numberValues(ds, gdcm::Tag(0x3004, 0x000C)).size();
+    if (n < 2)
+      return makeError("Grid Frame Offset Vector (3004,000c) has " + std::to_string(n) +
+                       " numeric value(s), at least 2 are required (VM 2-n, PS3.3 C.8.8.3.2)");
+  }
 
   const auto wc = numberValues(ds, gdcm::Tag(0x0028, 0x1050));
   const auto ww = numberValues(ds, gdcm::Tag(0x0028, 0x1051));

@@ -5,6 +5,8 @@
 #include <gdcmImageApplyLookupTable.h>
 #include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageReader.h>
+#include <gdcmReader.h>
+#include <gdcmWriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <limits>
 #include <span>
 
+#include "core/library_output.hpp"
 #include "core/log.hpp"
 #include "gdcm_support.hpp"
 #include "preflight.hpp"
@@ -98,6 +101,30 @@ Window defaultWindow(const ScanImage& image) {
 }
 
 namespace detail {
+namespace {
+
+// GDCM's image reader aborts (an assertion in ImageHelper::GetSpacingValue) on a Grid Frame
+// Offset Vector without Number of Frames, as single-frame RT dose grids of real planning
+// systems carry; other readers take one frame (the Multi-frame module makes Number of Frames
+// required there). The reader then reads an in-memory copy holding Number of Frames 1.
+Status readWithOneFrame(OpenedImage& o, const std::string& name) {
+  gdcm::Reader whole;
+  whole.SetFileName(name.c_str());
+  if (!whole.Read()) return makeError("not a readable DICOM file (GDCM could not parse it)");
+  gdcm::DataElement frames(gdcm::Tag(0x0028, 0x0008));
+  frames.SetVR(gdcm::VR::IS);
+  frames.SetByteValue("1 ", 2);
+  whole.GetFile().GetDataSet().Replace(frames);
+  o.repaired = std::make_unique<std::stringstream>();
+  gdcm::Writer copy;
+  copy.SetStream(*o.repaired);
+  copy.SetFile(whole.GetFile());
+  if (!copy.Write()) return makeError("cannot prepare a copy with Number of Frames 1");
+  o.reader->SetStream(*o.repaired);
+  return {};
+}
+
+}  // namespace
 
 Result<OpenedImage> openImage(const std::filesystem::path& path) {
   quietGdcm();
@@ -114,9 +141,15 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
   OpenedImage o;
   o.pre = *pre;
   o.reader = std::make_unique<gdcm::ImageReader>();
-  o.reader->SetFileName(name.c_str());
+  // The codecs (libjpeg, OpenJPEG) print to stderr while GDCM reads the image's header.
+  LibraryOutputToLog codecOutput(name);
   bool readOk = false;
   try {
+    if (pre->hasGridFrameOffsetVector && !pre->hasNumberOfFrames) {
+      if (auto st = readWithOneFrame(o, name); !st) return fail(st.message());
+    } else {
+      o.reader->SetFileName(name.c_str());
+    }
     readOk = o.reader->Read();
   } catch (const std::exception& e) {
     return fail(std::string("GDCM failed to read the file (") + e.what() + ")");
@@ -159,6 +192,7 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   auto fail = [&](const std::string& why) -> Status { return makeError(name + ": " + why); };
   const gdcm::Image& image = o.reader->GetImage();
   const gdcm::TransferSyntax ts = image.GetTransferSyntax();
+  LibraryOutputToLog codecOutput(name);  // libjpeg's and OpenJPEG's own messages
 
   // Decode to native little-endian via GDCM's codecs.
   const gdcm::Image* decoded = &image;

@@ -4,6 +4,7 @@
 #include <gdcmImageReader.h>
 
 #include <memory>
+#include <sstream>
 
 #include "preflight.hpp"
 #include "scans/scan_image.hpp"
@@ -11,6 +12,9 @@
 namespace ts::scans::detail {
 
 struct OpenedImage {
+  // The reader's input when it is not the file itself (see openImage); declared first
+  // so that it outlives the reader.
+  std::unique_ptr<std::stringstream> repaired;
   std::unique_ptr<gdcm::ImageReader> reader;
   ScanHeader header;
   PreflightInfo pre;

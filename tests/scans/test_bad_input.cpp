@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 
 #include "core/log.hpp"
@@ -424,6 +425,38 @@ TEST(BadInput, FolderWithBadFilesStillLoadsTheGoodSeries) {
 
 namespace ts::scans {
 namespace {
+
+// libjpeg and OpenJPEG print their own messages to stderr from inside GDCM's codecs,
+// past every logging API; they reach the debug log, and stderr stays clean (the one
+// `error:` line is the caller's).
+TEST(BadInput, CodecMessagesGoToTheDebugLogNotToStderr) {
+  const fs::path dir = test::tempDir("codec-output");
+  const fs::path good = goodFile(dir);
+  std::vector<std::string> debugLines;
+  ts::log::setSink([&](ts::log::Level l, std::string_view m) {
+    if (l == ts::log::Level::Debug) debugLines.emplace_back(m);
+  });
+  for (const char* uid : {"1.2.840.10008.1.2.4.70", "1.2.840.10008.1.2.4.90"}) {
+    const fs::path enc = dir / (std::string("enc-") + uid);
+    ASSERT_EQ(test::reencode(good, enc, uid), "");
+    // A byte pattern over the codestream's first header (JPEG: after SOI; JPEG 2000: SIZ).
+    auto junk = test::readBytes(enc);
+    const std::array<unsigned char, 2> soi{0xFF, 0xD8}, soc{0xFF, 0x4F};
+    const auto& start = std::string(uid).ends_with(".90") ? soc : soi;
+    const auto at = std::search(junk.begin(), junk.end(), start.begin(), start.end());
+    ASSERT_NE(at, junk.end()) << uid;
+    const auto from = static_cast<std::size_t>(at - junk.begin()) + 6;
+    for (std::size_t i = from; i < std::min(junk.size(), from + 40); ++i)
+      junk[i] = static_cast<unsigned char>(i * 37);
+    const fs::path bad = dir / (std::string("junk-") + uid);
+    test::writeBytes(bad, junk);
+    ::testing::internal::CaptureStderr();
+    (void)readScanImage(bad);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << uid;
+  }
+  ts::log::setSink(nullptr);
+  EXPECT_FALSE(debugLines.empty()) << "the codecs printed nothing: the test shows nothing";
+}
 
 // Compressed streams cut short or overwritten: refused with a reason (or,
 // where a codec tolerates it, decoded to the full size), never a crash.

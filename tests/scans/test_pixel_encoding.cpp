@@ -247,6 +247,48 @@ TEST_P(RtDose, DoseGridScalingGivesGy) {
   EXPECT_NEAR(s.max, 12.54, 1e-6);
 }
 
+// One frame with a Grid Frame Offset Vector but no Number of Frames, as real single-frame
+// dose grids have it (pydicom's rtdose_1frame.dcm, rtdose_expb_1frame.dcm): GDCM's image
+// reader aborted the process on it; other readers read one frame.
+TEST_P(RtDose, OneFrameWithFrameOffsetsAndNoNumberOfFramesIsRead) {
+  const std::vector<std::int64_t> stored = {795000, 1254000, 1000000, 803000, 1250000, 1027000};
+  constexpr double kScaling = 1.0e-6;
+  const ScanImage im = test::rtDoseGrid(stored, kScaling, 3, 2, 1);
+  const fs::path f = test::tempDir(std::string("rtdose-fip-") + GetParam().label) / "dose";
+  DicomWriteOptions options;
+  options.transferSyntaxUid = GetParam().uid;
+  ASSERT_TRUE(writeScanImage(im, f, options).ok());
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) {
+    ASSERT_FALSE(ds.FindDataElement(gdcm::Tag(0x0028, 0x0008)));
+    test::putElement(ds, 0x0028, 0x0009, "AT", test::u16s({0x3004, 0x000C}));
+    test::putElement(ds, 0x3004, 0x000C, "DS", "0\\5\\10");
+  }));
+
+  auto back = readScanImage(f);
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back->header.frames, 1u);
+  ASSERT_EQ(back->values.size(), stored.size());
+  for (std::size_t i = 0; i < stored.size(); ++i)
+    EXPECT_FLOAT_EQ(back->values[i], static_cast<float>(stored[i] * kScaling)) << "sample " << i;
+}
+
+// Fewer than two frame offsets break the element's VM (2-n); GDCM's image reader aborted on it.
+TEST(RtDoseHeader, OneFrameOffsetIsRefused) {
+  const ScanImage im = test::rtDoseGrid({1, 2, 3, 4}, 1.0e-3, 2, 2, 1);
+  const fs::path f = test::tempDir("rtdose-one-offset") / "dose";
+  ASSERT_TRUE(writeScanImage(im, f).ok());
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) {
+    test::putElement(ds, 0x0028, 0x0008, "IS", "1");
+    test::putElement(ds, 0x3004, 0x000C, "DS", "0");
+  }));
+  auto back = readScanImage(f);
+  ASSERT_FALSE(back.ok());
+  EXPECT_EQ(back.message(),
+            f.string() +
+                ": Grid Frame Offset Vector (3004,000c) has 1 numeric value(s), at least 2 are "
+                "required (VM 2-n, PS3.3 C.8.8.3.2)");
+}
+
 INSTANTIATE_TEST_SUITE_P(AllNative, RtDose, ::testing::ValuesIn(kSyntaxes),
                          [](const ::testing::TestParamInfo<Syntax>& p) {
                            return std::string(p.param.label);

@@ -17,6 +17,9 @@ using Sink = std::function<void(Level, std::string_view)>;
 void setSink(Sink sink);
 
 void write(Level level, std::string_view message);
+// Takes the log's own copy of stderr now, if not yet taken (LibraryOutputToLog
+// calls it before it points fd 2 elsewhere).
+void keepOwnStderr();
 inline void debug(std::string_view m) { write(Level::Debug, m); }
 inline void info(std::string_view m) { write(Level::Info, m); }
 inline void warn(std::string_view m) { write(Level::Warn, m); }
