@@ -3,7 +3,6 @@
 
 #include <gdcmImage.h>
 #include <gdcmImageApplyLookupTable.h>
-#include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageReader.h>
 
 #include <algorithm>
@@ -160,67 +159,98 @@ Status decodeInto(OpenedImage& o, float* values, std::uint8_t* padding, DecodeIn
   const gdcm::Image& image = o.reader->GetImage();
   const gdcm::TransferSyntax ts = image.GetTransferSyntax();
 
-  // Decode to native little-endian via GDCM's codecs.
-  const gdcm::Image* decoded = &image;
-  gdcm::ImageChangeTransferSyntax change;
-  if (ts.IsEncapsulated()) {
-    change.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    change.SetInput(image);
-    bool changed = false;
-    try {
-      changed = change.Change();
-    } catch (const std::exception& e) {
-      return fail(std::string("cannot decode ") + h.transferSyntaxName + " (" + e.what() + ")");
+  // An encapsulated transfer syntax is decoded by Image::GetBuffer itself
+  // (Bitmap::GetBufferInternal runs the codec, output in host order).
+  // gdcm::ImageChangeTransferSyntax is not used: its Change() is GetBuffer
+  // plus a raw copy, and leaks the gdcm::ByteValue it allocates when the codec
+  // fails (GDCM 3.0.21, e.g. RLE Lossless with native Pixel Data:
+  // tests/fuzz/corpus/dicom/rle_native_pixel_data.dcm).
+  bool paletteApplied = false;
+  const std::string syntaxName = h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName;
+  // GDCM's codecs trust the image's layout (its Photometric Interpretation
+  // can imply 3 samples where the file says 1): it must be the header's,
+  // and native Pixel Data must hold it, before GDCM decodes anything.
+  auto checkLayout = [&](const gdcm::Image& im, unsigned expectedSamples) -> Status {
+    const gdcm::PixelFormat f = im.GetPixelFormat();
+    if (f.GetSamplesPerPixel() != expectedSamples)
+      return fail("GDCM reads the image as " + std::to_string(f.GetSamplesPerPixel()) +
+                  " samples per pixel, expected " + std::to_string(expectedSamples));
+    if (f.GetBitsAllocated() != h.bitsAllocated)
+      return fail("GDCM reads Bits Allocated " + std::to_string(f.GetBitsAllocated()) + ", the header " +
+                  std::to_string(h.bitsAllocated));
+    const unsigned frames = im.GetNumberOfDimensions() >= 3 ? im.GetDimension(2) : 1u;
+    if (im.GetDimension(0) != h.columns || im.GetDimension(1) != h.rows || frames != h.frames)
+      return fail("decoded image size does not match Rows/Columns/Number of Frames");
+    if (!im.GetTransferSyntax().IsEncapsulated() && !paletteApplied) {
+      // GDCM's raw codec copies GetBufferLength() bytes (two thirds of it
+      // for YBR_FULL_422, which it expands) without checking the input's.
+      std::uint64_t need = im.GetBufferLength();
+      if (im.GetPhotometricInterpretation() == gdcm::PhotometricInterpretation::YBR_FULL_422)
+        need = need / 3 * 2;
+      const gdcm::ByteValue* bv = im.GetDataElement().GetByteValue();
+      const std::uint64_t have = bv == nullptr ? 0u : std::uint64_t{bv->GetLength()};
+      if (have < need)
+        return fail("Pixel Data is " + std::to_string(have) + " bytes, GDCM's layout of the image needs " +
+                    std::to_string(need));
     }
-    if (!changed)
-      return fail("cannot decode transfer syntax " +
-                  (h.transferSyntaxName.empty() ? h.transferSyntaxUid : h.transferSyntaxName) +
+    return {};
+  };
+  thread_local std::vector<char> buffer;  // one scratch buffer per thread, reused across files
+  unsigned long decodedLength = 0;        // bytes of `buffer` GDCM wrote
+  auto decodeBuffer = [&](const gdcm::Image& from) -> Status {
+    const unsigned long length = from.GetBufferLength();
+    if (length > kMaxDecodedBytes) return fail("decoded Pixel Data exceeds the 2 GiB limit");
+    if (buffer.size() < length) buffer.resize(length);
+    bool got = false;
+    try {
+      got = from.GetBuffer(buffer.data());
+    } catch (const std::exception& e) {
+      return fail(std::string("decoding failed (") + e.what() + ")");
+    }
+    decodedLength = length;
+    if (got) return {};
+    if (from.GetTransferSyntax().IsEncapsulated())
+      return fail("cannot decode transfer syntax " + syntaxName +
                   " (unsupported or corrupt compressed data)");
-    decoded = &change.GetOutput();
-  }
+    return fail("decoding the Pixel Data failed (corrupt or truncated data)");
+  };
+  const bool paletteColour =
+      image.GetPhotometricInterpretation() == gdcm::PhotometricInterpretation::PALETTE_COLOR;
+  if (auto st = checkLayout(image, paletteColour ? 1u : o.outputSamples()); !st) return st;
+  if (auto st = decodeBuffer(image); !st) return st;
+  const gdcm::Image* decoded = &image;
+  // ImageApplyLookupTable decodes its input again and ignores a failure; the
+  // decoding above has succeeded, so the same decoding inside it does too.
+  // It rewrites the reader's image in place (RGB, little endian).
   gdcm::ImageApplyLookupTable palette;
-  if (decoded->GetPhotometricInterpretation() == gdcm::PhotometricInterpretation::PALETTE_COLOR) {
-    palette.SetInput(*decoded);
+  if (paletteColour) {
+    palette.SetInput(image);
     if (!palette.Apply()) return fail("cannot apply the palette colour lookup table");
+    paletteApplied = true;
     decoded = &palette.GetOutput();
+    if (auto st = checkLayout(*decoded, o.outputSamples()); !st) return st;
+    if (auto st = decodeBuffer(*decoded); !st) return st;
   }
+  // A codec may correct the pixel format while decoding (GDCM does for
+  // 12-bit JPEG): the buffer holds what the layout before it asked for.
+  if (auto st = checkLayout(*decoded, o.outputSamples()); !st) return st;
+  if (decoded->GetBufferLength() != decodedLength)
+    return fail("decoded Pixel Data is " + std::to_string(decoded->GetBufferLength()) +
+                " bytes after decoding, " + std::to_string(decodedLength) + " before");
 
   const gdcm::PixelFormat pf = decoded->GetPixelFormat();
   const unsigned spp = pf.GetSamplesPerPixel();
-  if (spp != o.outputSamples())
-    return fail("decoded image has " + std::to_string(spp) + " samples per pixel, expected " +
-                std::to_string(o.outputSamples()));
-  if (pf.GetBitsAllocated() != 1 && pf.GetBitsAllocated() != 8 && pf.GetBitsAllocated() != 16 &&
-      pf.GetBitsAllocated() != 32)
-    return fail("decoded Bits Allocated " + std::to_string(pf.GetBitsAllocated()) + " is not supported");
-  const unsigned dims = decoded->GetNumberOfDimensions();
-  const unsigned dFrames = dims >= 3 ? decoded->GetDimension(2) : 1u;
-  if (decoded->GetDimension(0) != h.columns || decoded->GetDimension(1) != h.rows || dFrames != h.frames)
-    return fail("decoded image size does not match Rows/Columns/Number of Frames");
   const std::uint64_t pixels = std::uint64_t{h.rows} * h.columns * h.frames;
   const std::uint64_t samples = pixels * spp;
   const std::uint64_t needBytes = (samples * pf.GetBitsAllocated() + 7) / 8;
-  const unsigned long bufLen = decoded->GetBufferLength();
+  const unsigned long bufLen = decodedLength;
   if (bufLen < needBytes)
     return fail("decoded Pixel Data is " + std::to_string(bufLen) + " bytes, image needs " +
                 std::to_string(needBytes));
-  if (bufLen > kMaxDecodedBytes) return fail("decoded Pixel Data exceeds the 2 GiB limit");
-  // One scratch buffer per thread, reused across files (no page faults per slice).
-  thread_local std::vector<char> buffer;
-  if (buffer.size() < bufLen) buffer.resize(bufLen);
-  bool got = false;
-  try {
-    got = decoded->GetBuffer(buffer.data());
-  } catch (const std::exception& e) {
-    return fail(std::string("decoding failed (") + e.what() + ")");
-  }
-  if (!got) return fail("decoding the Pixel Data failed (corrupt or truncated data)");
-
-  // The file's own buffer is in GDCM's order for the file's transfer syntax;
-  // a codec's or the palette's output is little endian.
-  const bool fileBuffer = decoded == &image;
+  // The file's own native buffer is in GDCM's order for the file's transfer
+  // syntax; a codec's or the palette's output is in host (little endian) order.
   const gdcm::TransferSyntax bufferSyntax =
-      fileBuffer ? ts : gdcm::TransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+      paletteColour ? gdcm::TransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian) : ts;
   const gdcm::DataSet& ds = o.reader->GetFile().GetDataSet();
   const gdcm::VR pixelVr = ds.FindDataElement(gdcm::Tag(0x7FE0, 0x0010))
                                ? ds.GetDataElement(gdcm::Tag(0x7FE0, 0x0010)).GetVR()

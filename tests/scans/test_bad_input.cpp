@@ -149,6 +149,44 @@ TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
     EXPECT_EQ(message, (dir / "spp").string() + ": Samples per Pixel 129 is not supported (1 or 3)");
 }
 
+// Found by fuzzing (corpus dicom/rle_native_pixel_data.dcm): RLE Lossless
+// named with native (not encapsulated) Pixel Data. The codec fails, and
+// GDCM's ImageChangeTransferSyntax::Change() leaked the buffer it had
+// allocated for the decoding (LeakSanitizer, 48 + 88 bytes); the reader
+// decodes with Image::GetBuffer and refuses the file in one line.
+TEST(BadInput, EncapsulatedSyntaxWithNativePixelDataIsRefused) {
+  const fs::path dir = test::tempDir("bad-rle-native");
+  const fs::path f = goodFile(dir);
+  // Shorter than the 8192 bytes of the image: GDCM takes Pixel Data of the
+  // right length as native whatever the syntax, and keeps RLE for this one.
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x7FE0, 0x0010, "OW", std::string(4096, '\x01')); }));
+  auto bytes = test::readBytes(f);
+  const std::string explicitLe = "1.2.840.10008.1.2.1";
+  const auto at = std::search(bytes.begin(), bytes.end(), explicitLe.begin(), explicitLe.end());
+  ASSERT_NE(at, bytes.end());
+  *(at + static_cast<std::ptrdiff_t>(explicitLe.size()) - 1) = '5';  // 1.2.840.10008.1.2.5, RLE Lossless
+  test::writeBytes(dir / "rle", bytes);
+  auto im = readScanImage(dir / "rle");
+  ASSERT_FALSE(im.ok());
+  EXPECT_EQ(im.message(),
+            (dir / "rle").string() +
+                ": cannot decode transfer syntax RLE Lossless (unsupported or corrupt compressed data)");
+}
+
+// Found by fuzzing (corpus dicom/ybr_full_42_one_sample.dcm): GDCM reads
+// "YBR_FULL_42" as YBR_FULL_422, 3 samples per pixel whatever Samples per Pixel says,
+// and its raw codec then reads past the Pixel Data (ASan heap-buffer-overflow
+// in RAWCodec::DecodeBytes); the layout is checked before GDCM decodes.
+TEST(BadInput, PhotometricInterpretationImplyingOtherSamplesIsRefusedBeforeDecoding) {
+  const fs::path dir = test::tempDir("bad-ybr-one-sample");
+  const fs::path f = goodFile(dir);
+  ASSERT_TRUE(test::editDataSet(
+      f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL_42"); }));
+  for (const auto& message : {readScanImage(f).message()})
+    EXPECT_EQ(message, f.string() + ": GDCM reads the image as 3 samples per pixel, expected 1");
+}
+
 // Found by fuzzing (corpus dicom/planar_configuration_128.dcm): GDCM asserts on a
 // Planar Configuration other than 0 or 1 (gdcmBitmap.cxx:148); the header
 // refuses values outside the enumerated ones first.
