@@ -153,7 +153,9 @@ TEST(BadInput, UnsupportedSamplesPerPixelIsRefusedBeforeGdcmReadsTheImage) {
 // named with native (not encapsulated) Pixel Data. The codec fails, and
 // GDCM's ImageChangeTransferSyntax::Change() leaked the buffer it had
 // allocated for the decoding (LeakSanitizer, 48 + 88 bytes); the reader
-// decodes with Image::GetBuffer and refuses the file in one line.
+// decodes with Image::GetBuffer and refuses the file in one line. (The leak
+// itself shows under ASan in fuzz_replay.dicom on the reproducer; this
+// synthetic file is refused the same way but did not leak before.)
 TEST(BadInput, EncapsulatedSyntaxWithNativePixelDataIsRefused) {
   const fs::path dir = test::tempDir("bad-rle-native");
   const fs::path f = goodFile(dir);
