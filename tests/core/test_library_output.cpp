@@ -24,6 +24,7 @@ struct Captured {
 class LibraryOutputTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    if (!LibraryOutputToLog::kCaptures) GTEST_SKIP() << "ASan build: scopes capture nothing";
     log::setSink([this](log::Level l, std::string_view m) { lines.push_back({l, std::string(m)}); });
   }
   void TearDown() override { log::setSink(nullptr); }
@@ -77,6 +78,7 @@ TEST_F(LibraryOutputTest, StderrIsRestoredAfterTheScope) {
 
 // A library that asserts inside the scope: its last words reach the real stderr.
 TEST(LibraryOutputDeathTest, AnAbortInsideTheScopeStillShowsWhatTheLibraryPrinted) {
+  if (!LibraryOutputToLog::kCaptures) GTEST_SKIP() << "ASan build: scopes capture nothing";
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_DEATH(
       {

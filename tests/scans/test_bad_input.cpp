@@ -9,6 +9,7 @@
 #include <array>
 #include <fstream>
 
+#include "core/library_output.hpp"
 #include "core/log.hpp"
 #include "scan_test_support.hpp"
 #include "scans/catalogue.hpp"
@@ -470,6 +471,7 @@ namespace {
 // past every logging API; they reach the debug log, and stderr stays clean (the one
 // `error:` line is the caller's).
 TEST(BadInput, CodecMessagesGoToTheDebugLogNotToStderr) {
+  if (!LibraryOutputToLog::kCaptures) GTEST_SKIP() << "ASan build: scopes capture nothing";
   const fs::path dir = test::tempDir("codec-output");
   const fs::path good = goodFile(dir);
   std::vector<std::string> debugLines;

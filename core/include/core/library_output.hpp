@@ -10,13 +10,28 @@
 // lines are never captured. Raw stderr writes of other threads during a scope
 // are (they reach the debug log too). Scopes nest and may overlap across threads.
 // Should the process abort inside a scope (SIGABRT, SIGSEGV: a library's
-// assertion), the captured text is first copied to the real stderr.
+// assertion), the captured text is first copied to the real stderr. Under ASan a
+// scope captures nothing (kCaptures).
 #include <string>
 
 namespace ts {
 
 class LibraryOutputToLog {
  public:
+  // False under ASan: a sanitizer's report is written to fd 2 from wherever the fault
+  // is, often inside the library, and must reach the real stderr.
+#if defined(__SANITIZE_ADDRESS__)
+  static constexpr bool kCaptures = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  static constexpr bool kCaptures = false;
+#else
+  static constexpr bool kCaptures = true;
+#endif
+#else
+  static constexpr bool kCaptures = true;
+#endif
+
   explicit LibraryOutputToLog(std::string context);
   ~LibraryOutputToLog();
   LibraryOutputToLog(const LibraryOutputToLog&) = delete;
