@@ -36,27 +36,27 @@ double bilinear(const cv::Mat1f& g, double x, double y) {
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
-// Sub-pixel boundary points along rays from `guess`'s centre; `rays_inside`
+// Sub-pixel boundary points along rays from `guess`'s centre; `raysInside`
 // counts the rays whose whole profile lies inside the image.
-std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const camera::FovCircle& guess, double min_contrast,
-                                    int& rays_inside) {
-  rays_inside = 0;
+std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const camera::FovCircle& guess, double minContrast,
+                                    int& raysInside) {
+  raysInside = 0;
   constexpr int kRays = 720;
   constexpr double kReach = 12.0;
   constexpr double kStep = 0.25;
   std::vector<cv::Point2d> pts;
-  const double max_x = g.cols - 1.001;
-  const double max_y = g.rows - 1.001;
+  const double maxX = g.cols - 1.001;
+  const double maxY = g.rows - 1.001;
   for (int k = 0; k < kRays; ++k) {
     const double th = 2.0 * std::numbers::pi * k / kRays;
     const cv::Point2d dir{std::cos(th), std::sin(th)};
     const auto at = [&](double r) { return cv::Point2d(guess.cx, guess.cy) + dir * r; };
-    const cv::Point2d p_in = at(guess.radius - kReach);
-    const cv::Point2d p_out = at(guess.radius + kReach);
-    if (std::min({p_in.x, p_out.x, p_in.y, p_out.y}) < 0.0 || std::max(p_in.x, p_out.x) > max_x ||
-        std::max(p_in.y, p_out.y) > max_y || guess.radius <= kReach)
+    const cv::Point2d pIn = at(guess.radius - kReach);
+    const cv::Point2d pOut = at(guess.radius + kReach);
+    if (std::min({pIn.x, pOut.x, pIn.y, pOut.y}) < 0.0 || std::max(pIn.x, pOut.x) > maxX ||
+        std::max(pIn.y, pOut.y) > maxY || guess.radius <= kReach)
       continue;  // this part of the circle is cut off by the image edge
-    ++rays_inside;
+    ++raysInside;
     double in = 0.0;
     double out = 0.0;
     for (int s = 0; s < 5; ++s) {
@@ -65,22 +65,22 @@ std::vector<cv::Point2d> edgePoints(const cv::Mat1f& g, const camera::FovCircle&
       in += bilinear(g, a.x, a.y) / 5.0;
       out += bilinear(g, b.x, b.y) / 5.0;
     }
-    if (in - out < min_contrast) continue;
+    if (in - out < minContrast) continue;
     const double level = 0.5 * (in + out);
     // The crossing nearest the guessed radius.
     double best = -1.0;
-    double prev_r = guess.radius - kReach;
-    cv::Point2d pp = at(prev_r);
-    double prev_v = bilinear(g, pp.x, pp.y);
-    for (double r = prev_r + kStep; r <= guess.radius + kReach + 1e-9; r += kStep) {
+    double prevR = guess.radius - kReach;
+    cv::Point2d pp = at(prevR);
+    double prevV = bilinear(g, pp.x, pp.y);
+    for (double r = prevR + kStep; r <= guess.radius + kReach + 1e-9; r += kStep) {
       const cv::Point2d p = at(r);
       const double v = bilinear(g, p.x, p.y);
-      if (prev_v >= level && v < level) {
-        const double rc = prev_r + kStep * (prev_v - level) / (prev_v - v);
+      if (prevV >= level && v < level) {
+        const double rc = prevR + kStep * (prevV - level) / (prevV - v);
         if (best < 0.0 || std::abs(rc - guess.radius) < std::abs(best - guess.radius)) best = rc;
       }
-      prev_r = r;
-      prev_v = v;
+      prevR = r;
+      prevV = v;
     }
     if (best > 0.0) pts.push_back(at(best));
   }
@@ -176,12 +176,12 @@ std::optional<camera::FovCircle> detectFovCircle(const cv::Mat& image) {
   if (!circle) return std::nullopt;
 
   for (int pass = 0; pass < 3; ++pass) {
-    int rays_inside = 0;
-    std::vector<cv::Point2d> pts = edgePoints(g, *circle, 0.5 * contrast, rays_inside);
+    int raysInside = 0;
+    std::vector<cv::Point2d> pts = edgePoints(g, *circle, 0.5 * contrast, raysInside);
     if (pts.size() < 72) return std::nullopt;  // under 36° of visible boundary
     // Where the circle is inside the image, most rays must cross its edge: a
     // dark border of another shape (a letterbox) crosses the fitted circle only here and there.
-    if (pts.size() * 4 < static_cast<std::size_t>(rays_inside) * 3) return std::nullopt;
+    if (pts.size() * 4 < static_cast<std::size_t>(raysInside) * 3) return std::nullopt;
     auto fit = fitCircle(pts);
     if (!fit) return std::nullopt;
     // Drop points off the circle (a dark dot or square next to the border) and refit.

@@ -51,8 +51,8 @@ Status readVideo(const std::string& path, int every, const FrameSink& sink) {
 
 }  // namespace
 
-Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every, const FrameSink& sink) {
-  if (video_every < 1) return makeError("--every: expected a positive frame step");
+Status forEachInputFrame(const std::vector<std::string>& inputs, int videoEvery, const FrameSink& sink) {
+  if (videoEvery < 1) return makeError("--every: expected a positive frame step");
   if (inputs.empty()) return makeError("no images given");
   for (const auto& input : inputs) {
     std::error_code ec;
@@ -71,7 +71,7 @@ Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every
     } else if (!std::filesystem::exists(p, ec)) {
       return makeError(input + ": no such file or directory");
     } else if (frames::isVideoPath(input)) {
-      if (auto s = readVideo(input, video_every, sink); !s) return s;
+      if (auto s = readVideo(input, videoEvery, sink); !s) return s;
     } else {
       if (auto s = readImage(input, sink); !s) return s;
     }

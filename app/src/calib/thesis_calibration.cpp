@@ -16,13 +16,13 @@ struct Pair {
 
 }  // namespace
 
-Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm,
-                                          const cv::Mat& white_background) {
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depthsMm,
+                                          const cv::Mat& whiteBackground) {
   const auto& board = views.board();
-  if (static_cast<int>(depths_mm.size()) != views.frameCount())
-    return makeError("--depths: got " + std::to_string(depths_mm.size()) + " depths for " +
+  if (static_cast<int>(depthsMm.size()) != views.frameCount())
+    return makeError("--depths: got " + std::to_string(depthsMm.size()) + " depths for " +
                      std::to_string(views.frameCount()) + " images (one per image, in input order)");
-  for (double z : depths_mm)
+  for (double z : depthsMm)
     if (!(z > 0.0)) return makeError("--depths: every depth must be positive (mm)");
   const int n = static_cast<int>(views.views().size());
   if (n < kMinViews)
@@ -33,12 +33,12 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
 
   ThesisCalibration out;
   const cv::Size size = views.imageSize();
-  if (!white_background.empty() && white_background.size() != size)
-    return makeError("the white-background image is " + std::to_string(white_background.cols) + "x" +
-                     std::to_string(white_background.rows) + " but the grid images are " +
+  if (!whiteBackground.empty() && whiteBackground.size() != size)
+    return makeError("the white-background image is " + std::to_string(whiteBackground.cols) + "x" +
+                     std::to_string(whiteBackground.rows) + " but the grid images are " +
                      std::to_string(size.width) + "x" + std::to_string(size.height));
-  const auto fov = detectFovCircle(white_background.empty() ? views.meanImage() : white_background);
-  if (!white_background.empty() && !fov)
+  const auto fov = detectFovCircle(whiteBackground.empty() ? views.meanImage() : whiteBackground);
+  if (!whiteBackground.empty() && !fov)
     return makeError("the white-background image shows no circular field of view");
   cv::Point2d centre{(size.width - 1) / 2.0, (size.height - 1) / 2.0};
   if (fov) {
@@ -47,7 +47,7 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
   }
 
   const auto object = boardPoints(board);
-  const bool columns_adjacent = board.kind != PatternKind::AsymmetricCircles;
+  const bool columnsAdjacent = board.kind != PatternKind::AsymmetricCircles;
   for (const auto& v : views.views()) {
     std::vector<Pair> pairs;
     const auto consider = [&](std::size_t a, std::size_t b) {
@@ -60,7 +60,7 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
       for (int j = 0; j < board.cols; ++j) {
         const auto a = static_cast<std::size_t>(i * board.cols + j);
         if (j + 1 < board.cols) consider(a, a + 1);
-        if (columns_adjacent && i + 1 < board.rows) consider(a, a + static_cast<std::size_t>(board.cols));
+        if (columnsAdjacent && i + 1 < board.rows) consider(a, a + static_cast<std::size_t>(board.cols));
       }
     }
     std::sort(pairs.begin(), pairs.end(),
@@ -72,7 +72,7 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
       px += pairs[k].spacing_px / static_cast<double>(use);
       mm += pairs[k].spacing_mm / static_cast<double>(use);
     }
-    const double z = depths_mm[static_cast<std::size_t>(v.frame_index)];
+    const double z = depthsMm[static_cast<std::size_t>(v.frame_index)];
     out.table.push_back(DepthScale{v.name, z, px, mm, mm / px, px * z / mm});
   }
   std::sort(out.table.begin(), out.table.end(),
@@ -93,15 +93,15 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
   return out;
 }
 
-double mmPerPixelAt(const std::vector<DepthScale>& table, double depth_mm) {
+double mmPerPixelAt(const std::vector<DepthScale>& table, double depthMm) {
   if (table.empty()) return 0.0;
-  if (table.size() == 1) return table.front().mm_per_px * depth_mm / table.front().depth_mm;
+  if (table.size() == 1) return table.front().mm_per_px * depthMm / table.front().depth_mm;
   std::size_t hi = 1;
-  while (hi + 1 < table.size() && table[hi].depth_mm < depth_mm) ++hi;
+  while (hi + 1 < table.size() && table[hi].depth_mm < depthMm) ++hi;
   const auto& a = table[hi - 1];
   const auto& b = table[hi];
   if (b.depth_mm == a.depth_mm) return a.mm_per_px;
-  const double t = (depth_mm - a.depth_mm) / (b.depth_mm - a.depth_mm);
+  const double t = (depthMm - a.depth_mm) / (b.depth_mm - a.depth_mm);
   return a.mm_per_px + t * (b.mm_per_px - a.mm_per_px);
 }
 

@@ -15,9 +15,9 @@ namespace ts::calib {
 // error from the sink stops the walk with that error.
 using FrameSink = std::function<Status(const std::string& name, const cv::Mat& image)>;
 
-// `video_every`: keep every n-th frame of a video (n >= 1). An unreadable file,
+// `videoEvery`: keep every n-th frame of a video (n >= 1). An unreadable file,
 // a missing path, a directory without images or a video without frames is an
 // error naming it.
-Status forEachInputFrame(const std::vector<std::string>& inputs, int video_every, const FrameSink& sink);
+Status forEachInputFrame(const std::vector<std::string>& inputs, int videoEvery, const FrameSink& sink);
 
 }  // namespace ts::calib

@@ -34,15 +34,15 @@ struct ThesisCalibration {
   bool centre_from_fov = false;   // false: no FOV circle, the image centre was used
 };
 
-// depths_mm: one per frame added to `views` (skipped frames included), the
+// depthsMm: one per frame added to `views` (skipped frames included), the
 // distance from the scope to the grid along the optical axis.
-// white_background: the thesis's shot of a white background; when given, the
+// whiteBackground: the thesis's shot of a white background; when given, the
 // centre comes from its disc (an error if it has none) instead of the frames' mean.
-Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depths_mm,
-                                          const cv::Mat& white_background = {});
+Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const std::vector<double>& depthsMm,
+                                          const cv::Mat& whiteBackground = {});
 
-// mm per pixel at `depth_mm`, linear between the table's depths and linear
+// mm per pixel at `depthMm`, linear between the table's depths and linear
 // extrapolation outside them (the thesis's "appropriate conversion factor").
-double mmPerPixelAt(const std::vector<DepthScale>& table, double depth_mm);
+double mmPerPixelAt(const std::vector<DepthScale>& table, double depthMm);
 
 }  // namespace ts::calib
