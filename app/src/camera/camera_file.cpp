@@ -54,17 +54,17 @@ Result<double> readNumber(const cv::FileNode& node, const std::string& where) {
 // image_width / image_height: both or neither; neither = the size whose centre
 // is the principal point.
 Result<cv::Size> readSize(const cv::FileNode& root, const std::string& file) {
-  const cv::FileNode w_node = root["image_width"];
-  const cv::FileNode h_node = root["image_height"];
-  if (w_node.empty() != h_node.empty())
-    return makeError(file + ": " + (w_node.empty() ? "image_width" : "image_height") +
+  const cv::FileNode wNode = root["image_width"];
+  const cv::FileNode hNode = root["image_height"];
+  if (wNode.empty() != hNode.empty())
+    return makeError(file + ": " + (wNode.empty() ? "image_width" : "image_height") +
                      ": missing (image_width and image_height go together)");
-  if (w_node.empty()) return cv::Size(0, 0);
-  if (!w_node.isInt() || static_cast<int>(w_node) <= 0)
+  if (wNode.empty()) return cv::Size(0, 0);
+  if (!wNode.isInt() || static_cast<int>(wNode) <= 0)
     return makeError(file + ": image_width: expected a positive integer");
-  if (!h_node.isInt() || static_cast<int>(h_node) <= 0)
+  if (!hNode.isInt() || static_cast<int>(hNode) <= 0)
     return makeError(file + ": image_height: expected a positive integer");
-  return cv::Size(static_cast<int>(w_node), static_cast<int>(h_node));
+  return cv::Size(static_cast<int>(wNode), static_cast<int>(hNode));
 }
 
 // rms and views under ToolSight's names, else under OpenCV samples' names.
@@ -90,17 +90,17 @@ Status readStatistics(const cv::FileNode& root, const std::string& file, CameraM
 }
 
 Result<std::optional<FovCircle>> readFov(const cv::FileNode& root, const std::string& file) {
-  const cv::FileNode c_node = root["fov_center"];
-  const cv::FileNode r_node = root["fov_radius"];
-  if (c_node.empty() != r_node.empty())
-    return makeError(file + ": " + (c_node.empty() ? "fov_center" : "fov_radius") +
+  const cv::FileNode cNode = root["fov_center"];
+  const cv::FileNode rNode = root["fov_radius"];
+  if (cNode.empty() != rNode.empty())
+    return makeError(file + ": " + (cNode.empty() ? "fov_center" : "fov_radius") +
                      ": missing (fov_center and fov_radius go together)");
-  if (c_node.empty()) return std::optional<FovCircle>{};
-  auto c = readMatrix(c_node, file + ": fov_center");
+  if (cNode.empty()) return std::optional<FovCircle>{};
+  auto c = readMatrix(cNode, file + ": fov_center");
   if (!c) return c.error();
   if (c->total() != 2)
     return makeError(file + ": fov_center: expected 2 values, got " + std::to_string(c->total()));
-  auto r = readNumber(r_node, file + ": fov_radius");
+  auto r = readNumber(rNode, file + ": fov_radius");
   if (!r) return r.error();
   if (!(*r > 0.0)) return makeError(file + ": fov_radius: expected a positive number");
   return std::optional<FovCircle>{FovCircle{c->at<double>(0), c->at<double>(1), *r}};
@@ -117,12 +117,11 @@ cv::Mat distortionCoefficients(const CameraModel& model) {
   return cv::Mat(model.distortion, true).reshape(1, 1);
 }
 
-Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const cv::Mat& dist,
-                                            cv::Size image_size) {
-  if (camera_matrix.rows != 3 || camera_matrix.cols != 3)
-    return makeError("camera_matrix: expected a 3x3 matrix, got " + sizeText(camera_matrix));
+Result<CameraModel> cameraModelFromMatrices(const cv::Mat& matrix, const cv::Mat& dist, cv::Size imageSize) {
+  if (matrix.rows != 3 || matrix.cols != 3)
+    return makeError("camera_matrix: expected a 3x3 matrix, got " + sizeText(matrix));
   cv::Mat k;
-  camera_matrix.convertTo(k, CV_64F);
+  matrix.convertTo(k, CV_64F);
   CameraModel model;
   model.fx = k.at<double>(0, 0);
   model.fy = k.at<double>(1, 1);
@@ -152,8 +151,8 @@ Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const 
   for (double c : model.distortion) {
     if (!std::isfinite(c)) return makeError("distortion_coefficients: expected finite values");
   }
-  model.width = image_size.width;
-  model.height = image_size.height;
+  model.width = imageSize.width;
+  model.height = imageSize.height;
   return model;
 }
 
@@ -175,15 +174,15 @@ Result<CameraModel> loadCameraModel(const std::filesystem::path& path) {
   const cv::FileNode root = fs.root();
   if (!root.isMap()) return makeError(file + ": expected keys at the top level (camera_matrix, ...)");
 
-  const cv::FileNode k_node = root["camera_matrix"];
-  if (k_node.empty()) return makeError(file + ": camera_matrix: missing");
-  auto k = readMatrix(k_node, file + ": camera_matrix");
+  const cv::FileNode kNode = root["camera_matrix"];
+  if (kNode.empty()) return makeError(file + ": camera_matrix: missing");
+  auto k = readMatrix(kNode, file + ": camera_matrix");
   if (!k) return k.error();
   if (k->rows * k->cols == 9 && k->rows != 3) *k = k->reshape(1, 3);
 
-  const cv::FileNode d_node = root["distortion_coefficients"];
-  if (d_node.empty()) return makeError(file + ": distortion_coefficients: missing");
-  auto d = readMatrix(d_node, file + ": distortion_coefficients");
+  const cv::FileNode dNode = root["distortion_coefficients"];
+  if (dNode.empty()) return makeError(file + ": distortion_coefficients: missing");
+  auto d = readMatrix(dNode, file + ": distortion_coefficients");
   if (!d) return d.error();
 
   auto size = readSize(root, file);

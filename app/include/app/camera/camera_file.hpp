@@ -28,10 +28,9 @@ namespace ts::camera {
 // 1xN CV_64F (a 1x4 row of zeros when the model has no distortion).
 [[nodiscard]] cv::Mat distortionCoefficients(const CameraModel& model);
 
-// A model from OpenCV's matrices (camera_matrix 3x3, dist 1xN or Nx1, N as above
-// or empty) and the image size. Errors name the key: "camera_matrix: skew is ...".
-Result<CameraModel> cameraModelFromMatrices(const cv::Mat& camera_matrix, const cv::Mat& dist,
-                                            cv::Size image_size);
+// A model from OpenCV's matrices (`matrix` the 3x3 camera_matrix, `dist` 1xN or Nx1, N as
+// above, or empty) and the image size. Errors name the key: "camera_matrix: skew is ...".
+Result<CameraModel> cameraModelFromMatrices(const cv::Mat& matrix, const cv::Mat& dist, cv::Size imageSize);
 
 // Errors name the file and the key: "cam.yml: camera_matrix: expected a 3x3 matrix, got 2x3".
 Result<CameraModel> loadCameraModel(const std::filesystem::path& path);
