@@ -81,13 +81,13 @@ int runThesis(const calib::CalibrationViews& views, const std::vector<double>& d
   auto s = camera::saveCameraModel(result->model, out, [&](cv::FileStorage& fs) {
     // Figure 2.13: the pixel → mm factor per depth.
     std::vector<double> depth;
-    std::vector<double> mm_per_px;
+    std::vector<double> mmPerPx;
     for (const auto& row : table) {
       depth.push_back(row.depth_mm);
-      mm_per_px.push_back(row.mm_per_px);
+      mmPerPx.push_back(row.mm_per_px);
     }
     fs << "thesis_depth_mm" << depth;
-    fs << "thesis_mm_per_px" << mm_per_px;
+    fs << "thesis_mm_per_px" << mmPerPx;
   });
   if (!s) return fail(s.message());
   if (!result->centre_from_fov)
@@ -101,18 +101,18 @@ int runThesis(const calib::CalibrationViews& views, const std::vector<double>& d
   printModel("thesis", result->model);
   // The same images through OpenCV's method, for comparison (not written).
   options.detect_fov = false;
-  auto cv_model = calib::calibrateOpenCv(views, options);
-  if (cv_model) {
-    printModel("opencv", *cv_model);
+  auto cvModel = calib::calibrateOpenCv(views, options);
+  if (cvModel) {
+    printModel("opencv", *cvModel);
     const auto& t = result->model;
-    std::cout << "thesis - opencv: fx " << num(t.fx - cv_model->fx, 2, 0, true) << " ("
-              << num(100.0 * (t.fx - cv_model->fx) / cv_model->fx, 2, 0, true) << " %)  fy "
-              << num(t.fy - cv_model->fy, 2, 0, true) << " ("
-              << num(100.0 * (t.fy - cv_model->fy) / cv_model->fy, 2, 0, true) << " %)  cx "
-              << num(t.cx - cv_model->cx, 2, 0, true) << "  cy " << num(t.cy - cv_model->cy, 2, 0, true)
+    std::cout << "thesis - opencv: fx " << num(t.fx - cvModel->fx, 2, 0, true) << " ("
+              << num(100.0 * (t.fx - cvModel->fx) / cvModel->fx, 2, 0, true) << " %)  fy "
+              << num(t.fy - cvModel->fy, 2, 0, true) << " ("
+              << num(100.0 * (t.fy - cvModel->fy) / cvModel->fy, 2, 0, true) << " %)  cx "
+              << num(t.cx - cvModel->cx, 2, 0, true) << "  cy " << num(t.cy - cvModel->cy, 2, 0, true)
               << " px\n";
   } else {
-    std::cout << "opencv: not comparable on these images (" << cv_model.message() << ")\n";
+    std::cout << "opencv: not comparable on these images (" << cvModel.message() << ")\n";
   }
   std::cout << "wrote " << out << " (thesis method, " << views.views().size() << " of " << views.frameCount()
             << " images used)\n";
@@ -152,13 +152,13 @@ int run(const CalibrateArgs& args) {
   board.rows = size->height;
   board.square_mm = args.square_mm;
   calib::CalibrationViews views(board);
-  const std::string pattern_text = std::string(calib::patternName(board.kind)) + " " + args.board;
+  const std::string patternText = std::string(calib::patternName(board.kind)) + " " + args.board;
   auto status =
       calib::forEachInputFrame(args.inputs, args.every, [&](const std::string& name, const cv::Mat& image) {
         const std::size_t before = views.skipped().size();
         auto s = views.add(name, image);
         if (s && views.skipped().size() > before)
-          log::warn(name + ": " + pattern_text + " not found, skipped");
+          log::warn(name + ": " + patternText + " not found, skipped");
         return s;
       });
   if (!status) return fail(status.message());
