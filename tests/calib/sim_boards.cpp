@@ -11,8 +11,8 @@ Eigen::Vector3d toEigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, double square_thickness_mm,
-                                  double lift_mm) {
+std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, double squareThicknessMm,
+                                  double liftMm) {
   const double s = spec.square_mm;
   const auto at = [&](double x, double y, double z) {
     return toEigen(pose.rotation * cv::Vec3d(x, y, z) + pose.translation);
@@ -43,10 +43,10 @@ std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, 
         if ((a + b) % 2 != 0) continue;
         sim::Prop sq;
         sq.shape = sim::Prop::Shape::Box;
-        sq.centre = at((a - 0.5) * s, (b - 0.5) * s, -lift_mm - 0.5 * square_thickness_mm);
+        sq.centre = at((a - 0.5) * s, (b - 0.5) * s, -liftMm - 0.5 * squareThicknessMm);
         sq.axis = normal;
         sq.xAxis = xAxis;
-        sq.size = {s, s, square_thickness_mm};
+        sq.size = {s, s, squareThicknessMm};
         sq.rgb = black;
         props.push_back(sq);
       }
@@ -56,7 +56,7 @@ std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, 
   for (const auto& p : pts) {
     sim::Prop dot;
     dot.shape = sim::Prop::Shape::Disc;
-    dot.centre = at(p.x, p.y, -lift_mm);
+    dot.centre = at(p.x, p.y, -liftMm);
     dot.axis = normal;
     dot.size = {2.0 * spec.dot_radius_fraction * s, 0.0, 0.0};
     dot.rgb = black;
@@ -65,17 +65,17 @@ std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, 
   return props;
 }
 
-std::vector<cv::Point3f> liftedBoardPoints(const BoardSpec& spec, double lift_mm) {
+std::vector<cv::Point3f> liftedBoardPoints(const BoardSpec& spec, double liftMm) {
   auto pts = boardPoints(spec);
-  for (auto& p : pts) p.z = static_cast<float>(-lift_mm);
+  for (auto& p : pts) p.z = static_cast<float>(-liftMm);
   return pts;
 }
 
-sim::Prop whiteBackground(double depth_mm) {
+sim::Prop whiteBackground(double depthMm) {
   sim::Prop p;
   p.shape = sim::Prop::Shape::Box;
-  p.centre = {0, 0, depth_mm + 1.0};
-  p.size = {4.0 * depth_mm, 4.0 * depth_mm, 2.0};
+  p.centre = {0, 0, depthMm + 1.0};
+  p.size = {4.0 * depthMm, 4.0 * depthMm, 2.0};
   p.rgb = {0.92, 0.92, 0.92};
   return p;
 }
@@ -87,7 +87,7 @@ camera::CameraModel simCamera(const camera::CameraModel& truth, std::optional<ca
 }
 
 Result<cv::Mat> renderProps(const gfx::Context& ctx, const camera::CameraModel& camera,
-                            std::vector<sim::Prop> props, double light_mm, std::uint32_t seed) {
+                            std::vector<sim::Prop> props, double lightMm, std::uint32_t seed) {
   sim::MotionScript s;
   s.source = "board";
   s.width = camera.width;
@@ -95,7 +95,7 @@ Result<cv::Mat> renderProps(const gfx::Context& ctx, const camera::CameraModel& 
   s.scene.tissue = false;
   s.scene.fovRadiusFrac = 2.0;  // without a disc in `camera`: a rectangular camera, the whole frame
   s.scene.autoExposure = false;
-  s.scene.lightReferenceMm = light_mm;
+  s.scene.lightReferenceMm = lightMm;
   s.scene.seed = seed;
   s.props = std::move(props);
   auto simulator = sim::Simulator::create(ctx, s, {}, camera);

@@ -17,19 +17,19 @@
 namespace ts::calib::testing {
 
 // A white plate (a box whose front face is the board plane z = 0) with the
-// board's black squares or dots on it. Squares are boxes `square_thickness_mm`
+// board's black squares or dots on it. Squares are boxes `squareThicknessMm`
 // thick (0: flat, no side walls, the default: 0.2 mm walls added 0.05 px rms of
 // view-dependent parallax to the corners); dots are flat discs. Every feature is
-// raised `lift_mm` off the plate (board z = -lift_mm, towards a camera the board
+// raised `liftMm` off the plate (board z = -liftMm, towards a camera the board
 // faces), so the depth test keeps it in front.
 inline constexpr double kFeatureLiftMm = 0.05;  // D32 depth resolves ~0.003 mm at 200 mm
 std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose,
-                                  double square_thickness_mm = 0.0, double lift_mm = kFeatureLiftMm);
-// The board points where boardProps draws them: boardPoints() at z = -lift_mm.
-std::vector<cv::Point3f> liftedBoardPoints(const BoardSpec& spec, double lift_mm = kFeatureLiftMm);
+                                  double squareThicknessMm = 0.0, double liftMm = kFeatureLiftMm);
+// The board points where boardProps draws them: boardPoints() at z = -liftMm.
+std::vector<cv::Point3f> liftedBoardPoints(const BoardSpec& spec, double liftMm = kFeatureLiftMm);
 
-// A white plate filling the view at `depth_mm` (the thesis's white background).
-sim::Prop whiteBackground(double depth_mm);
+// A white plate filling the view at `depthMm` (the thesis's white background).
+sim::Prop whiteBackground(double depthMm);
 
 // The truth camera as the simulator's intrinsics; `fov`: the scope's disc (none: the
 // simulator's default, here a rectangular camera via fov_radius = 2).
@@ -37,8 +37,8 @@ camera::CameraModel simCamera(const camera::CameraModel& truth,
                               std::optional<camera::FovCircle> fov = std::nullopt);
 
 // One frame (noise sigma 2, vignetting, inverse-square light of unit intensity at
-// `light_mm`) of `props` seen by `camera`.
+// `lightMm`) of `props` seen by `camera`.
 Result<cv::Mat> renderProps(const gfx::Context& ctx, const camera::CameraModel& camera,
-                            std::vector<sim::Prop> props, double light_mm, std::uint32_t seed);
+                            std::vector<sim::Prop> props, double lightMm, std::uint32_t seed);
 
 }  // namespace ts::calib::testing

@@ -36,12 +36,12 @@ BoardSpec dotGrid7x5() { return {PatternKind::Circles, 7, 5, 15.0, 0.3}; }
 BoardSpec asymmetricGrid4x11() { return {PatternKind::AsymmetricCircles, 4, 11, 8.0, 0.3}; }
 
 BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, double u, double v, double z,
-                        double rx_deg, double ry_deg, double rz_deg) {
+                        double rxDeg, double ryDeg, double rzDeg) {
   const double d = std::numbers::pi / 180.0;
   cv::Matx33d rx, ry, rz;
-  cv::Rodrigues(cv::Vec3d(rx_deg * d, 0, 0), rx);
-  cv::Rodrigues(cv::Vec3d(0, ry_deg * d, 0), ry);
-  cv::Rodrigues(cv::Vec3d(0, 0, rz_deg * d), rz);
+  cv::Rodrigues(cv::Vec3d(rxDeg * d, 0, 0), rx);
+  cv::Rodrigues(cv::Vec3d(0, ryDeg * d, 0), ry);
+  cv::Rodrigues(cv::Vec3d(0, 0, rzDeg * d), rz);
   BoardPose pose;
   pose.rotation = rz * ry * rx;
   // The board's centre in board coordinates.
@@ -56,7 +56,7 @@ BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, 
 }
 
 std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam,
-                                     double depth_scale) {
+                                     double depthScale) {
   struct P {
     double u, v, z, rx, ry, rz;
   };
@@ -68,7 +68,7 @@ std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::Camer
   };
   std::vector<BoardPose> poses;
   for (const auto& p : ps)
-    poses.push_back(poseLookingAt(board, cam, p.u, p.v, p.z * depth_scale, p.rx, p.ry, p.rz));
+    poses.push_back(poseLookingAt(board, cam, p.u, p.v, p.z * depthScale, p.rx, p.ry, p.rz));
   return poses;
 }
 

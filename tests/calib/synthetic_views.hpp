@@ -24,11 +24,11 @@ BoardSpec asymmetricGrid4x11();  // OpenCV's 4x11 asymmetric grid, s = 8 mm
 // A pose putting the board's centre on the ray through pixel (u, v) at depth z
 // (mm), rotated by rx, ry, rz (degrees, applied x then y then z).
 BoardPose poseLookingAt(const BoardSpec& board, const camera::CameraModel& cam, double u, double v, double z,
-                        double rx_deg, double ry_deg, double rz_deg);
+                        double rxDeg, double ryDeg, double rzDeg);
 
 // 12 poses across the image, tilted up to 30°, scaled so the board is ~1/3 of the image.
 std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::CameraModel& cam,
-                                     double depth_scale);
+                                     double depthScale);
 
 BoardRenderOptions noisyOptions(std::uint32_t seed);
 

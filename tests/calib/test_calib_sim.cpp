@@ -24,12 +24,12 @@ namespace {
 
 class SimCalibration : public ts::testing::VulkanTest {
  protected:
-  // OpenCV's calibration of `board` in the coverage poses at `depth_scale` of their depth.
-  void calibrateBoard(const BoardSpec& board, double depth_scale, const char* name) {
+  // OpenCV's calibration of `board` in the coverage poses at `depthScale` of their depth.
+  void calibrateBoard(const BoardSpec& board, double depthScale, const char* name) {
     const camera::CameraModel truth = testing::truthCamera();
     const camera::CameraModel cam = testing::simCamera(truth);
     CalibrationViews views(board);
-    const auto poses = testing::coveragePoses(board, truth, depth_scale);
+    const auto poses = testing::coveragePoses(board, truth, depthScale);
     for (std::size_t i = 0; i < poses.size(); ++i) {
       auto image = testing::renderProps(ctx(), cam, testing::boardProps(board, poses[i]),
                                         poses[i].translation[2], 100 + static_cast<std::uint32_t>(i));

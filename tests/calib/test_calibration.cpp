@@ -14,10 +14,9 @@ namespace {
 using testing::truthCamera;
 using testing::truthRenderer;
 
-CalibrationViews renderViews(const BoardSpec& board, double depth_scale,
-                             const BoardRenderOptions& base = {}) {
+CalibrationViews renderViews(const BoardSpec& board, double depthScale, const BoardRenderOptions& base = {}) {
   CalibrationViews views(board);
-  const auto poses = testing::coveragePoses(board, truthCamera(), depth_scale);
+  const auto poses = testing::coveragePoses(board, truthCamera(), depthScale);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     BoardRenderOptions o = base;
     o.noise_sigma = 2.0;

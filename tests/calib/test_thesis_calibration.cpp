@@ -75,12 +75,12 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
   for (const auto& row : thesis->table)
     EXPECT_NEAR(row.mm_per_px, row.depth_mm / t.fx, 0.03 * row.depth_mm / t.fx);
 
-  auto cv_model = calibrateOpenCv(d.views);
-  ASSERT_TRUE(cv_model.ok()) << cv_model.message();
-  std::cout << "opencv on the same images: fx " << cv_model->fx << " fy " << cv_model->fy << " cx "
-            << cv_model->cx << " cy " << cv_model->cy << " k1 " << cv_model->distortion[0] << " rms "
-            << cv_model->rms.value_or(-1) << " px\n";
-  EXPECT_LT(cv_model->rms.value(), m.rms.value());
+  auto cvModel = calibrateOpenCv(d.views);
+  ASSERT_TRUE(cvModel.ok()) << cvModel.message();
+  std::cout << "opencv on the same images: fx " << cvModel->fx << " fy " << cvModel->fy << " cx "
+            << cvModel->cx << " cy " << cvModel->cy << " k1 " << cvModel->distortion[0] << " rms "
+            << cvModel->rms.value_or(-1) << " px\n";
+  EXPECT_LT(cvModel->rms.value(), m.rms.value());
 }
 
 TEST(ThesisCalibration, CentreFromAWhiteBackgroundShot) {
