@@ -86,9 +86,7 @@ TEST_P(ProjectionAgainstOpenCv, UndistortInvertsProjectTo1e9) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CoefficientSets, ProjectionAgainstOpenCv, ::testing::Values(k5, k8, k12, k14),
-                         [](const auto& param_info) {
-                           return "k" + std::to_string(param_info.param.size());
-                         });
+                         [](const auto& paramInfo) { return "k" + std::to_string(paramInfo.param.size()); });
 
 TEST(CameraModel, FourCoefficientsAreTheFiveWithK3Zero) {
   const CameraModel four = endoscope({-0.28, 0.08, 0.0012, -0.0007});
@@ -314,7 +312,7 @@ INSTANTIATE_TEST_SUITE_P(
                 kHeader + kK + matrix("distortion_coefficients", 1, 2000000000, "0., 0., 0., 0."),
                 "distortion_coefficients: rows and cols do not match the data's 4 values"},
         BadFile{"bad_views", kHeader + kK + kD + "views: -3\n", "views: expected a non-negative integer"}),
-    [](const auto& param_info) { return std::string(param_info.param.name); });
+    [](const auto& paramInfo) { return std::string(paramInfo.param.name); });
 
 TEST(CameraFile, MissingFileIsNamed) {
   auto m = loadCameraModel("/nonexistent/cam.yml");
