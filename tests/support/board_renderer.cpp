@@ -145,8 +145,8 @@ Result<BoardRenderer> BoardRenderer::create(const camera::CameraModel& model, in
   cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
     for (int v = range.start; v < range.end; ++v) {
       // Warm start: the previous sample's solution moved by the change of target.
-      cv::Point2d last_target{(-0.5 - model.cx) / model.fx, (v - model.cy) / model.fy};
-      cv::Point2d last = last_target;
+      cv::Point2d lastTarget{(-0.5 - model.cx) / model.fx, (v - model.cy) / model.fy};
+      cv::Point2d last = lastTarget;
       for (int u = 0; u < w; ++u) {
         cv::Vec2f* out = &r.rays_[(static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
                                    static_cast<std::size_t>(u)) *
@@ -158,11 +158,11 @@ Result<BoardRenderer> BoardRenderer::create(const camera::CameraModel& model, in
             const double py = v + o.y;
             const cv::Point2d target{(px - model.cx) / model.fx, (py - model.cy) / model.fy};
             cv::Point2d ray;
-            if (undistortNewton(model.distortion, target, last + (target - last_target), ray) ||
+            if (undistortNewton(model.distortion, target, last + (target - lastTarget), ray) ||
                 undistortNewton(model.distortion, target, target, ray)) {
               out[a * ss + b] = cv::Vec2f(static_cast<float>(ray.x), static_cast<float>(ray.y));
               last = ray;
-              last_target = target;
+              lastTarget = target;
             } else {
               out[a * ss + b] = cv::Vec2f(nan, nan);
             }
@@ -185,9 +185,9 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
                          pose.rotation(1, 0), pose.rotation(1, 1), pose.translation[1],  //
                          pose.rotation(2, 0), pose.rotation(2, 1), pose.translation[2]);
   const cv::Matx33d hinv = hmat.inv();
-  const bool has_fov = o.fov.has_value();
-  const cv::Point2d vc = has_fov ? cv::Point2d(o.fov->cx, o.fov->cy) : cv::Point2d(model_.cx, model_.cy);
-  const double vr = has_fov ? o.fov->radius : 0.5 * std::hypot(w, h);
+  const bool hasFov = o.fov.has_value();
+  const cv::Point2d vc = hasFov ? cv::Point2d(o.fov->cx, o.fov->cy) : cv::Point2d(model_.cx, model_.cy);
+  const double vr = hasFov ? o.fov->radius : 0.5 * std::hypot(w, h);
   std::vector<cv::Point2d> offsets;
   for (int a = 0; a < ss; ++a)
     for (int b = 0; b < ss; ++b) offsets.push_back(sampleOffset(a, b, ss));
@@ -201,7 +201,7 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
         double sum = 0.0;
         for (int a = 0; a < ss; ++a) {
           for (int b = 0; b < ss; ++b) {
-            if (has_fov) {
+            if (hasFov) {
               const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - o.fov->cx;
               const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - o.fov->cy;
               if (dx * dx + dy * dy > o.fov->radius * o.fov->radius) {
