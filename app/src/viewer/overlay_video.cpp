@@ -43,7 +43,7 @@ Result<std::unique_ptr<OverlayVideo>> OverlayVideo::open(const fs::path& out,
   impl->ctx = std::move(*ctx);
   auto target = gfx::OffscreenTarget::create(
       *impl->ctx,
-      vk::Extent2D(static_cast<std::uint32_t>(camera.width), static_cast<std::uint32_t>(camera.height)));
+      vk::Extent2D{static_cast<std::uint32_t>(camera.width), static_cast<std::uint32_t>(camera.height)});
   if (!target) return target.error();
   impl->target = std::move(*target);
   auto renderer = gfx::Renderer::create(*impl->ctx, *impl->target, camera::toEngineIntrinsics(camera));

@@ -117,14 +117,14 @@ std::string wallClockNow() {
 
 // SIGINT / SIGTERM (Ctrl-C, a supervisor stopping the viewer) end the session
 // as Esc does: threads joined, the session log and the videos finished.
-std::atomic<bool> gInterrupted{false};
-extern "C" void onInterrupt(int /*signal*/) { gInterrupted = true; }
+std::atomic<bool> g_interrupted{false};
+extern "C" void onInterrupt(int /*signal*/) { g_interrupted = true; }
 
 // Installs the handlers for the session's lifetime and restores the previous ones.
 class InterruptScope {
  public:
   InterruptScope() {
-    gInterrupted = false;
+    g_interrupted = false;
     previousInt_ = std::signal(SIGINT, onInterrupt);
     previousTerm_ = std::signal(SIGTERM, onInterrupt);
   }
@@ -260,7 +260,7 @@ struct ViewerSession::Impl {
     }
   }
   void pollWindow() {
-    if (gInterrupted) quit = true;
+    if (g_interrupted) quit = true;
     if (!windowed) return;
     glfwPollEvents();
     if ((surgeonWindow && surgeonWindow->shouldClose()) || (scanWindow && scanWindow->shouldClose()))
@@ -338,11 +338,11 @@ Status ViewerSession::Impl::setUp() {
     if (gfx::monitorCount() > 1) scanWindow->moveToMonitor(1);
   } else {
     auto st = gfx::OffscreenTarget::create(
-        *ctx, vk::Extent2D(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)));
+        *ctx, vk::Extent2D{static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
     if (!st) return st.error();
     surgeonTarget = std::move(*st);
-    auto sc = gfx::OffscreenTarget::create(*ctx, vk::Extent2D(static_cast<std::uint32_t>(config.scanWidth),
-                                                              static_cast<std::uint32_t>(config.scanHeight)));
+    auto sc = gfx::OffscreenTarget::create(*ctx, vk::Extent2D{static_cast<std::uint32_t>(config.scanWidth),
+                                                              static_cast<std::uint32_t>(config.scanHeight)});
     if (!sc) return sc.error();
     scanTarget = std::move(*sc);
   }
