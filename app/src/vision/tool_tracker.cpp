@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <climits>
+#include <limits>
 #include <cmath>
 #include <optional>
 
@@ -28,6 +29,8 @@ struct ToolTracker::Track {
   double breadthPx = 0;
   Eigen::Vector3d axis{0, 0, 0};
   cv::Rect window;
+  bool seen = false;  // an accepted measurement since construction, the last in lastAcceptedFrame
+  std::int64_t lastAcceptedFrame = 0;
 
   void predict(double dtS, double accel) {
     Mat6 F = Mat6::Identity();
@@ -171,11 +174,32 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     auto agreesWithPrediction = [&](const Eigen::Vector3d& z) {
       return innovationWith(z, measurementNoise(z, spec, camera_.fx)) <= config_.gateChi2;
     };
+    // Another tool, measured within nearToolMemoryFrames, whose shaft (in front or behind) comes
+    // within nearToolBreadths marker breadths of the blob.
+    auto nearAnotherTool = [&](const Blob& blob, double breadthPx) {
+      TrackerConfig nearby = config_;
+      nearby.occluderMarginPx = config_.nearToolBreadths * breadthPx;
+      for (std::size_t j = 0; j < tools_.size(); ++j) {
+        const Track& other = tracks_[j];
+        if (j == i || !other.seen || frameIndex - other.lastAcceptedFrame > config_.nearToolMemoryFrames) continue;
+        if (touchedByNearerTool(blob, std::numeric_limits<double>::infinity(), states_[j], tools_[j], camera_,
+                                nearby)) {
+          return true;
+        }
+      }
+      return false;
+    };
+    // The evidence behind a measurement (TrackerConfig::minStrongFit).
+    auto strong = [&](const MarkerMeasurement& m, const MarkerModelFit& fit, const Blob& blob) {
+      if (fit.coverage < config_.minStrongFit || fit.explained < config_.minStrongFit) return false;
+      return m.edgeSupport >= config_.minStrongEdgeSupport || !nearAnotherTool(blob, m.breadthPx);
+    };
     // Search: the window around the prediction, then the full frame. Each candidate's
     // measurement is judged by the strip model projected at its pose (fitMarkerModel).
     std::optional<MarkerMeasurement> meas;
     MarkerModelFit measFit;
     const Blob* measBlob = nullptr;
+    bool measStrong = false;
     std::uint32_t doubt = 0;  // why candidates were refused: Glare, Partial, Occluded
     auto search = [&](cv::Rect window) {
       tr.window = window & frame;
@@ -223,13 +247,15 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
                 touchedByNearerTool(*cands[k], m.positionMm.z(), states_[j], tools_[j], camera_, config_);
           }
         }
-        if (touched && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
+        const bool isStrong = strong(m, fit, *cands[k]);
+        if (touched && !isStrong && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }
         meas = m;
         measFit = fit;
         measBlob = cands[k];
+        measStrong = isStrong;
         return;
       }
     };
@@ -255,7 +281,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       tr.x.tail<3>().setZero();
       tr.P = Mat6::Zero();
       tr.P.block<3, 3>(0, 0) = R;
-      tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * 200.0 * 200.0;
+      tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * config_.startSpeedMmPerS * config_.startSpeedMmPerS;
       tr.initialised = true;
       tr.rejects = 0;
     };
@@ -294,11 +320,22 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         }
       }
     }
+    // Trusted: a strong measurement that (re)started the track tight, or agrees with the prediction
+    // of a track that is tight or was trusted (TrackerConfig::maxTrustedSigmaRatio).
+    bool trustedNow = false;
+    if (accepted && !config_.stills) {
+      const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
+      const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
+      trustedNow = measStrong && (started ? tight : agrees && (tight || tr.confirmed));
+    }
+    tr.confirmed = trustedNow;
     if (accepted) {
       ++tr.hits;
       tr.misses = 0;
       tr.breadthPx = meas->breadthPx;
       tr.axis = meas->axis;
+      tr.seen = true;
+      tr.lastAcceptedFrame = frameIndex;
     } else {
       ++tr.misses;
       tr.hits = 0;
@@ -306,7 +343,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     if (config_.stills) {
       tr.visible = accepted;
     } else {
-      if (!tr.visible && tr.hits >= config_.hitsToAcquire) tr.visible = true;
+      if (!tr.visible && (tr.hits >= config_.hitsToAcquire || (started && trustedNow))) tr.visible = true;
       if (tr.visible && tr.misses >= config_.missesToLose) tr.visible = false;
     }
     if (!tr.visible && tr.misses >= config_.missesToLose) {
@@ -322,14 +359,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     st.captureTimeMs = captureTimeMs;
     st.flags = accepted ? 0u : doubt;
     if (restarted) st.flags |= flagBit(TrackFlag::Restarted);
-    if (accepted && !config_.stills) {
-      const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
-      const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
-      tr.confirmed = started ? tight : agrees && (tight || tr.confirmed);
-      if (!tr.confirmed) st.flags |= flagBit(TrackFlag::Uncertain);
-    } else {
-      tr.confirmed = false;
-    }
+    if (accepted && !config_.stills && !trustedNow) st.flags |= flagBit(TrackFlag::Uncertain);
     st.confidence = accepted ? measFit.score() : 0.0;
     if (tr.initialised) {
       if (!accepted) st.flags |= flagBit(TrackFlag::Predicted);

@@ -70,6 +70,23 @@ struct TrackerConfig {
   // solve on few edges (docs/TRACKING.md, "Crossings").
   double fullEdgeSupport = 0.3;  // MarkerMeasurement::edgeSupport that counts as full support
   double maxTrustedSigmaRatio = 1.5;
+  // The evidence behind one measurement, judged the same way for every one: it is strong when
+  // the strip model projected at its pose explains the blob and fills it (coverage and explained
+  // >= minStrongFit) and either it stood on its edges (edgeSupport >= minStrongEdgeSupport) or no
+  // other tool's shaft comes within nearToolBreadths marker breadths of its blob, in front or
+  // behind (a neighbouring grey shaft supplies or hides silhouette edges; the solve that
+  // stood on the few left is then often 3-15 mm off, while alone it is within 1 mm). Only a strong
+  // measurement makes a state trusted; a blob touched by a nearer tool starts a track only on
+  // a strong one; a track (re)started on a strong measurement that is tight is visible at once
+  // (hitsToAcquire waits only for the others). Another tool counts for nearToolMemoryFrames after
+  // its last accepted measurement (a tool hidden by this one is not tracked, but still there).
+  double minStrongFit = 0.9;
+  double minStrongEdgeSupport = 0.15;
+  double nearToolBreadths = 0.5;
+  int nearToolMemoryFrames = 30;
+  // A (re)started track's velocity prior, standard deviation per axis: the tools' speed in use.
+  // With a wider prior the second measurement of a track alone sets its position.
+  double startSpeedMmPerS = 50;
   // Still images (`track --stills`): every frame measured on its own, no filter, no hysteresis.
   bool stills = false;
 };
