@@ -3,8 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <climits>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "app/vision/marker_measurement.hpp"
@@ -181,7 +181,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       nearby.occluderMarginPx = config_.nearToolBreadths * breadthPx;
       for (std::size_t j = 0; j < tools_.size(); ++j) {
         const Track& other = tracks_[j];
-        if (j == i || !other.seen || frameIndex - other.lastAcceptedFrame > config_.nearToolMemoryFrames) continue;
+        if (j == i || !other.seen || frameIndex - other.lastAcceptedFrame > config_.nearToolMemoryFrames)
+          continue;
         if (touchedByNearerTool(blob, std::numeric_limits<double>::infinity(), states_[j], tools_[j], camera_,
                                 nearby)) {
           return true;
@@ -281,7 +282,8 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       tr.x.tail<3>().setZero();
       tr.P = Mat6::Zero();
       tr.P.block<3, 3>(0, 0) = R;
-      tr.P.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * config_.startSpeedMmPerS * config_.startSpeedMmPerS;
+      tr.P.block<3, 3>(3, 3) =
+          Eigen::Matrix3d::Identity() * config_.startSpeedMmPerS * config_.startSpeedMmPerS;
       tr.initialised = true;
       tr.rejects = 0;
     };
