@@ -78,7 +78,7 @@ TEST(Tracking, TwoToolsCrossWithoutIdentitySwap) {
     }
     if (st[0].visible && st[1].visible) ++bothVisible;
   }
-  EXPECT_EQ(bothVisible, 13);  // all but the first frame (acquisition needs 2)
+  EXPECT_EQ(bothVisible, 14);  // every frame: a strong, tight acquisition is visible at once
 }
 
 TEST(Tracking, SpecularFlashDoesNotMoveEstimate) {

@@ -249,7 +249,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           }
         }
         const bool isStrong = strong(m, fit, *cands[k]);
-        if (touched && !isStrong && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
+        if (touched && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }

@@ -76,10 +76,9 @@ struct TrackerConfig {
   // other tool's shaft comes within nearToolBreadths marker breadths of its blob, in front or
   // behind (a neighbouring grey shaft supplies or hides silhouette edges; the solve that
   // stood on the few left is then often 3-15 mm off, while alone it is within 1 mm). Only a strong
-  // measurement makes a state trusted; a blob touched by a nearer tool starts a track only on
-  // a strong one; a track (re)started on a strong measurement that is tight is visible at once
-  // (hitsToAcquire waits only for the others). Another tool counts for nearToolMemoryFrames after
-  // its last accepted measurement (a tool hidden by this one is not tracked, but still there).
+  // measurement makes a state trusted; a track (re)started on a strong measurement that is tight is visible
+  // at once (hitsToAcquire waits only for the others). Another tool counts for nearToolMemoryFrames after its
+  // last accepted measurement (a tool hidden by this one is not tracked, but still there).
   double minStrongFit = 0.9;
   double minStrongEdgeSupport = 0.15;
   double nearToolBreadths = 0.5;
