@@ -92,7 +92,7 @@ TEST_F(SimRobustness, TwoToolsCrossWithoutIdentitySwap) {
   }
   std::printf("crossing: both visible in %d of %zu frames, worst 3D error %.3f mm\n", both, run.frames.size(),
               worst);
-  EXPECT_EQ(both, 17);  // every frame after the first (acquisition takes 2)
+  EXPECT_EQ(both, 18);  // every frame: a strong, tight acquisition is visible at once
 }
 
 // The blue tool's shaft (at 50 mm) sweeps across the green marker (at 75 mm):
