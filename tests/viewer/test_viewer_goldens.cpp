@@ -210,9 +210,8 @@ TEST_F(ViewerGolden, RingDwellArcThenCtSubmenuGolden) {
   EXPECT_LT(kArcFrame * kFrameS, activated);
   EXPECT_GT(kSubmenuFrame * kFrameS, activated);
   EXPECT_NEAR(firstAt(ev, "menu_entered", "Next"), activated + kFrameS, 5e-4);  // t has 3 decimals
-  const std::vector<std::string> expected = {
-      "session_started", "warning:grasper found", "menu_entered:CT", "menu_activated:CT",
-      "scan_opened:CT",  "menu_entered:Next",     "session_ended"};
+  const std::vector<std::string> expected = {"session_started", "menu_entered:CT",   "menu_activated:CT",
+                                             "scan_opened:CT",  "menu_entered:Next", "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
   EXPECT_TRUE(frameMatches("surgeon", kArcFrame, "ring_dwell_ct"));
   EXPECT_TRUE(frameMatches("surgeon", kSubmenuFrame, "ct_submenu"));
@@ -236,8 +235,8 @@ TEST_F(ViewerGolden, CrossGestureRegionsThenCtGolden) {
   EXPECT_LT(kRegionsFrame * kFrameS, selected);
   EXPECT_GT(kSelectedFrame * kFrameS, selected);
   const std::vector<std::string> expected = {
-      "session_started",       "warning:grasper found", "warning:scissors found", "gesture:cross",
-      "warning:scissors lost", "region_selected:CT",    "scan_opened:CT",         "session_ended"};
+      "session_started",    "warning:scissors found", "gesture:cross", "warning:scissors lost",
+      "region_selected:CT", "scan_opened:CT",         "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
   EXPECT_TRUE(frameMatches("surgeon", kRegionsFrame, "gesture_regions"));
   EXPECT_TRUE(frameMatches("surgeon", kSelectedFrame, "gesture_ct_selected"));
@@ -281,10 +280,10 @@ TEST_F(ViewerGolden, ContourThenCubeCarryingTheVolumeGolden) {
   EXPECT_GT(kCubeFrame * kFrameS, grabbed);
   EXPECT_LT(kCubeFrame * kFrameS, firstAt(ev, "cube_released"));
   const std::vector<std::string> expected = {
-      "session_started",  "warning:grasper found", "seed_added",    "seed_added", "seed_added",
-      "seed_added",       "contour_closed",        "key:B",         "mode:cube",  "key:A",
-      "contour_attached", "cube_grabbed",          "cube_released", "key:A",      "contour_detached",
-      "session_ended"};
+      "session_started", "seed_added",       "seed_added",   "seed_added",
+      "seed_added",      "contour_closed",   "key:B",        "mode:cube",
+      "key:A",           "contour_attached", "cube_grabbed", "cube_released",
+      "key:A",           "contour_detached", "session_ended"};
   EXPECT_EQ(typesOf(ev), expected);
 
   // The refined contour: lock-step waits for the snake on the closing frame, so it is logged there.
