@@ -7,7 +7,10 @@
 #include <gdcmTransferSyntax.h>
 #include <gdcmUIDs.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <string_view>
 
 #include "gdcm_support.hpp"
 #include "preflight.hpp"
@@ -210,11 +213,30 @@ Result<ScanHeader> headerFromFile(const gdcm::File& file, const std::filesystem:
   if (const unsigned pr = unsignedValue(ds, gdcm::Tag(0x0028, 0x0103), 0); pr > 1)
     return makeError("Pixel Representation " + std::to_string(pr) + " is not 0 or 1 (PS3.3 C.7.6.3.1)");
   if (h.photometric.empty()) h.photometric = h.samplesPerPixel == 3 ? "RGB" : "MONOCHROME2";
-  // PS3.3 C.7.6.3.1.2's defined terms, as GDCM knows them: its raw codec asserts on any other.
-  if (const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());
+  // PS3.3 C.7.6.3.1.2's defined terms, spelt exactly (GDCM's own lookup also takes a prefix,
+  // "PALETTE COL"), that GDCM knows: its raw codec asserts on any other.
+  static constexpr std::array<std::string_view, 13> kDefinedTerms = {
+      "MONOCHROME1",  "MONOCHROME2",     "PALETTE COLOR",   "RGB",     "HSV",    "ARGB", "CMYK", "YBR_FULL",
+      "YBR_FULL_422", "YBR_PARTIAL_422", "YBR_PARTIAL_420", "YBR_ICT", "YBR_RCT"};
+  const auto pi = gdcm::PhotometricInterpretation::GetPIType(h.photometric.c_str());
+  if (std::find(kDefinedTerms.begin(), kDefinedTerms.end(), h.photometric) == kDefinedTerms.end() ||
       pi == gdcm::PhotometricInterpretation::UNKNOWN || pi == gdcm::PhotometricInterpretation::PI_END)
     return makeError("Photometric Interpretation \"" + printable(h.photometric) +
                      "\" is not a defined term (PS3.3 C.7.6.3.1.2)");
+  // PALETTE COLOR needs its three lookup tables (PS3.3 C.7.6.3.1.5, C.7.9): each colour's
+  // descriptor and its data or segmented data. GDCM's pixmap reader asserts without them.
+  if (pi == gdcm::PhotometricInterpretation::PALETTE_COLOR) {
+    for (std::uint16_t c = 0; c < 3; ++c) {
+      const bool descriptor = ds.FindDataElement(gdcm::Tag(0x0028, static_cast<std::uint16_t>(0x1101 + c)));
+      const bool data = ds.FindDataElement(gdcm::Tag(0x0028, static_cast<std::uint16_t>(0x1201 + c))) ||
+                        ds.FindDataElement(gdcm::Tag(0x0028, static_cast<std::uint16_t>(0x1221 + c)));
+      if (!descriptor || !data)
+        return makeError(std::string("PALETTE COLOR without its ") + "RGB"[c] +
+                         " palette lookup table (descriptor (0028,110" + std::to_string(1 + c) +
+                         ") and data (0028,120" + std::to_string(1 + c) + ") or (0028,122" +
+                         std::to_string(1 + c) + "), PS3.3 C.7.9)");
+    }
+  }
 
   // Rescale: classic tags, else (enhanced multi-frame) what GDCM finds in
   // the functional groups.

@@ -178,17 +178,41 @@ TEST(BadInput, EncapsulatedSyntaxWithNativePixelDataIsRefused) {
                 ": cannot decode transfer syntax RLE Lossless (unsupported or corrupt compressed data)");
 }
 
-// Found by fuzzing (corpus dicom/ybr_full_42_one_sample.dcm): GDCM reads
-// "YBR_FULL_42" as YBR_FULL_422, 3 samples per pixel whatever Samples per Pixel says,
-// and its raw codec then reads past the Pixel Data (ASan heap-buffer-overflow
-// in RAWCodec::DecodeBytes); the layout is checked before GDCM decodes.
+// Found by fuzzing (corpus dicom/palette_without_tables.dcm): GDCM's lookup of the
+// Photometric Interpretation takes a prefix ("PALETTE COL" is PALETTE COLOR), and its
+// pixmap reader asserts on PALETTE COLOR without the lookup tables.
+TEST(BadInput, PhotometricInterpretationIsAnExactDefinedTermAndAPaletteHasItsTables) {
+  const fs::path dir = test::tempDir("bad-palette");
+  const fs::path prefix = goodFile(dir, "prefix"), noTables = goodFile(dir, "no-tables");
+  ASSERT_TRUE(test::editDataSet(
+      prefix, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "PALETTE COL"); }));
+  ASSERT_TRUE(test::editDataSet(
+      noTables, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "PALETTE COLOR"); }));
+  for (const auto& message : {readScanImage(prefix).message(), readScanHeader(prefix).message()})
+    EXPECT_EQ(message,
+              prefix.string() +
+                  ": Photometric Interpretation \"PALETTE COL\" is not a defined term (PS3.3 C.7.6.3.1.2)");
+  for (const auto& message : {readScanImage(noTables).message(), readScanHeader(noTables).message()})
+    EXPECT_EQ(message,
+              noTables.string() +
+                  ": PALETTE COLOR without its R palette lookup table (descriptor (0028,1101) and data "
+                  "(0028,1201) or (0028,1221), PS3.3 C.7.9)");
+}
+
+// Found by fuzzing (corpus dicom/ybr_full_42_one_sample.dcm): GDCM reads "YBR_FULL_42"
+// (by prefix) as YBR_FULL_422, 3 samples per pixel whatever Samples per Pixel says, and
+// its raw codec then read past the Pixel Data (ASan heap-buffer-overflow in
+// RAWCodec::DecodeBytes). The term must be exact; the layout GDCM reads is also
+// checked against the header before it decodes.
 TEST(BadInput, PhotometricInterpretationImplyingOtherSamplesIsRefusedBeforeDecoding) {
   const fs::path dir = test::tempDir("bad-ybr-one-sample");
   const fs::path f = goodFile(dir);
   ASSERT_TRUE(test::editDataSet(
       f, [](gdcm::DataSet& ds) { test::putElement(ds, 0x0028, 0x0004, "CS", "YBR_FULL_42"); }));
   for (const auto& message : {readScanImage(f).message()})
-    EXPECT_EQ(message, f.string() + ": GDCM reads the image as 3 samples per pixel, expected 1");
+    EXPECT_EQ(message,
+              f.string() +
+                  ": Photometric Interpretation \"YBR_FULL_42\" is not a defined term (PS3.3 C.7.6.3.1.2)");
 }
 
 // Found by fuzzing (corpus dicom/planar_configuration_128.dcm): GDCM asserts on a
