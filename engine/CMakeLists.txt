@@ -30,8 +30,12 @@ target_link_libraries(toolsight_engine
 target_compile_definitions(toolsight_engine PUBLIC
   VULKAN_HPP_NO_CONSTRUCTORS GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS GLFW_INCLUDE_NONE
   PRIVATE TOOLSIGHT_FONT_PATH="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
-# vulkan_raii.hpp is large: precompile it once for the engine's sources.
-target_precompile_headers(toolsight_engine PRIVATE <vulkan/vulkan_raii.hpp>)
+# vulkan_raii.hpp is large: precompile it once for the engine's sources. A
+# unity build (ci preset) parses it once per batch anyway, and the PCH would
+# cost more than the two or three parses it saves.
+if(NOT CMAKE_UNITY_BUILD)
+  target_precompile_headers(toolsight_engine PRIVATE <vulkan/vulkan_raii.hpp>)
+endif()
 
 toolsight_embed_shaders(TARGET toolsight_engine SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/video.vert

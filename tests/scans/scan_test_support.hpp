@@ -18,6 +18,9 @@ std::filesystem::path tempDir(const std::string& name);
 // The phantom written once per process (tempDir("phantom")).
 const std::filesystem::path& phantomDir();
 
+// The files directly in dir, sorted by path.
+std::vector<std::filesystem::path> filesIn(const std::filesystem::path& dir);
+
 // A small grey image with geometry: values[v] = f(i, j).
 ScanImage syntheticSlice(unsigned columns, unsigned rows, const std::array<double, 3>& position,
                          const std::array<double, 3>& rowDir, const std::array<double, 3>& colDir,

@@ -17,12 +17,7 @@ namespace ts::scans {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<fs::path> filesIn(const fs::path& dir) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using test::filesIn;
 
 // LPS point -> nearest voxel value, via the inverse of the axial transform.
 float valueAt(const SeriesVolume& v, double x, double y, double z) {

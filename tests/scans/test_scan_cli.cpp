@@ -22,12 +22,7 @@ const std::string kTool = std::string(TOOLSIGHT_BINARY_DIR) + "/app/toolsight";
 int tool(const std::string& args, std::string& out) { return test::runCommand(kTool + " " + args, out); }
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-std::vector<fs::path> filesIn(const fs::path& dir) {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using test::filesIn;
 
 TEST(ScanCli, InfoJsonOnOneFile) {
   const fs::path f = test::phantomDir() / "CT" / "CT0033";

@@ -15,6 +15,7 @@
 #include "app/sim/simulator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
+#include "core/number_text.hpp"
 #include "core/output_guard.hpp"
 #include "core/progress.hpp"
 #include "engine/context.hpp"
@@ -31,12 +32,6 @@ struct SimArgs {
   bool frames = false;
   std::string codec = "mp4v";  // "mp4v" (video.mp4) or "lossless" (video.mkv in FFV1, else frames/)
 };
-
-std::string fmt(double v, int prec) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", prec, v);
-  return buf;
-}
 
 // The outputs, written under temporary names and renamed only once all are
 // complete; on any early return the temporaries are removed.
@@ -156,17 +151,17 @@ int runSim(const SimArgs& a) {
       video.write(f->image);
     }
     for (const sim::ToolTruth& t : f->truth) {
-      truth << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.visible ? 1 : 0) << ',';
+      truth << i << ',' << fixedText(f->timeMs, 3) << ',' << t.tool << ',' << (t.visible ? 1 : 0) << ',';
       if (t.positionMm.z() > 1.0) {
-        truth << fmt(t.pixel.x(), 3) << ',' << fmt(t.pixel.y(), 3) << ',' << fmt(t.breadthPx, 3) << ','
-              << fmt(t.positionMm.x(), 3) << ',' << fmt(t.positionMm.y(), 3) << ','
-              << fmt(t.positionMm.z(), 3);
+        truth << fixedText(t.pixel.x(), 3) << ',' << fixedText(t.pixel.y(), 3) << ','
+              << fixedText(t.breadthPx, 3) << ',' << fixedText(t.positionMm.x(), 3) << ','
+              << fixedText(t.positionMm.y(), 3) << ',' << fixedText(t.positionMm.z(), 3);
       } else {
         truth << ",,,,,";
       }
-      truth << ',' << fmt(t.visibleFraction, 3) << '\n';
-      switches << i << ',' << fmt(f->timeMs, 3) << ',' << t.tool << ',' << (t.switches[0] ? 1 : 0) << ','
-               << (t.switches[1] ? 1 : 0) << ',' << fmt(t.jawDeg, 2) << '\n';
+      truth << ',' << fixedText(t.visibleFraction, 3) << '\n';
+      switches << i << ',' << fixedText(f->timeMs, 3) << ',' << t.tool << ',' << (t.switches[0] ? 1 : 0)
+               << ',' << (t.switches[1] ? 1 : 0) << ',' << fixedText(t.jawDeg, 2) << '\n';
     }
   }
   video.release();

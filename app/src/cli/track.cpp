@@ -13,6 +13,7 @@
 #include "app/vision/tool_tracker.hpp"
 #include "core/atomic_file.hpp"
 #include "core/log.hpp"
+#include "core/number_text.hpp"
 #include "core/output_guard.hpp"
 #include "core/progress.hpp"
 
@@ -29,12 +30,6 @@ struct TrackArgs {
   std::int64_t maxFrames = -1;
   bool stills = false;
 };
-
-std::string fmt(double v, int prec) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", prec, v);
-  return buf;
-}
 
 // --out: a CSV file; --overlay: an mp4v video (or, without the codec, the PNG
 // folder of its name less the extension). Never one of the inputs; folders are created.
@@ -123,14 +118,15 @@ int runTrack(const TrackArgs& a) {
       }
     for (const tv::ToolState& s : states) {
       // visible: a trusted measurement; a coasting prediction has its fields with the flag `predicted`.
-      os << index << ',' << fmt(t, 3) << ',' << s.tool << ',' << (s.trusted() ? 1 : 0) << ',';
+      os << index << ',' << fixedText(t, 3) << ',' << s.tool << ',' << (s.trusted() ? 1 : 0) << ',';
       if (s.visible) {
-        os << fmt(s.pixel.x(), 3) << ',' << fmt(s.pixel.y(), 3) << ',' << fmt(s.breadthPx, 3) << ','
-           << fmt(s.positionMm.x(), 3) << ',' << fmt(s.positionMm.y(), 3) << ',' << fmt(s.positionMm.z(), 3);
+        os << fixedText(s.pixel.x(), 3) << ',' << fixedText(s.pixel.y(), 3) << ','
+           << fixedText(s.breadthPx, 3) << ',' << fixedText(s.positionMm.x(), 3) << ','
+           << fixedText(s.positionMm.y(), 3) << ',' << fixedText(s.positionMm.z(), 3);
       } else {
         os << ",,,,,";
       }
-      os << ',' << fmt(s.confidence, 3) << ',' << tv::flagNames(s.flags) << '\n';
+      os << ',' << fixedText(s.confidence, 3) << ',' << tv::flagNames(s.flags) << '\n';
     }
     ++processed;
     progress.update(processed);

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "app/report/tracking_protocol.hpp"
@@ -12,8 +13,7 @@ namespace ts::report {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // Uniform draws from the engine's raw output (std::uniform_real_distribution is not the
 // same on every standard library; the scripts must be).
@@ -24,7 +24,7 @@ class Draw {
   double in(const Range& r) { return r.lo + (r.hi - r.lo) * unit(); }
   bool coin() { return unit() < 0.5; }
   Eigen::Vector3d direction() {  // uniform on the sphere
-    const double z = 2 * unit() - 1, phi = 2 * kPi * unit();
+    const double z = 2 * unit() - 1, phi = 2 * std::numbers::pi * unit();
     const double s = std::sqrt(std::max(0.0, 1 - z * z));
     return {s * std::cos(phi), s * std::sin(phi), z};
   }
@@ -96,20 +96,21 @@ CrossingScript crossingScript(std::uint32_t seed, const camera::CameraModel& cam
   // The simulator's FOV circle where the camera has none (sim::SceneOptions::fovRadiusFrac).
   camera::FovCircle fov = camera.fovOrFrame();
   if (!camera.fov) fov.radius = s.scene.fovRadiusFrac * std::min(camera.width, camera.height);
-  const double rad = ranges.centreFrac * fov.radius * std::sqrt(draw.unit()), ang = 2 * kPi * draw.unit();
+  const double rad = ranges.centreFrac * fov.radius * std::sqrt(draw.unit()),
+               ang = 2 * std::numbers::pi * draw.unit();
   const Eigen::Vector2d pixelB(fov.cx + rad * std::cos(ang), fov.cy + rad * std::sin(ang));
   const double backZ = draw.in(ranges.backDepthMm);
   const Eigen::Vector3d rayB = camera.ray(pixelB);
   const Eigen::Vector3d tipB = rayB * (backZ / rayB.z());
-  const double azimuthB = 2 * kPi * draw.unit();
+  const double azimuthB = 2 * std::numbers::pi * draw.unit();
   const Eigen::Vector2d dirB(std::cos(azimuthB), std::sin(azimuthB));
-  const Eigen::Vector3d axisB = shaftAxis(tipB, dirB, draw.in(ranges.tiltDeg) * kDeg);
+  const Eigen::Vector3d axisB = shaftAxis(tipB, dirB, draw.in(ranges.tiltDeg) * kRadPerDeg);
 
   // The front tool: its shaft over B's image, aheadMm from its tip.
-  const double crossing = draw.in(ranges.crossingAngleDeg) * kDeg * (draw.coin() ? 1 : -1);
+  const double crossing = draw.in(ranges.crossingAngleDeg) * kRadPerDeg * (draw.coin() ? 1 : -1);
   const Eigen::Vector2d dirF = Eigen::Rotation2Dd(crossing) * dirB;
   const double frontZ = std::max(ranges.minFrontDepthMm, backZ - draw.in(ranges.depthGapMm));
-  const Eigen::Vector3d axisF = shaftAxis(tipB, dirF, draw.in(ranges.tiltDeg) * kDeg);
+  const Eigen::Vector3d axisF = shaftAxis(tipB, dirF, draw.in(ranges.tiltDeg) * kRadPerDeg);
   const double tiltF = std::acos(std::clamp(-axisF.dot(tipB.normalized()), -1.0, 1.0));
   const double aheadCap =
       ranges.frontInFovFrac * fov.radius * frontZ / (camera.fx * std::max(0.1, std::sin(tiltF)));
@@ -150,7 +151,7 @@ CrossingScript crossingScript(std::uint32_t seed, const camera::CameraModel& cam
   }
   const Eigen::Vector2d seenB = imageDirection(camera, tipB, axisB),
                         seenF = imageDirection(camera, tipF, axisF);
-  out.crossingAngleDeg = std::acos(std::clamp(seenB.dot(seenF), -1.0, 1.0)) / kDeg;
+  out.crossingAngleDeg = std::acos(std::clamp(seenB.dot(seenF), -1.0, 1.0)) / kRadPerDeg;
   out.frontDepthMm = tipF.z();
   out.backDepthMm = tipB.z();
   return out;

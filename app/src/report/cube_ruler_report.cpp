@@ -10,7 +10,7 @@ namespace ts::report {
 
 namespace {
 
-std::optional<ThesisCubeRow> thesisAt(int depthMm) {
+std::optional<ThesisCubeRow> thesisCubeRowAt(int depthMm) {
   for (const ThesisCubeRow& t : thesisTable34())
     if (t.depthMm == depthMm) return t;
   return std::nullopt;
@@ -54,7 +54,7 @@ std::string formatCubeRulerReport(const CubeRulerReport& report) {
   for (const CubeRulerRow& r : report.rows) {
     s += fmt("%5d %9.3f %+10.3f | %8.3f %9.3f %+7.3f %+7.3f |", r.depthMm, r.farFaceDepthMm, r.tipErrorMm.z(),
              r.lengthXMm, r.lengthYMm, r.lengthXMm - o.cubeSideMm, r.lengthYMm - o.cubeSideMm);
-    if (const auto t = thesisAt(r.depthMm))
+    if (const auto t = thesisCubeRowAt(r.depthMm))
       s += fmt(" %8.1f %8.1f | ", t->lengthXMm, t->lengthYMm);
     else
       s += "        -        - | ";
@@ -73,7 +73,7 @@ Status writeCubeRulerCsv(const CubeRulerReport& report, const std::filesystem::p
     csv += fmt("%d,%d,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,", r.depthMm, r.grabbedCentre ? 1 : 0,
                r.releaseReason.c_str(), r.farFaceDepthMm, r.tipErrorMm.x(), r.tipErrorMm.y(),
                r.tipErrorMm.z(), r.lengthXMm, r.lengthYMm);
-    if (const auto t = thesisAt(r.depthMm))
+    if (const auto t = thesisCubeRowAt(r.depthMm))
       csv += fmt("%g,%g,", t->lengthXMm, t->lengthYMm);
     else
       csv += ",,";

@@ -19,8 +19,8 @@ namespace ts::report {
 namespace {
 
 using interaction::ToolGesture;
-constexpr double kHoldS = 1.0;    // each pose owns one second of its script
-constexpr double kSampleS = 0.5;  // rendered in the middle of it
+constexpr double kGestureHoldS = 1.0;    // each pose owns one second of its script
+constexpr double kGestureSampleS = 0.5;  // rendered in the middle of it
 constexpr double kAxisProbeMm =
     20.0;  // the shaft's image direction: the tip and a point this far up the axis
 // The scale along the shaft: over the jaws, from the strip centre to the jaw end (13 mm
@@ -188,18 +188,18 @@ Result<std::vector<ObservedGesture>> observeGestures(const gfx::Context& ctx,
                                                      const GestureExperimentOptions& options,
                                                      std::uint32_t seed) {
   sim::MotionScript script =
-      baseScript(options, seed, kHoldS * static_cast<double>(std::max<std::size_t>(1, poses.size())));
+      baseScript(options, seed, kGestureHoldS * static_cast<double>(std::max<std::size_t>(1, poses.size())));
   std::vector<double> times;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const double t0 = kHoldS * static_cast<double>(i);
+    const double t0 = kGestureHoldS * static_cast<double>(i);
     for (std::size_t tool = 0; tool < 2; ++tool) {
       sim::Keyframe k = tool == 0 ? poses[i].grasper : poses[i].scissors;
       k.t = t0;
       script.tools[tool].keyframes.push_back(k);
-      k.t = t0 + 0.9 * kHoldS;
+      k.t = t0 + 0.9 * kGestureHoldS;
       script.tools[tool].keyframes.push_back(k);
     }
-    times.push_back(t0 + kSampleS);
+    times.push_back(t0 + kGestureSampleS);
   }
   auto observed = renderAndObserve(ctx, std::move(script), times, options);
   if (!observed) return makeError(observed.message());

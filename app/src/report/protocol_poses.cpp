@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "app/report/tracking_protocol.hpp"
@@ -10,7 +11,6 @@ namespace ts::report {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Eigen::Vector3d kGridTowardsEntry = Eigen::Vector3d(-1.0, -0.6, -0.5).normalized();
 constexpr double kEntryDistanceMm = 120;
 
@@ -51,7 +51,7 @@ const std::vector<Rod>& rodLayout() {
     const double heights[5] = {15, 30, 45, 60, 75};
     for (int i = 0; i < 5; ++i) {
       const double top = kRodPlateDepthMm - heights[i];
-      const double a = 2.0 * kPi * i / 5.0 + 0.3;
+      const double a = 2.0 * std::numbers::pi * i / 5.0 + 0.3;
       const double rPx = 90.0;  // image distance of the top's centre from the principal point
       out.push_back({heights[i], Eigen::Vector2d(std::cos(a), std::sin(a)) * (rPx * top / 500.0)});
     }
@@ -140,13 +140,14 @@ std::vector<ProtocolPose> randomPoses(const camera::CameraModel& camera, int cou
   for (int k = 0; k < count; ++k) {
     ProtocolPose p;
     p.set = PoseSet::Random;
-    const double rho = 0.8 * fov.radius * std::sqrt(unit(rng)), phi = 2.0 * kPi * unit(rng);
+    const double rho = 0.8 * fov.radius * std::sqrt(unit(rng)), phi = 2.0 * std::numbers::pi * unit(rng);
     const double depth = 30.0 + 70.0 * unit(rng);
     const Eigen::Vector3d ray = camera.ray({fov.cx + rho * std::cos(phi), fov.cy + rho * std::sin(phi)});
     p.tip = ray * (depth / ray.z());
     p.depthBin = static_cast<int>(std::lround(depth / 10.0)) * 10;
     // The shaft at `angle` from the viewing line through the tip, on the lens side.
-    const double angle = (50.0 + 40.0 * unit(rng)) * kPi / 180.0, azimuth = 2.0 * kPi * unit(rng);
+    const double angle = (50.0 + 40.0 * unit(rng)) * std::numbers::pi / 180.0,
+                 azimuth = 2.0 * std::numbers::pi * unit(rng);
     const Eigen::Vector3d v = p.tip.normalized();
     const Eigen::Vector3d e1 = v.unitOrthogonal(), e2 = v.cross(e1);
     const Eigen::Vector3d towards =

@@ -19,10 +19,7 @@ namespace {
 
 using namespace edges;  // NOLINT: the private helpers of app/vision
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDegenerate = 1e-9;  // below it a sum of sines or a cross product is zero
-
-double radians(double deg) { return deg * CV_PI / 180.0; }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

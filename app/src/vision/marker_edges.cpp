@@ -15,7 +15,6 @@ namespace {
 
 using namespace edges;  // NOLINT: the private helpers of app/vision
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Rounding slack that keeps a stepped loop's last station.
 constexpr double kLoopSlack = 1e-9;
 

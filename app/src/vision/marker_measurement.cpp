@@ -36,8 +36,6 @@ bool MarkerContext::inFov(const V2& q) const { return edges::inFovCircle(bgr, fo
 
 namespace {
 
-double radians(double deg) { return deg * CV_PI / 180.0; }
-
 // Consistency check. The tilt from the silhouettes' convergence is poorly
 // conditioned but on clean silhouettes within a few degrees of the strip's;
 // far apart, one line has followed an organ's edge or a vein beside the

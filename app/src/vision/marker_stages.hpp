@@ -9,6 +9,7 @@
 //                                        and its re-solves on anchored edges;
 //   measureMarker  retries from other start directions when weakly supported.
 #include <cstddef>
+#include <limits>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -23,6 +24,10 @@ namespace ts::vision::stages {
 
 using edges::V2;
 using edges::V3;
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline double radians(double deg) { return deg * CV_PI / 180.0; }
 
 // What every stage reads about the one blob being measured.
 struct MarkerContext {

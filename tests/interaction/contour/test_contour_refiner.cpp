@@ -18,7 +18,7 @@
 namespace ts::interaction {
 namespace {
 
-constexpr double kFrameS = 1.0 / 30.0;
+constexpr double kFramePeriodS = 1.0 / 30.0;
 const PinholeProjection kCamera{500, 500, 320, 240};
 constexpr double kDepthMm = 100;  // the seeds lie in the plane z = 100 mm, facing the camera
 constexpr double kDiscRadiusPx = 60;
@@ -62,7 +62,7 @@ struct ClosedContour {
     in.buttons.button1 = b1;
     for (Event& e : contour.update(in))
       if (e.type == "contour_closed") closing = e;
-    t += kFrameS;
+    t += kFramePeriodS;
   }
 };
 
@@ -107,7 +107,7 @@ TEST(ContourRefiner, WithoutRefinementTheSeedContourIsFinalAtOnce) {
   EXPECT_EQ(events[0].fields["curve"], "spline");
   EXPECT_EQ(events[0].fields["area_px"], c.closing.fields["area_px"]);
   EXPECT_FALSE(events[0].fields.contains("initial_area_px"));
-  EXPECT_TRUE(r.poll(c.t + kFrameS, false).empty());  // once
+  EXPECT_TRUE(r.poll(c.t + kFramePeriodS, false).empty());  // once
   EXPECT_EQ(r.current()->curve, "spline");
 }
 
@@ -153,7 +153,7 @@ TEST(ContourRefiner, ALiveViewerShowsTheSplineUntilTheSnakeArrives) {
   EventList events;
   int frames = 0;
   // Each "frame" sleeps 1 ms of real time: the job (about 10 ms) ends within the bound on any machine.
-  for (; frames < 20'000 && events.empty(); ++frames, t += kFrameS) {
+  for (; frames < 20'000 && events.empty(); ++frames, t += kFramePeriodS) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     if (r.pending()) {
       EXPECT_EQ(r.current()->curve, "spline");
@@ -162,7 +162,7 @@ TEST(ContourRefiner, ALiveViewerShowsTheSplineUntilTheSnakeArrives) {
   }
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].fields["curve"], "snake");
-  EXPECT_NEAR(events[0].t, t - kFrameS, 1e-12);  // written on the frame it arrived
+  EXPECT_NEAR(events[0].t, t - kFramePeriodS, 1e-12);  // written on the frame it arrived
   EXPECT_FALSE(r.pending());
   EXPECT_TRUE(r.poll(t, false).empty());
 }

@@ -8,11 +8,12 @@
 
 #include "app/interaction/attached_contour.hpp"
 #include "cube_driver.hpp"
+#include "cube_test_numbers.hpp"
 
 namespace ts::interaction {
 namespace {
 
-const PinholeProjection kCamera{800, 800, 320, 240};
+using testing::kCamera;
 
 // A closed square in the plane z = 100 around the initial cube's centre (0, 0, 100).
 const Polyline3 kSquare{{10, 0, 100}, {0, 10, 100}, {-10, 0, 100}, {0, -10, 100}};

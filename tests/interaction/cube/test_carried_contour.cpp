@@ -5,11 +5,12 @@
 
 #include "app/interaction/carried_contour.hpp"
 #include "cube_driver.hpp"
+#include "cube_test_numbers.hpp"
 
 namespace ts::interaction {
 namespace {
 
-const PinholeProjection kCamera{800, 800, 320, 240};
+using testing::kCamera;
 
 // A 20 mm square (400 mm²) in the plane z = 100 around the initial cube's centre; its image is
 // 160 px a side round (320, 240).

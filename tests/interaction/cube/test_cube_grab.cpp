@@ -7,18 +7,14 @@
 
 #include "app/interaction/cube_grab.hpp"
 #include "cube_driver.hpp"
+#include "cube_test_numbers.hpp"
 
 namespace ts::interaction {
 namespace {
 
-constexpr double kMm = 1e-9;
-const PinholeProjection kCamera{800, 800, 320, 240};
-
-void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol = kMm) {
-  EXPECT_NEAR(actual.x(), expected.x(), tol);
-  EXPECT_NEAR(actual.y(), expected.y(), tol);
-  EXPECT_NEAR(actual.z(), expected.z(), tol);
-}
+using testing::expectNear;
+using testing::kCamera;
+using testing::kMm;
 
 struct Driver : testing::CubeDriver {
   Driver() : CubeDriver(kCamera) {}

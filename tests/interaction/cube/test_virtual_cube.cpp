@@ -7,18 +7,14 @@
 
 #include "app/interaction/cube_manipulation.hpp"
 #include "app/interaction/virtual_cube.hpp"
+#include "cube_test_numbers.hpp"
 
 namespace ts::interaction {
 namespace {
 
-constexpr double kMm = 1e-9;
+using testing::expectNear;
+using testing::kMm;
 const double kAcos06 = std::acos(0.6);  // 53.130°: the angle of the worked examples (cos 0.6, sin 0.8)
-
-void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol = kMm) {
-  EXPECT_NEAR(actual.x(), expected.x(), tol);
-  EXPECT_NEAR(actual.y(), expected.y(), tol);
-  EXPECT_NEAR(actual.z(), expected.z(), tol);
-}
 
 TEST(VirtualCube, InitialPoseIsThesisCubeWithDocumentedIndices) {
   const VirtualCube c;

@@ -2,13 +2,12 @@
 
 #include <cmath>
 
+#include "app/interaction/event_rounding.hpp"
 #include "app/interaction/snake_refinement.hpp"
 
 namespace ts::interaction {
 
 namespace {
-
-double roundTo(double v, double step) { return std::round(v / step) * step; }
 
 // The snake on a copy of the frame, measured as the seed contour is (pixel count, area on the seeds' plane).
 Result<MeasuredContour> refineOnFrame(const cv::Mat& frame, const cv::Mat& blind,
@@ -111,12 +110,12 @@ EventList ContourRefiner::finish(double tS, const Result<MeasuredContour>* refin
   const MeasuredContour initial = *current_;
   current_ = **refined;
   e.fields["area_px"] = current_->areaPx;
-  e.fields["area_mm2"] = roundTo(current_->areaMm2, 0.1);
+  e.fields["area_mm2"] = roundToStep(current_->areaMm2, 0.1);
   e.fields["curve"] = current_->curve;
   e.fields["initial_area_px"] = initial.areaPx;
-  e.fields["initial_area_mm2"] = roundTo(initial.areaMm2, 0.1);
+  e.fields["initial_area_mm2"] = roundToStep(initial.areaMm2, 0.1);
   e.fields["iterations"] = current_->iterations;
-  e.fields["closed_t"] = roundTo(closedT, 0.001);
+  e.fields["closed_t"] = roundToStep(closedT, 0.001);
   events.push_back(std::move(e));
   return events;
 }

@@ -4,14 +4,13 @@
 #include <cstdio>
 
 #include "app/interaction/closed_spline.hpp"
+#include "app/interaction/event_rounding.hpp"
 
 namespace ts::interaction {
 
 namespace {
 
 constexpr int kMinSplineSeeds = 3;
-
-double roundTo(double v, double step) { return std::round(v / step) * step; }
 
 }  // namespace
 
@@ -54,11 +53,11 @@ EventList SeedContour::update(const FrameInput& frame) {
     Event e{frame.tS, "seed_added", {}};
     const Seed& s = seeds_.back();
     e.fields["seeds"] = seeds_.size();
-    e.fields["u"] = roundTo(s.px.x(), 0.01);
-    e.fields["v"] = roundTo(s.px.y(), 0.01);
-    e.fields["x"] = roundTo(s.mm.x(), 0.01);
-    e.fields["y"] = roundTo(s.mm.y(), 0.01);
-    e.fields["z"] = roundTo(s.mm.z(), 0.01);
+    e.fields["u"] = roundToStep(s.px.x(), 0.01);
+    e.fields["v"] = roundToStep(s.px.y(), 0.01);
+    e.fields["x"] = roundToStep(s.mm.x(), 0.01);
+    e.fields["y"] = roundToStep(s.mm.y(), 0.01);
+    e.fields["z"] = roundToStep(s.mm.z(), 0.01);
     events.push_back(std::move(e));
   }
   if (b2 && !pressed2_ && !seeds_.empty()) {
@@ -99,7 +98,7 @@ EventList SeedContour::closeNow(double tS, const char* trigger) {
   e.fields["seeds"] = seeds_.size();
   e.fields["join"] = p_.join == ContourJoin::Spline ? "spline" : "polygon";
   e.fields["area_px"] = areaPx_;
-  e.fields["area_mm2"] = roundTo(areaMm2_, 0.1);
+  e.fields["area_mm2"] = roundToStep(areaMm2_, 0.1);
   e.fields["trigger"] = trigger;
   return {std::move(e)};
 }

@@ -3,17 +3,18 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/interaction/event_rounding.hpp"
+
 namespace ts::interaction {
 
 namespace {
 
-constexpr double kMmResolution = 0.01;   // centroids in the event log
-constexpr double kAreaResolution = 0.1;  // mm², as contour_closed
-
-double roundTo(double v, double step) { return std::round(v / step) * step; }
+constexpr double kEventMmResolution = 0.01;  // centroids and sides in the event log
+constexpr double kAreaResolution = 0.1;      // mm², as contour_closed
 
 nlohmann::ordered_json mmArray(const Eigen::Vector3d& p) {
-  return {roundTo(p.x(), kMmResolution), roundTo(p.y(), kMmResolution), roundTo(p.z(), kMmResolution)};
+  return {roundToStep(p.x(), kEventMmResolution), roundToStep(p.y(), kEventMmResolution),
+          roundToStep(p.z(), kEventMmResolution)};
 }
 
 Eigen::Vector3d meanOf(const Polyline3& curve) {
@@ -24,7 +25,7 @@ Eigen::Vector3d meanOf(const Polyline3& curve) {
 
 // The fields both events share: the curve's area on its own best-fit plane and its centroid.
 void describeCurve(Event& e, const Polyline3& curve) {
-  e.fields["area_mm2"] = roundTo(planarArea(curve, curve), kAreaResolution);
+  e.fields["area_mm2"] = roundToStep(planarArea(curve, curve), kAreaResolution);
   e.fields["centroid_mm"] = mmArray(meanOf(curve));
 }
 
@@ -56,7 +57,7 @@ EventList CarriedContour::toggle(const VirtualCube& cube, double tS) {
   e.fields["points"] = contour_->mm.size();
   describeCurve(e, contour_->mm);
   e.fields["cube_centre_mm"] = mmArray(cube.centre());
-  e.fields["cube_side_mm"] = roundTo(cube.sideMm(), kMmResolution);
+  e.fields["cube_side_mm"] = roundToStep(cube.sideMm(), kEventMmResolution);
   return {std::move(e)};
 }
 

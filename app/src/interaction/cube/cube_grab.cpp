@@ -4,18 +4,18 @@
 #include <utility>
 #include <vector>
 
+#include "app/interaction/event_rounding.hpp"
+
 namespace ts::interaction {
 namespace {
 
 // Resolution of the poses in the event log.
-constexpr double kMmResolution = 1e-3;
+constexpr double kPoseMmResolution = 1e-3;
 constexpr double kQuaternionResolution = 1e-6;
-
-double rounded(double v, double resolution) { return std::round(v / resolution) * resolution; }
 
 nlohmann::ordered_json roundedArray(const Eigen::VectorXd& v, double resolution) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(rounded(v[i], resolution));
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(roundToStep(v[i], resolution));
   return a;
 }
 
@@ -67,12 +67,12 @@ Event CubeGrab::released(double tS, const std::string& reason) const {
   e.fields["point"] = grab_->point.kindName();
   e.fields["index"] = grab_->point.index;
   e.fields["reason"] = reason;
-  e.fields["centre_mm"] = roundedArray(cube_.centre(), kMmResolution);
+  e.fields["centre_mm"] = roundedArray(cube_.centre(), kPoseMmResolution);
   const Eigen::Quaterniond& q = cube_.rotation();
   e.fields["rotation_wxyz"] =
       roundedArray(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()), kQuaternionResolution);
-  e.fields["side_mm"] = rounded(cube_.sideMm(), kMmResolution);
-  e.fields["axes_mm"] = roundedArray(cube_.axisLengthsMm(), kMmResolution);
+  e.fields["side_mm"] = roundToStep(cube_.sideMm(), kPoseMmResolution);
+  e.fields["axes_mm"] = roundedArray(cube_.axisLengthsMm(), kPoseMmResolution);
   return e;
 }
 

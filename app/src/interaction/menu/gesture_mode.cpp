@@ -5,13 +5,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/interaction/plane_cross.hpp"
+
 namespace ts::interaction {
 
 namespace {
 
 constexpr double kMinShaftDirNorm = 1e-9;  // shaftDirPx shorter than this is "unknown"
-
-double crossZ(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 }  // namespace
 

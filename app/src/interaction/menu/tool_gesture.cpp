@@ -5,13 +5,13 @@
 #include <numbers>
 #include <utility>
 
+#include "app/interaction/plane_cross.hpp"
+
 namespace ts::interaction {
 
 namespace {
 
 constexpr double kMinSine = 1e-6;  // shafts closer to parallel have no crossing
-
-double crossZ(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 bool usable(const ToolObservation& t) { return t.present && t.pxPerMm > 0 && t.shaftDirPx.norm() > 0.5; }
 
