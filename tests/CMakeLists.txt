@@ -4,9 +4,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # toolsight_test(NAME n SOURCES ... [LIBS ...] [LABELS ...])
+# Under a unity build (ci preset) an executable's sources are one batch, so a
+# file-local name that two of its sources define is a compile error, not a
+# silent ODR clash. ctest runs every GoogleTest case in its own process, so
+# one executable of many sources isolates its cases as many executables did.
 function(toolsight_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
+  set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main toolsight_warnings)
   target_compile_definitions(${T_NAME} PRIVATE
     TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")

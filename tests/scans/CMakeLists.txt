@@ -12,25 +12,11 @@ toolsight_test(NAME test_scans
 # The CLI tests run the real binary.
 add_dependencies(test_scans toolsight)
 
-# Bad files refused in one line: library only, so it builds without the
-# toolsight binary.
-toolsight_test(NAME test_scans_bad_input
-  SOURCES test_bad_input.cpp
+# The library alone, so it builds without the toolsight binary: bad files
+# refused in one line; Pixel Data byte order, length rule and RT dose scaling;
+# what `scan info` reports (scans/scan_info.hpp), in-process; the
+# transfer-function presets as data.
+toolsight_test(NAME test_scans_library
+  SOURCES test_bad_input.cpp test_pixel_encoding.cpp test_scan_info.cpp test_transfer_presets.cpp
   LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
   LABELS unit)
-
-# Pixel Data byte order, length rule and RT dose scaling: library only, so it
-# builds without the toolsight binary.
-toolsight_test(NAME test_scans_encoding
-  SOURCES test_pixel_encoding.cpp
-  LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
-  LABELS unit)
-
-# What `scan info` reports (scans/scan_info.hpp), in-process.
-toolsight_test(NAME test_scan_info
-  SOURCES test_scan_info.cpp
-  LIBS toolsight_scans_testsupport toolsight_scans toolsight_gdcm
-  LABELS unit)
-
-# Transfer-function presets: data only.
-toolsight_test(NAME test_transfer_presets SOURCES test_transfer_presets.cpp LIBS toolsight_scans LABELS unit)

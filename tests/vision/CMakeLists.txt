@@ -1,9 +1,8 @@
-toolsight_test(NAME test_vision SOURCES test_vision.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_vision_accuracy SOURCES test_accuracy.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_vision_tracking SOURCES test_tracking.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_vision_track_cli SOURCES test_track_cli.cpp LIBS toolsight_testsupport toolsight_opencv LABELS unit)
-add_dependencies(test_vision_track_cli toolsight)
-toolsight_test(NAME test_toml_fields SOURCES test_toml_fields.cpp LIBS toolsight_toml)
-toolsight_test(NAME test_vision_model_fit SOURCES test_marker_model_fit.cpp LIBS toolsight_vision toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_vision_stills SOURCES test_still_sequence.cpp LIBS toolsight_report toolsight_testsupport LABELS unit)
-toolsight_test(NAME test_jaw_spread SOURCES test_jaw_spread.cpp LIBS toolsight_vision LABELS unit)
+# Tests of app/vision (label unit), one executable: the classifier, blobs and
+# the tracker on analytic frames (accuracy, tracking, marker model fit, jaw
+# spread, stills), the TOML field reader, and `toolsight track` through the binary.
+toolsight_test(NAME test_vision
+  SOURCES test_vision.cpp test_accuracy.cpp test_tracking.cpp test_track_cli.cpp test_toml_fields.cpp
+          test_marker_model_fit.cpp test_still_sequence.cpp test_jaw_spread.cpp
+  LIBS toolsight_report toolsight_testsupport toolsight_opencv toolsight_toml LABELS unit)
+add_dependencies(test_vision toolsight)
