@@ -42,6 +42,19 @@
 #include "scans/catalogue.hpp"
 
 namespace ts::viewer {
+
+// Members of ViewerSession::Impl: not file-local, since a class with external
+// linkage may not hold a type from an anonymous namespace (-Wsubobject-linkage).
+struct KeyQueue {
+  std::deque<std::pair<int, bool>> keys;  // (GLFW key, pressed)
+};
+
+// A volume read, converted to texels and summarised on a worker: what the UI thread uploads.
+struct LoadedVolume {
+  gfx::PreparedVolume volume;
+  glm::dvec3 extentMm{0.0};  // physical size along the volume's axes
+};
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -140,20 +153,10 @@ class InterruptScope {
   void (*previousTerm_)(int) = SIG_DFL;
 };
 
-struct KeyQueue {
-  std::deque<std::pair<int, bool>> keys;  // (GLFW key, pressed)
-};
-
 void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
   auto* q = static_cast<KeyQueue*>(glfwGetWindowUserPointer(window));
   if (q && action != GLFW_REPEAT) q->keys.emplace_back(key, action == GLFW_PRESS);
 }
-
-// A volume read, converted to texels and summarised on a worker: what the UI thread uploads.
-struct LoadedVolume {
-  gfx::PreparedVolume volume;
-  glm::dvec3 extentMm{0.0};  // physical size along the volume's axes
-};
 
 Result<LoadedVolume> loadVolume(const std::string& source) {
   auto series = render::loadVolumeSource(source);
