@@ -31,8 +31,6 @@ class SwitchCli : public ::testing::Test {
   fs::path dir_;
 };
 
-}  // namespace
-
 TEST_F(SwitchCli, BadArgumentsAreOneErrorLine) {
   for (const char* bad : {"0", "nan", "inf", "2x"}) {
     const auto r = run({"switch", "serial:/dev/null", "--seconds", bad});
@@ -96,3 +94,5 @@ TEST_F(SwitchCli, PrintsPressReleaseAndLinkLost) {
   EXPECT_EQ(m[2][1], m[1][1]);  // released at the moment the link is declared lost
   EXPECT_NE(r.err.find("SWITCH LINK LOST"), std::string::npos) << r.err;
 }
+
+}  // namespace
