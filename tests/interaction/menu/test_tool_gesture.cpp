@@ -96,13 +96,13 @@ TEST(ToolGesture, EveryGestureHasTableFourOnesName) {
 // crossPoint accepts any crossing behind both strips, also one over the jaws' roots
 // (a double triangle); with the shafts' scales known the classifier must call it a cross.
 TEST(GestureMode, WithShaftScalesKnownOnlyTheClassifiersCrossStartsTheHold) {
-  const double kDiag = std::sqrt(0.5);
+  const double diag = std::sqrt(0.5);
   MenuConfig config = MenuConfig::defaults();
   config.mode = MenuMode::Gesture;
   test::FakeNavigator nav;
   // Cross: both shafts through the centre (320, 240), 28.3 px = 14.1 mm behind each tip.
-  ToolSample g = test::grasperAt({340, 220}, {-kDiag, kDiag});
-  ToolSample s = test::scissorsAt({300, 220}, {kDiag, kDiag});
+  ToolSample g = test::grasperAt({340, 220}, {-diag, diag});
+  ToolSample s = test::scissorsAt({300, 220}, {diag, diag});
   g.shaftPxPerMm = s.shaftPxPerMm = kPxPerMm;
   GestureMode crossing(config, test::kFov, nav);
   int gestures = 0;
