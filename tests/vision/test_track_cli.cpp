@@ -84,11 +84,11 @@ TEST(TrackCli, ImageDirectoryToCsvWithCorruptFrameSkipped) {
     }
   }
   EXPECT_EQ(rows, 4);     // one per decodable frame and tool
-  EXPECT_EQ(visible, 3);  // visible from the second frame (hysteresis)
+  EXPECT_EQ(visible, 4);  // a strong, tight first measurement is trusted at once
   EXPECT_NE(slurp(err).find("f1b.png"), std::string::npos) << "corrupt frame not reported";
   EXPECT_FALSE(fs::exists(d.root / "track.part.csv"));
 
-  // --stills: every frame measured on its own, so the first one is visible too.
+  // --stills: every frame measured on its own, each visible.
   ASSERT_EQ(run("track " + (d.root / "frames").string() + " --calibration " + (d.root / "cam.yml").string() +
                     " --tools " + (d.root / "tools.toml").string() + " --stills --out " + out.string(),
                 err),
