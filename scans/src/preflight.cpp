@@ -186,6 +186,8 @@ class Walker {
       if (info != nullptr && depth == 0) {
         info->hasNumberOfFrames = info->hasNumberOfFrames || (g == 0x0028 && e == 0x0008);
         info->hasGridFrameOffsetVector = info->hasGridFrameOffsetVector || (g == 0x3004 && e == 0x000C);
+        info->hasRescaleIntercept = info->hasRescaleIntercept || (g == 0x0028 && e == 0x1052);
+        info->hasRescaleSlope = info->hasRescaleSlope || (g == 0x0028 && e == 0x1053);
       }
       if (len == kUndefined) {
         Syntax inner = sx;

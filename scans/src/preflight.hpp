@@ -23,6 +23,8 @@ struct PreflightInfo {
   std::uint64_t pixelDataLength = 0;      // native Pixel Data value length
   bool hasNumberOfFrames = false;         // (0028,0008) at the top level
   bool hasGridFrameOffsetVector = false;  // (3004,000C) at the top level
+  bool hasRescaleIntercept = false;       // (0028,1052) at the top level
+  bool hasRescaleSlope = false;           // (0028,1053) at the top level
 };
 
 // Returns the reason without the file name (the caller prefixes it).

@@ -102,23 +102,39 @@ Window defaultWindow(const ScanImage& image) {
 namespace detail {
 namespace {
 
-// GDCM's image reader aborts (an assertion in ImageHelper::GetSpacingValue) on a Grid Frame
-// Offset Vector without Number of Frames, as single-frame RT dose grids of real planning
-// systems carry; other readers take one frame (the Multi-frame module makes Number of Frames
-// required there). The reader then reads an in-memory copy holding Number of Frames 1.
-Status readWithOneFrame(OpenedImage& o, const std::string& name) {
+// GDCM's image reader aborts (assertions in ImageHelper) on two omissions that other
+// readers fill with the standard's meaning: a Grid Frame Offset Vector without Number of
+// Frames (single-frame RT dose grids of real planning systems; one frame), and a Rescale
+// Intercept without its Rescale Slope (slope 1, the identity our header takes too; PS3.3
+// C.11.1.1.2). The reader then reads an in-memory copy holding the missing elements.
+struct MissingDefaults {
+  bool numberOfFrames = false;
+  bool rescaleSlope = false;
+  [[nodiscard]] bool any() const { return numberOfFrames || rescaleSlope; }
+};
+
+MissingDefaults missingDefaults(const PreflightInfo& pre) {
+  return {pre.hasGridFrameOffsetVector && !pre.hasNumberOfFrames,
+          pre.hasRescaleIntercept && !pre.hasRescaleSlope};
+}
+
+Status readWithDefaults(OpenedImage& o, const std::string& name, const MissingDefaults& missing) {
   gdcm::Reader whole;
   whole.SetFileName(name.c_str());
   if (!whole.Read()) return makeError("not a readable DICOM file (GDCM could not parse it)");
-  gdcm::DataElement frames(gdcm::Tag(0x0028, 0x0008));
-  frames.SetVR(gdcm::VR::IS);
-  frames.SetByteValue("1 ", 2);
-  whole.GetFile().GetDataSet().Replace(frames);
+  auto put = [&](std::uint16_t element, gdcm::VR vr) {
+    gdcm::DataElement de(gdcm::Tag(0x0028, element));
+    de.SetVR(vr);
+    de.SetByteValue("1 ", 2);
+    whole.GetFile().GetDataSet().Replace(de);
+  };
+  if (missing.numberOfFrames) put(0x0008, gdcm::VR::IS);
+  if (missing.rescaleSlope) put(0x1053, gdcm::VR::DS);
   o.repaired = std::make_unique<std::stringstream>();
   gdcm::Writer copy;
   copy.SetStream(*o.repaired);
   copy.SetFile(whole.GetFile());
-  if (!copy.Write()) return makeError("cannot prepare a copy with Number of Frames 1");
+  if (!copy.Write()) return makeError("cannot prepare a copy with the missing defaults");
   o.reader->SetStream(*o.repaired);
   return {};
 }
@@ -144,8 +160,8 @@ Result<OpenedImage> openImage(const std::filesystem::path& path) {
   LibraryOutputToLog codecOutput(name);
   bool readOk = false;
   try {
-    if (pre->hasGridFrameOffsetVector && !pre->hasNumberOfFrames) {
-      if (auto st = readWithOneFrame(o, name); !st) return fail(st.message());
+    if (const MissingDefaults missing = missingDefaults(*pre); missing.any()) {
+      if (auto st = readWithDefaults(o, name, missing); !st) return fail(st.message());
     } else {
       o.reader->SetFileName(name.c_str());
     }

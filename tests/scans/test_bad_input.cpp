@@ -178,6 +178,31 @@ TEST(BadInput, EncapsulatedSyntaxWithNativePixelDataIsRefused) {
                 ": cannot decode transfer syntax RLE Lossless (unsupported or corrupt compressed data)");
 }
 
+// Found by fuzzing (corpus dicom/intercept_without_slope.dcm): GDCM's image reader asserts
+// on a Rescale Intercept without its Rescale Slope; the slope is 1, as the header takes it.
+TEST(BadInput, RescaleInterceptWithoutSlopeReadsWithSlopeOne) {
+  const fs::path dir = test::tempDir("intercept-only");
+  const fs::path f = goodFile(dir);
+  auto original = readScanImage(f);
+  ASSERT_TRUE(original.ok()) << original.message();
+  ASSERT_TRUE(test::editDataSet(f, [](gdcm::DataSet& ds) {
+    ds.Remove(gdcm::Tag(0x0028, 0x1053));
+    test::putElement(ds, 0x0028, 0x1052, "DS", "-1024");
+    // An MR image: GDCM's MR path is the one that asserts.
+    test::putElement(ds, 0x0008, 0x0016, "UI", std::string("1.2.840.10008.5.1.4.1.1.4") + '\0');
+    test::putElement(ds, 0x0008, 0x0060, "CS", "MR");
+  }));
+  auto back = readScanImage(f);
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back->header.rescaleSlope, 1.0);
+  EXPECT_EQ(back->header.rescaleIntercept, -1024.0);
+  ASSERT_EQ(back->values.size(), original->values.size());
+  const double s0 = original->header.rescaleSlope, i0 = original->header.rescaleIntercept;
+  for (std::size_t i = 0; i < back->values.size(); i += 97)  // the same stored values, slope 1
+    EXPECT_FLOAT_EQ(back->values[i], static_cast<float>((original->values[i] - i0) / s0 - 1024.0))
+        << "sample " << i;
+}
+
 // Found by fuzzing (corpus dicom/palette_without_tables.dcm): GDCM's lookup of the
 // Photometric Interpretation takes a prefix ("PALETTE COL" is PALETTE COLOR), and its
 // pixmap reader asserts on PALETTE COLOR without the lookup tables.
