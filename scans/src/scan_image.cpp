@@ -132,6 +132,7 @@ Status readWithDefaults(OpenedImage& o, const std::string& name, const MissingDe
   if (missing.rescaleSlope) put(0x1053, gdcm::VR::DS);
   o.repaired = std::make_unique<std::stringstream>();
   gdcm::Writer copy;
+  copy.CheckFileMetaInformationOff();  // the header as read: regenerating it asserts on odd group lengths
   copy.SetStream(*o.repaired);
   copy.SetFile(whole.GetFile());
   if (!copy.Write()) return makeError("cannot prepare a copy with the missing defaults");
