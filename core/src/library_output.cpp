@@ -13,8 +13,6 @@
 namespace ts {
 namespace {
 
-constexpr bool kCapture = LibraryOutputToLog::kCaptures;
-
 struct Capture {
   std::mutex mutex;
   int depth = 0;
@@ -81,7 +79,7 @@ void drain(std::FILE* file, const std::string& context) {
 }  // namespace
 
 LibraryOutputToLog::LibraryOutputToLog(std::string context) : context_(std::move(context)) {
-  if (!kCapture) return;
+  if (!LibraryOutputToLog::kCaptures) return;
   Capture& c = capture();
   std::lock_guard lock(c.mutex);
   if (c.depth++ > 0) return;
@@ -101,7 +99,7 @@ LibraryOutputToLog::LibraryOutputToLog(std::string context) : context_(std::move
 }
 
 LibraryOutputToLog::~LibraryOutputToLog() {
-  if (!kCapture) return;
+  if (!LibraryOutputToLog::kCaptures) return;
   Capture& c = capture();
   std::FILE* captured = nullptr;
   {
