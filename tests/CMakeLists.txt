@@ -12,7 +12,7 @@ function(toolsight_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main toolsight_warnings)
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest toolsight_test_main toolsight_warnings)
   target_compile_definitions(${T_NAME} PRIVATE
     TOOLSIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TOOLSIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT T_LABELS)

@@ -5,6 +5,7 @@
 
 #include "app/cli.hpp"
 #include "app/version.hpp"
+#include "core/process_memory.hpp"
 #include "engine/context.hpp"
 
 namespace {
@@ -20,6 +21,7 @@ void silenceLibraryLogs() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ts::configureHeap();
   silenceLibraryLogs();
   CLI::App app{"ToolSight: augmented-reality viewer for laparoscopic surgery, driven by tracked tools"};
   app.set_version_flag("--version", std::string("toolsight ") + ts::kVersion);

@@ -11,3 +11,6 @@ target_link_libraries(toolsight_testsupport
 # The board renderer generates the test suites' images (millions of samples per
 # frame); unoptimised it makes the Debug test run several times slower.
 set_source_files_properties(board_renderer.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
+# toolsight_test_main: the tests' main (GoogleTest under the product's heap policy).
+add_library(toolsight_test_main STATIC test_main.cpp)
+target_link_libraries(toolsight_test_main PUBLIC GTest::gtest PRIVATE toolsight_core toolsight_warnings)

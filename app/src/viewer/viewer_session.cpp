@@ -822,7 +822,7 @@ Status ViewerSession::Impl::runThreaded() {
 }
 
 Result<SessionSummary> ViewerSession::Impl::run() {
-  configureHeap();  // a long run: freed frames and volumes go back to the system (soak)
+  configureHeap(HeapPolicy::longRun());  // hours: freed frames and volumes go back to the system (soak)
   stats.reserve(config.frames > 0 ? static_cast<std::size_t>(config.frames)
                                   : SampleReservoir::kDefaultCapacity);
   {

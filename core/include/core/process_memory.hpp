@@ -1,21 +1,34 @@
 #pragma once
-// The process's heap policy for long runs (the viewer's 10-minute soak, issue 11 §4).
-// Images, DICOM volumes and video frames are large, short-lived buffers allocated
-// on one thread and freed on another; with glibc's default policy the threshold
-// above which a block is mapped on its own rises to the largest block ever
-// freed, after which such buffers are carved from the heaps and the freed space
-// stays resident between long-lived small blocks.
+// The process's heap policy. Frames, images and DICOM volumes are large,
+// short-lived buffers. glibc's default serves each such block with a mapping
+// of its own (above a threshold it raises as larger blocks are freed) and gives
+// the mapping back when the block is freed, so the next frame's buffer is
+// faulted in page by page again: on a virtual machine that is most of the
+// simulator's CPU time. The default policy serves them from the heap and keeps
+// them there, so a freed buffer is reused by the next frame (batch work: track,
+// sim, report, the tests). A run of hours (the viewer) takes longRun(): there
+// reuse across its threads fragments the heaps and resident memory grows
+// (docs/VIEWER.md, Long runs), so image-sized blocks are mapped on their own
+// and the free pages handed back periodically (releaseFreeHeapPages).
 #include <cstddef>
 
 namespace ts {
 
 struct HeapPolicy {
-  // Blocks of at least this size are mapped on their own and returned to the
-  // system when freed (fixing it also stops glibc from raising it).
-  std::size_t mapThresholdBytes = std::size_t{1} << 20;
+  // Blocks of at least this size are mapped on their own and unmapped when freed
+  // (fixing it also stops glibc from raising it). glibc's maximum, 32 MiB: every
+  // frame-sized block comes from the heap.
+  std::size_t mapThresholdBytes = std::size_t{32} << 20;
+  // Free space at a heap's top beyond this goes back to the system at once.
+  std::size_t trimThresholdBytes = std::size_t{1} << 30;
+
+  // Image-sized blocks (>= 1 MiB) mapped on their own and unmapped when freed,
+  // the heaps' top trimmed beyond glibc's default 128 KiB.
+  static HeapPolicy longRun() { return {std::size_t{1} << 20, std::size_t{128} << 10}; }
 };
 
-// Applies the policy (process-wide; the viewer calls it as it starts).
+// Applies the policy (process-wide; every main calls it as it starts, the
+// viewer's session again with longRun()).
 void configureHeap(const HeapPolicy& policy = {});
 
 // Returns the heaps' free pages to the system (glibc malloc_trim); takes a few
