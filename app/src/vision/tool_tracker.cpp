@@ -193,13 +193,14 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     // The evidence behind a measurement (TrackerConfig::minStrongFit).
     auto strong = [&](const MarkerMeasurement& m, const MarkerModelFit& fit, const Blob& blob) {
       if (fit.coverage < config_.minStrongFit || fit.explained < config_.minStrongFit) return false;
+      if (std::abs(m.stripWidthMm - spec.markerWidthMm) > config_.maxStrongStripWidthError * spec.markerWidthMm)
+        return false;
       return m.edgeSupport >= config_.minStrongEdgeSupport || !nearAnotherTool(blob, m.breadthPx);
     };
     // Search: the window around the prediction, then the full frame. Each candidate's
     // measurement is judged by the strip model projected at its pose (fitMarkerModel).
     std::optional<MarkerMeasurement> meas;
     MarkerModelFit measFit;
-    const Blob* measBlob = nullptr;
     bool measStrong = false;
     std::uint32_t doubt = 0;  // why candidates were refused: Glare, Partial, Occluded
     auto search = [&](cv::Rect window) {
@@ -255,7 +256,6 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         }
         meas = m;
         measFit = fit;
-        measBlob = cands[k];
         measStrong = isStrong;
         return;
       }
@@ -287,15 +287,6 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       tr.initialised = true;
       tr.rejects = 0;
     };
-    // Analysis by synthesis against the prediction: the strip projected at the predicted position
-    // (on the last measured axis) explains the blob. A measurement outside the gate is then no
-    // evidence of a jump: the blob is where the track says the marker is, and the measurement
-    // that disagrees has read a cut or hidden strip (a cut strip looks like a whole one further away).
-    auto predictionExplains = [&](const Blob& blob) {
-      if (!(tr.x(2) > 0) || tr.axis.squaredNorm() < 0.5) return false;
-      const MarkerModelFit at = fitMarkerModel(blob, tr.x.head<3>(), tr.axis, spec, camera_);
-      return at.tipInBlob && at.explained >= config_.minExplained;
-    };
     if (meas) {
       const Eigen::Vector3d z = meas->positionMm;
       const Eigen::Matrix3d R = supportedNoise(*meas, spec, camera_.fx, config_);
@@ -314,8 +305,6 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
           tr.rejects = 0;
           accepted = true;
-        } else if (predictionExplains(*measBlob)) {
-          doubt |= flagBit(TrackFlag::Occluded);
         } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
           restartAt(z, R);
           accepted = restarted = started = true;

@@ -80,6 +80,12 @@ struct TrackerConfig {
   // at once (hitsToAcquire waits only for the others). Another tool counts for nearToolMemoryFrames after its
   // last accepted measurement (a tool hidden by this one is not tracked, but still there).
   double minStrongFit = 0.9;
+  // Strip completeness: a strong measurement's strip width (MarkerMeasurement::stripWidthMm, the
+  // strip's extent along the axis at the measured depth and tilt) is within this fraction of the
+  // spec. The tilt solve makes it the spec's whenever some tilt can; a depth too far for the
+  // strip's width in pixels (a strip cut along its length looks like a whole one further away)
+  // leaves it wider.
+  double maxStrongStripWidthError = 0.05;
   double minStrongEdgeSupport = 0.15;
   double nearToolBreadths = 0.5;
   int nearToolMemoryFrames = 30;
