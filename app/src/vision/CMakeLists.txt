@@ -12,6 +12,7 @@ toolsight_app_module(NAME vision
     silhouette_edges.cpp
     shaft_direction.cpp
     tool_state.cpp
+    tool_occlusion.cpp
     tool_tracker.cpp
     tracking_thread.cpp
     jaw_spread.cpp

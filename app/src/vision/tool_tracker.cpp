@@ -9,6 +9,7 @@
 
 #include "app/vision/marker_measurement.hpp"
 #include "app/vision/marker_model_fit.hpp"
+#include "app/vision/tool_occlusion.hpp"
 
 namespace ts::vision {
 
@@ -190,10 +191,27 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
       }
       return false;
     };
+    // The least observed fraction of the measured shaft's outline against every other tool seen
+    // within nearToolMemoryFrames (TrackerConfig::minObservedOutline).
+    auto observedOutline = [&](const MarkerMeasurement& m) {
+      const ShaftExtent own{0, config_.observedShaftMm, config_.occluderStepMm};
+      const ShaftExtent others{config_.occluderTipMm, config_.occluderLengthMm, config_.occluderStepMm};
+      double fraction = 1;
+      for (std::size_t j = 0; j < tools_.size(); ++j) {
+        const Track& other = tracks_[j];
+        if (j == i || !other.seen || frameIndex - other.lastAcceptedFrame > config_.nearToolMemoryFrames)
+          continue;
+        fraction = std::min(
+            fraction, observedOutlineFraction(m.positionMm, m.axis, spec, own, states_[j], tools_[j], others,
+                                              config_.outlineMarginBreadths * m.breadthPx, camera_));
+      }
+      return fraction;
+    };
     // The evidence behind a measurement (TrackerConfig::minStrongFit).
     auto strong = [&](const MarkerMeasurement& m, const MarkerModelFit& fit, const Blob& blob) {
       if (fit.coverage < config_.minStrongFit || fit.explained < config_.minStrongFit) return false;
-      if (std::abs(m.stripWidthMm - spec.markerWidthMm) > config_.maxStrongStripWidthError * spec.markerWidthMm)
+      if (std::abs(m.stripWidthMm - spec.markerWidthMm) >
+          config_.maxStrongStripWidthError * spec.markerWidthMm)
         return false;
       return m.edgeSupport >= config_.minStrongEdgeSupport || !nearAnotherTool(blob, m.breadthPx);
     };
@@ -240,8 +258,9 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
         }
         // A nearer tool's shaft touching the blob may have cut it (its silhouettes then are not the
         // shaft's, and a cut strip looks like a whole one further away): such a measurement is taken
-        // only where it agrees with the live track's prediction. Tools before this one are seen
-        // in this frame's states, those after it in the last frame's.
+        // where it agrees with the live track's prediction, or starts a track when it is strong and
+        // its shaft's breadth is observed clear of the other tools (minObservedOutline). Tools before
+        // this one are seen in this frame's states, those after it in the last frame's.
         bool touched = false;
         for (std::size_t j = 0; j < tools_.size() && !touched; ++j) {
           if (j != i && tracks_[j].initialised) {
@@ -250,7 +269,10 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           }
         }
         const bool isStrong = strong(m, fit, *cands[k]);
-        if (touched && !(active && !config_.stills && agreesWithPrediction(m.positionMm))) {
+        const bool startsObserved = touched && !active && !config_.stills && isStrong &&
+                                    observedOutline(m) >= config_.minObservedOutline;
+        if (touched && !(active && !config_.stills && agreesWithPrediction(m.positionMm)) &&
+            !startsObserved) {
           doubt |= flagBit(TrackFlag::Occluded);
           continue;
         }

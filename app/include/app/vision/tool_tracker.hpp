@@ -89,6 +89,16 @@ struct TrackerConfig {
   double minStrongEdgeSupport = 0.15;
   double nearToolBreadths = 0.5;
   int nearToolMemoryFrames = 30;
+  // A blob touched by a nearer tool (touchedByNearerTool) may start a track only on a strong
+  // measurement whose shaft outline, over observedShaftMm behind its strip, is observed
+  // (observedOutlineFraction: both sides in the frame and more than outlineMarginBreadths marker
+  // breadths from a nearer tool's shaft image) on at least minObservedOutline of its length. A
+  // tool lying along the shaft, in front, hides one side of it all along: the breadth, hence the
+  // depth, is then read off the other tool's edge (a cut strip looks like a whole one further
+  // away); a tool crossing it leaves the outline clear beyond the crossing.
+  double observedShaftMm = 40;
+  double outlineMarginBreadths = 0.25;
+  double minObservedOutline = 0.5;
   // A (re)started track's velocity prior, standard deviation per axis: the tools' speed in use.
   // With a wider prior the second measurement of a track alone sets its position.
   double startSpeedMmPerS = 50;
