@@ -95,7 +95,7 @@ CrossingReport runQuick() {
 }
 
 // Not met by the tracker yet (docs/TRACKING.md "Crossings": 0 gross errors, 0 swaps on seeds 1-20,
-// 2 and 0 on 901-910, 1 gross on 901).
+// 3 and 0 on 901-910, 1 gross on 901).
 TEST_F(SimCrossings, DISABLED_NoTrustedPoseIsGrosslyWrongAndNoIdentitySwaps) {
   const CrossingReport r = runQuick();
   EXPECT_EQ(r.total.gross, 0);
@@ -104,7 +104,7 @@ TEST_F(SimCrossings, DISABLED_NoTrustedPoseIsGrosslyWrongAndNoIdentitySwaps) {
   EXPECT_GT(r.total.trusted, r.total.toolFrames / 2);  // no passing by reporting everything lost
 }
 
-// The share target, not met yet (87.9 % on seeds 1-20, 89.5 % on 901-910).
+// The share target, not met yet (87.1 % on seeds 1-20, 88.4 % on 901-910).
 TEST_F(SimCrossings, DISABLED_MostlyVisibleMarkersAreTrusted) {
   const CrossingReport r = runQuick();
   EXPECT_GE(r.total.trustedShare(), kTargetTrustedShare);
