@@ -13,7 +13,7 @@ namespace ts::gfx {
 namespace {
 std::atomic<std::uint32_t> g_totalValidationMessages{0};
 
-const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 std::string typeName(vk::PhysicalDeviceType t) {
   switch (t) {

@@ -408,12 +408,13 @@ void Renderer::record(FrameSlot& slot, const TargetImage& image, FrameContent& f
 
   // 2. Meshes: opaque with depth writes, then the sorted translucent triangles.
   MeshPush mp{};
-  const glm::mat4 P = projectionMatrix(camera_);
-  const float projA[4] = {P[0][0], P[2][0], P[1][1], P[2][1]}, projB[4] = {P[2][2], P[3][2], 0.0f, 0.0f};
+  const glm::mat4 proj = projectionMatrix(camera_);
+  const float projA[4] = {proj[0][0], proj[2][0], proj[1][1], proj[2][1]},
+              projB[4] = {proj[2][2], proj[3][2], 0.0f, 0.0f};
   std::memcpy(mp.projA, projA, sizeof(projA));
   std::memcpy(mp.projB, projB, sizeof(projB));
-  const auto& L = frame.lighting;
-  const float light[4] = {L.referenceMm, L.ambient, L.specular, L.shininess};
+  const auto& lighting = frame.lighting;
+  const float light[4] = {lighting.referenceMm, lighting.ambient, lighting.specular, lighting.shininess};
   std::memcpy(mp.light, light, sizeof(light));
   const auto stages = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
   bool boundOpaque = false;

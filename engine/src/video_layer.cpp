@@ -60,11 +60,12 @@ Status Renderer::uploadVideo(FrameSlot& slot, const cv::Mat& bgr, bool direct) {
 
 Status Renderer::setUndistortion(const Intrinsics& k) {
   if (k.width <= 0 || k.height <= 0) return makeError("undistortion: camera size must be positive");
-  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const cv::Matx33d cameraMatrix(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   cv::Mat dist(k.distortion, true);
   cv::Mat mapx, mapy;
   // Output pixel -> source pixel in the distorted video, same camera matrix.
-  cv::initUndistortRectifyMap(K, dist, cv::noArray(), K, cv::Size(k.width, k.height), CV_32FC1, mapx, mapy);
+  cv::initUndistortRectifyMap(cameraMatrix, dist, cv::noArray(), cameraMatrix, cv::Size(k.width, k.height),
+                              CV_32FC1, mapx, mapy);
   cv::Mat rg;
   cv::merge(std::vector<cv::Mat>{mapx, mapy}, rg);
   waitIdle();

@@ -13,7 +13,7 @@ Eigen::Vector3d toEigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
 std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, double squareThicknessMm,
                                   double liftMm) {
-  const double s = spec.square_mm;
+  const double s = spec.squareMm;
   const auto at = [&](double x, double y, double z) {
     return toEigen(pose.rotation * cv::Vec3d(x, y, z) + pose.translation);
   };
@@ -27,7 +27,7 @@ std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, 
     x0 = std::min<double>(x0, p.x), x1 = std::max<double>(x1, p.x);
     y0 = std::min<double>(y0, p.y), y1 = std::max<double>(y1, p.y);
   }
-  const double margin = spec.kind == PatternKind::Chessboard ? 2.0 * s : s + spec.dot_radius_fraction * s;
+  const double margin = spec.kind == PatternKind::Chessboard ? 2.0 * s : s + spec.dotRadiusFraction * s;
   std::vector<sim::Prop> props;
   sim::Prop plate;
   plate.shape = sim::Prop::Shape::Box;
@@ -58,7 +58,7 @@ std::vector<sim::Prop> boardProps(const BoardSpec& spec, const BoardPose& pose, 
     dot.shape = sim::Prop::Shape::Disc;
     dot.centre = at(p.x, p.y, -liftMm);
     dot.axis = normal;
-    dot.size = {2.0 * spec.dot_radius_fraction * s, 0.0, 0.0};
+    dot.size = {2.0 * spec.dotRadiusFraction * s, 0.0, 0.0};
     dot.rgb = black;
     props.push_back(dot);
   }

@@ -74,7 +74,7 @@ std::vector<BoardPose> coveragePoses(const BoardSpec& board, const camera::Camer
 
 BoardRenderOptions noisyOptions(std::uint32_t seed) {
   BoardRenderOptions o;
-  o.noise_sigma = 2.0;
+  o.noiseSigma = 2.0;
   o.seed = seed;
   return o;
 }

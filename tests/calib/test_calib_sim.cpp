@@ -45,7 +45,7 @@ class SimCalibration : public ts::testing::VulkanTest {
     std::vector<std::vector<cv::Point3f>> obj;
     std::vector<std::vector<cv::Point2f>> img;
     for (const auto& v : views.views()) {
-      const BoardPose& pose = poses[static_cast<std::size_t>(v.frame_index)];
+      const BoardPose& pose = poses[static_cast<std::size_t>(v.frameIndex)];
       std::vector<cv::Point2f> expected;
       cv::Vec3d rvec;
       cv::Rodrigues(cv::Matx33d(pose.rotation), rvec);
@@ -53,11 +53,11 @@ class SimCalibration : public ts::testing::VulkanTest {
                         cv::Matx33d(truth.fx, 0, truth.cx, 0, truth.fy, truth.cy, 0, 0, 1), truth.distortion,
                         expected);
       for (std::size_t k = 0; k < expected.size(); ++k) {
-        const double du = v.image_points[k].x - expected[k].x, dv = v.image_points[k].y - expected[k].y;
+        const double du = v.imagePoints[k].x - expected[k].x, dv = v.imagePoints[k].y - expected[k].y;
         su += du, sv += dv, ss += du * du + dv * dv, ++n;
       }
       obj.push_back(boardPoints(board));
-      img.push_back(v.image_points);
+      img.push_back(v.imagePoints);
     }
     std::printf("%s: detected - truth projection: mean (%+.4f, %+.4f) px, rms %.4f px over %zu points\n",
                 name, su / n, sv / n, std::sqrt(ss / n), n);
@@ -76,7 +76,7 @@ class SimCalibration : public ts::testing::VulkanTest {
                   sigma.at<double>(1), sigma.at<double>(2), sigma.at<double>(3));
     }
     OpenCvCalibrationOptions o;
-    o.detect_fov = false;
+    o.detectFov = false;
     auto model = calibrateOpenCv(views, o);
     ASSERT_TRUE(model.ok()) << model.message();
     std::printf(

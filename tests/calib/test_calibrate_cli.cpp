@@ -27,37 +27,38 @@ int lineCount(const std::string& s) {
 class CalibrateCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    images_ = new std::filesystem::path(testing::scratchDir("cli_images"));
+    g_images = new std::filesystem::path(testing::scratchDir("cli_images"));
     const auto board = testing::chessboard9x6();
     int i = 0;
     for (const auto& pose : testing::coveragePoses(board, truthCamera(), 1.0)) {
       char name[32];
       std::snprintf(name, sizeof name, "view%02d.png", i);
       cv::imwrite(
-          (*images_ / name).string(),
+          (*g_images / name).string(),
           truthRenderer().render(board, pose, testing::noisyOptions(static_cast<std::uint32_t>(60 + i))));
       ++i;
     }
-    cv::imwrite((*images_ / "zz_blank.png").string(), truthRenderer().renderWhite(testing::noisyOptions(99)));
+    cv::imwrite((*g_images / "zz_blank.png").string(),
+                truthRenderer().renderWhite(testing::noisyOptions(99)));
   }
   static void TearDownTestSuite() {
-    delete images_;
-    images_ = nullptr;
+    delete g_images;
+    g_images = nullptr;
   }
   static std::string image(int i) {
     char name[32];
     std::snprintf(name, sizeof name, "view%02d.png", i);
-    return "'" + (*images_ / name).string() + "'";
+    return "'" + (*g_images / name).string() + "'";
   }
-  static std::filesystem::path* images_;
+  static std::filesystem::path* g_images;
 };
-std::filesystem::path* CalibrateCli::images_ = nullptr;
+std::filesystem::path* CalibrateCli::g_images = nullptr;
 
 TEST_F(CalibrateCli, DirectoryOfChessboardImages) {
   const auto dir = testing::scratchDir("cli_ok");
   const auto cam = dir / "cam.yml";
   const CliRun r = runToolsight(dir, "calibrate --pattern chessboard --board 9x6 --square 10 --out '" +
-                                         cam.string() + "' '" + images_->string() + "'");
+                                         cam.string() + "' '" + g_images->string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("zz_blank.png: chessboard 9x6 not found, skipped"), std::string::npos) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
@@ -83,7 +84,7 @@ TEST_F(CalibrateCli, VideoFile) {
     ASSERT_TRUE(writer.isOpened());
     for (int i = 0; i < 12; ++i) {
       const cv::Mat frame = cv::imread(
-          (*images_ / ("view" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png")).string(),
+          (*g_images / ("view" + std::string(i < 10 ? "0" : "") + std::to_string(i) + ".png")).string(),
           cv::IMREAD_COLOR);
       ASSERT_FALSE(frame.empty());
       writer.write(frame);
@@ -112,7 +113,7 @@ TEST_F(CalibrateCli, FewerThanFiveViewsFailsAndWritesNothing) {
   std::ofstream(cam) << "previous calibration";
   const CliRun r = runToolsight(dir, "calibrate --pattern chessboard --board 9x6 --square 10 --out '" +
                                          cam.string() + "' " + image(0) + " " + image(1) + " " + image(2) +
-                                         " " + image(3) + " '" + (*images_ / "zz_blank.png").string() + "'");
+                                         " " + image(3) + " '" + (*g_images / "zz_blank.png").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: only 4 of 5 images show the chessboard 9x6; calibration needs at least 5\n"),
             std::string::npos)
@@ -129,7 +130,7 @@ TEST_F(CalibrateCli, ImagesOfDifferentSizesFail) {
                             "' " + image(0) + " '" + (dir / "small.png").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "error: " + (dir / "small.png").string() + ": image is 320x240 but " +
-                       (*images_ / "view00.png").string() + " is 640x480 (all images must have one size)\n");
+                       (*g_images / "view00.png").string() + " is 640x480 (all images must have one size)\n");
   EXPECT_FALSE(std::filesystem::exists(cam));
 }
 

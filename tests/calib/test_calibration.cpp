@@ -19,7 +19,7 @@ CalibrationViews renderViews(const BoardSpec& board, double depthScale, const Bo
   const auto poses = testing::coveragePoses(board, truthCamera(), depthScale);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     BoardRenderOptions o = base;
-    o.noise_sigma = 2.0;
+    o.noiseSigma = 2.0;
     o.seed = static_cast<std::uint32_t>(100 + i);
     const cv::Mat img = truthRenderer().render(board, poses[i], o);
     EXPECT_TRUE(views.add("view" + std::to_string(i) + ".png", img).ok());

@@ -59,10 +59,10 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
             << m.cy << ") error (" << m.cx - t.cx << ", " << m.cy - t.cy << ") px, rms " << m.rms.value_or(-1)
             << " px\n";
   for (const auto& row : thesis->table)
-    std::cout << "  z " << row.depth_mm << " mm: " << row.spacing_px << " px per " << row.spacing_mm
-              << " mm, " << row.mm_per_px << " mm/px (truth on axis " << row.depth_mm / t.fx << "), f "
-              << row.focal_px << '\n';
-  EXPECT_TRUE(thesis->centre_from_fov);
+    std::cout << "  z " << row.depthMm << " mm: " << row.spacingPx << " px per " << row.spacingMm << " mm, "
+              << row.mmPerPx << " mm/px (truth on axis " << row.depthMm / t.fx << "), f " << row.focalPx
+              << '\n';
+  EXPECT_TRUE(thesis->centreFromFov);
   // The centre is the disc's centre: as good as the FOV detection.
   EXPECT_NEAR(m.cx, t.cx, 1.0);
   EXPECT_NEAR(m.cy, t.cy, 1.0);
@@ -73,7 +73,7 @@ TEST(ThesisCalibration, ComparedWithTruthAndOpenCv) {
   // No distortion model: its reprojection error is far above OpenCV's.
   ASSERT_EQ(thesis->table.size(), 8U);
   for (const auto& row : thesis->table)
-    EXPECT_NEAR(row.mm_per_px, row.depth_mm / t.fx, 0.03 * row.depth_mm / t.fx);
+    EXPECT_NEAR(row.mmPerPx, row.depthMm / t.fx, 0.03 * row.depthMm / t.fx);
 
   auto cvModel = calibrateOpenCv(d.views);
   ASSERT_TRUE(cvModel.ok()) << cvModel.message();

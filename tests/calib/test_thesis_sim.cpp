@@ -35,7 +35,7 @@ BoardSpec thesisGrid() { return {PatternKind::Circles, 6, 4, 5.0, 0.3}; }
 double methodFocal(const BoardSpec& grid, const BoardPose& pose, const camera::CameraModel& cam,
                    cv::Point2d centre, double z) {
   const auto object = testing::liftedBoardPoints(grid);
-  const double r = grid.dot_radius_fraction * grid.square_mm;
+  const double r = grid.dotRadiusFraction * grid.squareMm;
   cv::Vec3d rvec;
   cv::Rodrigues(cv::Matx33d(pose.rotation), rvec);
   const cv::Matx33d k(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
@@ -121,13 +121,13 @@ TEST_F(SimThesisCalibration, ComparedWithTruthAndOpenCvAndTheCli) {
   double meanPredicted = 0;
   for (std::size_t i = 0; i < 8; ++i) {
     const DepthScale& row = thesis->table[i];
-    std::printf("%8.0f  %10.3f  %9.5f  %15.5f  %8.2f  %22.2f  %+7.3f\n", row.depth_mm, row.spacing_px,
-                row.mm_per_px, row.depth_mm / truth.fx, row.focal_px, predicted[i],
-                100 * (row.focal_px - predicted[i]) / predicted[i]);
+    std::printf("%8.0f  %10.3f  %9.5f  %15.5f  %8.2f  %22.2f  %+7.3f\n", row.depthMm, row.spacingPx,
+                row.mmPerPx, row.depthMm / truth.fx, row.focalPx, predicted[i],
+                100 * (row.focalPx - predicted[i]) / predicted[i]);
     meanPredicted += predicted[i] / 8;
     // Detection: each dot centre to ~0.05 px here (noise 2, supersampled edges), so a
     // spacing to 0.1 px; that over the spacing is the bound on this depth's f.
-    EXPECT_NEAR(row.focal_px, predicted[i], predicted[i] * 0.1 / row.spacing_px) << row.view;
+    EXPECT_NEAR(row.focalPx, predicted[i], predicted[i] * 0.1 / row.spacingPx) << row.view;
   }
   std::printf("            fx        fy        cx        cy      k1      rms_px\n");
   std::printf("truth   %8.2f  %8.2f  %8.2f  %8.2f  %+.4f\n", truth.fx, truth.fy, truth.cx, truth.cy,
@@ -141,13 +141,13 @@ TEST_F(SimThesisCalibration, ComparedWithTruthAndOpenCvAndTheCli) {
 
   // Centre: the white shot's disc, centred on the principal point; its detection
   // (an edge fit over ~1800 px of circle) is far better than the 1 px.
-  EXPECT_TRUE(thesis->centre_from_fov);
+  EXPECT_TRUE(thesis->centreFromFov);
   EXPECT_NEAR(m.cx, truth.cx, 1.0);
   EXPECT_NEAR(m.cy, truth.cy, 1.0);
   // f: the method's own bias (barrel distortion shrinks the central spacings,
   // the tilt foreshortens them) plus the detection budget averaged over the depths.
   double budget = 0;
-  for (const auto& row : thesis->table) budget += meanPredicted * 0.1 / row.spacing_px / 8;
+  for (const auto& row : thesis->table) budget += meanPredicted * 0.1 / row.spacingPx / 8;
   EXPECT_NEAR(m.fx, meanPredicted, budget);
   EXPECT_EQ(m.fx, m.fy);
   // Without a distortion model its reprojection error is above OpenCV's.

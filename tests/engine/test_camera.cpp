@@ -28,8 +28,8 @@ TEST(Camera, ProjectionMatchesOpenCVProjectPoints) {
   std::vector<cv::Point3d> pts;
   for (int i = 0; i < 500; ++i) pts.emplace_back(xy(rng), xy(rng), z(rng));
   std::vector<cv::Point2d> cvPx;
-  const cv::Matx33d K(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
-  cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, cv::noArray(), cvPx);
+  const cv::Matx33d cameraMatrix(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cameraMatrix, cv::noArray(), cvPx);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const glm::dvec3 p(pts[i].x, pts[i].y, pts[i].z);
     const glm::dvec2 a = pixelThroughClip(k, p);
@@ -45,9 +45,9 @@ TEST(Camera, DepthRangeIsNearToFar) {
   Intrinsics k;
   k.nearMm = 1.0;
   k.farMm = 2000.0;
-  const glm::dmat4 P(ts::gfx::projectionMatrix(k));
+  const glm::dmat4 proj(ts::gfx::projectionMatrix(k));
   auto depth = [&](double z) {
-    const glm::dvec4 c = P * glm::dvec4(0, 0, z, 1);
+    const glm::dvec4 c = proj * glm::dvec4(0, 0, z, 1);
     return c.z / c.w;
   };
   EXPECT_NEAR(depth(1.0), 0.0, 1e-6);

@@ -17,9 +17,9 @@ Result<GoldenTolerance> readTolerance(const fs::path& file) {
   nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
   if (j.is_discarded() || !j.is_object()) return makeError(file.string() + ": expected a JSON object");
   GoldenTolerance t;
-  for (auto [key, field] : {std::pair{"max_abs_diff", &t.max_abs_diff},
-                            std::pair{"max_failing_fraction", &t.max_failing_fraction},
-                            std::pair{"fail_threshold", &t.fail_threshold}}) {
+  for (auto [key, field] :
+       {std::pair{"max_abs_diff", &t.maxAbsDiff}, std::pair{"max_failing_fraction", &t.maxFailingFraction},
+        std::pair{"fail_threshold", &t.failThreshold}}) {
     auto it = j.find(key);
     if (it == j.end()) return makeError(file.string() + ": /" + key + ": required key is missing");
     if (!it->is_number()) return makeError(file.string() + ": /" + key + ": expected a number");
@@ -27,7 +27,7 @@ Result<GoldenTolerance> readTolerance(const fs::path& file) {
     if (*field < 0 || *field > 1)
       return makeError(file.string() + ": /" + key + ": expected a value in [0, 1]");
   }
-  if (t.fail_threshold > t.max_abs_diff)
+  if (t.failThreshold > t.maxAbsDiff)
     return makeError(file.string() +
                      ": /fail_threshold: larger than max_abs_diff, so it would never count a pixel");
   return t;
@@ -54,20 +54,19 @@ GoldenVerdict compareToReference(const OIIO::ImageBuf& actual, const OIIO::Image
     return {false, s.str()};
   }
   // warnThreshold = failThreshold: warnings add nothing to the verdict.
-  const auto c = OIIO::ImageBufAlgo::compare(actual, reference, static_cast<float>(tolerance.fail_threshold),
-                                             static_cast<float>(tolerance.fail_threshold));
+  const auto c = OIIO::ImageBufAlgo::compare(actual, reference, static_cast<float>(tolerance.failThreshold),
+                                             static_cast<float>(tolerance.failThreshold));
   // OIIO 2.4 also raises `error` whenever any value fails the threshold (nfail > 0): that is
   // judged below against max_failing_fraction; only an error without failing values is one.
   if (c.error && c.nfail == 0)
     return {false, "ImageBufAlgo::compare failed: " + actual.geterror() + reference.geterror()};
   const double pixels = static_cast<double>(a.width) * a.height;
   const double failingFraction = static_cast<double>(c.nfail) / pixels;
-  const bool passed =
-      c.maxerror <= tolerance.max_abs_diff && failingFraction <= tolerance.max_failing_fraction;
-  s << "max abs diff " << c.maxerror << " (limit " << tolerance.max_abs_diff << ") at pixel (" << c.maxx
-    << ", " << c.maxy << ") channel " << c.maxc << "; " << c.nfail << " pixels differ by more than "
-    << tolerance.fail_threshold << " = fraction " << failingFraction << " (limit "
-    << tolerance.max_failing_fraction << "); mean error " << c.meanerror;
+  const bool passed = c.maxerror <= tolerance.maxAbsDiff && failingFraction <= tolerance.maxFailingFraction;
+  s << "max abs diff " << c.maxerror << " (limit " << tolerance.maxAbsDiff << ") at pixel (" << c.maxx << ", "
+    << c.maxy << ") channel " << c.maxc << "; " << c.nfail << " pixels differ by more than "
+    << tolerance.failThreshold << " = fraction " << failingFraction << " (limit "
+    << tolerance.maxFailingFraction << "); mean error " << c.meanerror;
   return {passed, s.str()};
 }
 

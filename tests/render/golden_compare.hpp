@@ -17,9 +17,9 @@ namespace ts::testing {
 
 // All values in OIIO's 0..1 units (1/255 = one 8-bit level).
 struct GoldenTolerance {
-  double max_abs_diff = 0;          // no channel of any pixel may differ by more
-  double max_failing_fraction = 0;  // of all pixels, at most this share may fail
-  double fail_threshold = 0;        // a pixel fails when a channel differs by more
+  double maxAbsDiff = 0;          // no channel of any pixel may differ by more
+  double maxFailingFraction = 0;  // of all pixels, at most this share may fail
+  double failThreshold = 0;       // a pixel fails when a channel differs by more
 };
 
 // Reads {"max_abs_diff": .., "max_failing_fraction": .., "fail_threshold": ..};

@@ -158,8 +158,8 @@ TEST_F(GoldenCompareCanFail, OneWrongTenByTenBlockFailsAndLeavesActualAndDiffIma
 
 TEST_F(GoldenCompareCanFail, SmallShiftOfEveryPixelFailsOnTheFailingFraction) {
   // +3 levels everywhere: under max_abs_diff, but every pixel over fail_threshold.
-  ASSERT_LT(tolerance_.fail_threshold, 3.0 / 255.0);
-  ASSERT_GE(tolerance_.max_abs_diff, 3.0 / 255.0);
+  ASSERT_LT(tolerance_.failThreshold, 3.0 / 255.0);
+  ASSERT_GE(tolerance_.maxAbsDiff, 3.0 / 255.0);
   cv::Mat shifted;
   cv::add(frame_, cv::Scalar::all(3), shifted);
   const auto r = ts::testing::matchesGolden(shifted, kGolden, kProbe, dir_);

@@ -31,34 +31,34 @@ class SceneParse : public ::testing::Test {
   // parallel, and a shared folder removed by one while another writes into it
   // failed this SetUpTestSuite, which ctest reported as "Skipped".
   static void SetUpTestSuite() {
-    dir_ = fs::path(TOOLSIGHT_BINARY_DIR) / ("test_scene_files_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "sub");
-    fs::create_directories(dir_ / "folder.png");
+    g_dir = fs::path(TOOLSIGHT_BINARY_DIR) / ("test_scene_files_" + std::to_string(::getpid()));
+    fs::remove_all(g_dir);
+    fs::create_directories(g_dir / "sub");
+    fs::create_directories(g_dir / "folder.png");
     cv::Mat img(4, 6, CV_8UC3, cv::Scalar(10, 20, 30));
-    ASSERT_TRUE(cv::imwrite((dir_ / "tissue.png").string(), img));
-    std::ofstream(dir_ / "notes.txt") << "not an image\n";
+    ASSERT_TRUE(cv::imwrite((g_dir / "tissue.png").string(), img));
+    std::ofstream(g_dir / "notes.txt") << "not an image\n";
   }
   static void TearDownTestSuite() {
     std::error_code ec;
-    fs::remove_all(dir_, ec);
+    fs::remove_all(g_dir, ec);
   }
 
   static Scene parsed(const std::string& text) {
-    auto r = parseScene(text, "scene.json", dir_);
+    auto r = parseScene(text, "scene.json", g_dir);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.message());
     return r.ok() ? r.value() : Scene{};
   }
 
   // The error message; every one must be a single line.
   static std::string errorOf(const std::string& text) {
-    auto r = parseScene(text, "scene.json", dir_);
+    auto r = parseScene(text, "scene.json", g_dir);
     if (r.ok()) return "<parsed without error>";
     EXPECT_EQ(r.message().find('\n'), std::string::npos) << r.message();
     return r.message();
   }
 
-  static inline fs::path dir_;
+  static inline fs::path g_dir;
 };
 
 TEST_F(SceneParse, IssueExampleParsesToItsValues) {
@@ -82,7 +82,7 @@ TEST_F(SceneParse, IssueExampleParsesToItsValues) {
   EXPECT_EQ(s.camera.cx, 319.5);
   EXPECT_EQ(s.camera.cy, 239.5);
   ASSERT_TRUE(s.background.image.has_value());
-  EXPECT_EQ(*s.background.image, (dir_ / "tissue.png").lexically_normal());
+  EXPECT_EQ(*s.background.image, (g_dir / "tissue.png").lexically_normal());
   EXPECT_FALSE(s.background.undistort);
   ASSERT_EQ(s.layers.size(), 5u);
 
@@ -208,7 +208,7 @@ TEST_F(SceneParse, EveryLayerKindAndOption) {
   EXPECT_EQ(s.camera.nearMm, 5.0);
   EXPECT_EQ(s.camera.farMm, 500.0);
   EXPECT_EQ(s.camera.distortion, (std::vector<double>{-0.1, 0.01, 0.001, -0.002, 0.0005}));
-  EXPECT_EQ(*s.background.image, (dir_ / "tissue.png").lexically_normal());
+  EXPECT_EQ(*s.background.image, (g_dir / "tissue.png").lexically_normal());
   EXPECT_TRUE(s.background.undistort);
   ASSERT_EQ(s.layers.size(), 8u);
 
@@ -537,14 +537,14 @@ TEST_F(SceneParse, TextErrors) {
 }
 
 TEST_F(SceneParse, LoadSceneResolvesImagesAgainstTheFilesFolder) {
-  const fs::path file = dir_ / "sub" / "scene.json";
+  const fs::path file = g_dir / "sub" / "scene.json";
   std::ofstream(file) << "{" << kCamera << R"(, "background": {"image": "../tissue.png"}, "layers": []})";
   auto r = loadScene(file);
   ASSERT_TRUE(r.ok()) << r.message();
-  EXPECT_EQ(*r->background.image, (dir_ / "tissue.png").lexically_normal());
+  EXPECT_EQ(*r->background.image, (g_dir / "tissue.png").lexically_normal());
   EXPECT_TRUE(fs::exists(*r->background.image));
 
-  const fs::path bad = dir_ / "sub" / "bad.json";
+  const fs::path bad = g_dir / "sub" / "bad.json";
   std::ofstream(bad) << "{" << kCamera << R"(, "background": {"image": "tissue.png"}, "layers": []})";
   auto e = loadScene(bad);
   ASSERT_FALSE(e.ok());
@@ -552,7 +552,7 @@ TEST_F(SceneParse, LoadSceneResolvesImagesAgainstTheFilesFolder) {
 }
 
 TEST_F(SceneParse, AbsoluteImagePathIsKept) {
-  const fs::path image = fs::absolute(dir_ / "tissue.png").lexically_normal();
+  const fs::path image = fs::absolute(g_dir / "tissue.png").lexically_normal();
   const nlohmann::json path = image.string();
   const Scene s =
       parsed("{" + kCamera + R"(, "background": {"image": )" + path.dump() + R"(}, "layers": []})");
@@ -560,13 +560,13 @@ TEST_F(SceneParse, AbsoluteImagePathIsKept) {
 }
 
 TEST_F(SceneParse, LoadSceneMissingFile) {
-  const fs::path file = dir_ / "nope.json";
+  const fs::path file = g_dir / "nope.json";
   auto r = loadScene(file);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.message(), file.string() + ": cannot read scene file");
-  auto d = loadScene(dir_);
+  auto d = loadScene(g_dir);
   ASSERT_FALSE(d.ok());
-  EXPECT_EQ(d.message(), dir_.string() + ": is a directory, expected a scene file");
+  EXPECT_EQ(d.message(), g_dir.string() + ": is a directory, expected a scene file");
 }
 
 // The committed scenes: every golden scene parses, every bad one fails with

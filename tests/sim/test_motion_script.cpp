@@ -14,7 +14,7 @@
 namespace ts::sim {
 namespace {
 
-const char* kExample = R"(
+constexpr const char* kExample = R"(
 duration_s = 6.0
 fps = 30
 width = 640
@@ -147,7 +147,7 @@ TEST(MotionScript, LinearInterpolationHeldOutside) {
   EXPECT_TRUE(poseAt(t, 1.5).switches[0]);
 }
 
-const char* kProps = R"(
+constexpr const char* kProps = R"(
 [[prop]]
 shape = "box"
 centre = [0.0, 0.0, 120.0]

@@ -83,11 +83,11 @@ double hitTool(const AnalyticTool& t, const V3& ray, V3& normal, double& axial) 
   // Cylinder: |(s·ray - p) - a((s·ray - p)·a)| = r.
   const V3 d = ray - a * ray.dot(a);
   const V3 m = -p - a * (-p).dot(a);
-  const double A = d.squaredNorm(), B = 2 * d.dot(m), C = m.squaredNorm() - r * r;
-  const double disc = B * B - 4 * A * C;
+  const double qa = d.squaredNorm(), qb = 2 * d.dot(m), qc = m.squaredNorm() - r * r;
+  const double disc = qb * qb - 4 * qa * qc;
   double best = -1;
-  if (disc >= 0 && A > 1e-12) {
-    const double s = (-B - std::sqrt(disc)) / (2 * A);
+  if (disc >= 0 && qa > 1e-12) {
+    const double s = (-qb - std::sqrt(disc)) / (2 * qa);
     if (s > 0) {
       const V3 q = ray * s;
       const double ta = (q - p).dot(a);

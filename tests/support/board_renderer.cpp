@@ -76,7 +76,7 @@ cv::Point2d sampleOffset(int a, int b, int ss) {
 
 // Pattern reflectance at board point (x, y) mm: 0 black, 1 white.
 double shade(const BoardSpec& b, double x, double y) {
-  const double s = b.square_mm;
+  const double s = b.squareMm;
   switch (b.kind) {
     case PatternKind::Chessboard: {
       // cols x rows inner corners → (cols+1) x (rows+1) squares from (-s, -s); top-left square black.
@@ -87,7 +87,7 @@ double shade(const BoardSpec& b, double x, double y) {
     }
     case PatternKind::Circles:
     case PatternKind::AsymmetricCircles: {
-      const double r = b.dot_radius_fraction * s;
+      const double r = b.dotRadiusFraction * s;
       const auto i = static_cast<long>(std::lround(y / s));
       if (i < 0 || i >= b.rows) return 1.0;
       const double offset = b.kind == PatternKind::AsymmetricCircles ? static_cast<double>(i % 2) : 0.0;
@@ -205,7 +205,7 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
               const double dx = u + offsets[static_cast<std::size_t>(a * ss + b)].x - o.fov->cx;
               const double dy = v + offsets[static_cast<std::size_t>(a * ss + b)].y - o.fov->cy;
               if (dx * dx + dy * dy > o.fov->radius * o.fov->radius) {
-                sum += o.fov_outside;
+                sum += o.fovOutside;
                 continue;
               }
             }
@@ -234,10 +234,10 @@ cv::Mat BoardRenderer::render(const BoardSpec& board, const BoardPose& pose,
       }
     }
   });
-  if (o.noise_sigma > 0.0) {
+  if (o.noiseSigma > 0.0) {
     cv::Mat1f noise(h, w);
     cv::RNG rng(o.seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, o.noise_sigma);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, o.noiseSigma);
     img += noise;
   }
   cv::Mat out;

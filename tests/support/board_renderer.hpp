@@ -32,11 +32,11 @@ struct BoardRenderOptions {
   double background = 0.0;  // grey level where a ray misses the plane
   // Dark outside this circle (the scope's field of view); edge anti-aliased.
   std::optional<camera::FovCircle> fov;
-  double fov_outside = 8.0;  // grey level outside the field of view
+  double fovOutside = 8.0;  // grey level outside the field of view
   // Radial fall-off: gain 1 - vignetting * (r / r_ref)^2, r from the FOV centre
   // (or the principal point), r_ref the FOV radius (or half the image diagonal).
   double vignetting = 0.0;
-  double noise_sigma = 0.0;  // Gaussian sensor noise, grey levels
+  double noiseSigma = 0.0;  // Gaussian sensor noise, grey levels
   std::uint32_t seed = 1;
   bool bgr = false;  // CV_8UC3 (grey replicated) instead of CV_8UC1
 };

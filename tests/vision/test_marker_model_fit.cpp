@@ -26,10 +26,10 @@ Blob castStrip(const camera::CameraModel& cam, const Eigen::Vector3d& centre, co
       const Eigen::Vector3d d = cam.ray({x, y});
       // |(t d - c) x a|^2 = r^2, solved for the nearer t.
       const Eigen::Vector3d dp = d - d.dot(a) * a, cp = -centre + centre.dot(a) * a;
-      const double A = dp.squaredNorm(), B = 2 * dp.dot(cp), C = cp.squaredNorm() - r * r;
-      const double disc = B * B - 4 * A * C;
-      if (disc < 0 || A < 1e-12) continue;
-      const double t = (-B - std::sqrt(disc)) / (2 * A);
+      const double qa = dp.squaredNorm(), qb = 2 * dp.dot(cp), qc = cp.squaredNorm() - r * r;
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc < 0 || qa < 1e-12) continue;
+      const double t = (-qb - std::sqrt(disc)) / (2 * qa);
       if (t <= 0 || std::abs((t * d - centre).dot(a)) > hw || !keep(x, y)) continue;
       blob.pixels.emplace_back(x, y);
     }

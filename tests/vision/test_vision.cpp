@@ -14,7 +14,7 @@ namespace tv = ts::vision;
 
 namespace {
 
-const char* kGood = R"(
+constexpr const char* kGood = R"(
 [[tool]]
 name = "grasper"
 role = "grasper"

@@ -45,7 +45,7 @@ Result<cv::Size> parseBoardSize(std::string_view text) {
 std::vector<cv::Point3f> boardPoints(const BoardSpec& board) {
   std::vector<cv::Point3f> points;
   points.reserve(static_cast<std::size_t>(board.cols * board.rows));
-  const auto s = static_cast<float>(board.square_mm);
+  const auto s = static_cast<float>(board.squareMm);
   for (int i = 0; i < board.rows; ++i) {
     for (int j = 0; j < board.cols; ++j) {
       const float x = board.kind == PatternKind::AsymmetricCircles ? static_cast<float>(2 * j + i % 2) * s
@@ -57,7 +57,7 @@ std::vector<cv::Point3f> boardPoints(const BoardSpec& board) {
 }
 
 double rowPitchMm(const BoardSpec& board) {
-  return board.kind == PatternKind::AsymmetricCircles ? 2.0 * board.square_mm : board.square_mm;
+  return board.kind == PatternKind::AsymmetricCircles ? 2.0 * board.squareMm : board.squareMm;
 }
 
 }  // namespace ts::calib

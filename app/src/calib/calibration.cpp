@@ -126,7 +126,7 @@ Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views,
   std::vector<std::vector<cv::Point3f>> objectPoints(static_cast<std::size_t>(n), object);
   std::vector<std::vector<cv::Point2f>> imagePoints;
   imagePoints.reserve(static_cast<std::size_t>(n));
-  for (const auto& v : views.views()) imagePoints.push_back(v.image_points);
+  for (const auto& v : views.views()) imagePoints.push_back(v.imagePoints);
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
   cv::Mat dist;
   std::vector<cv::Mat> rvecs;
@@ -144,7 +144,7 @@ Result<camera::CameraModel> calibrateOpenCv(const CalibrationViews& views,
   if (!model) return makeError("calibrateCamera gave an invalid camera: " + model.message());
   model->rms = rms;
   model->views = n;
-  if (options.detect_fov) model->fov = detectFovCircle(views.meanImage());
+  if (options.detectFov) model->fov = detectFovCircle(views.meanImage());
   return model;
 }
 
@@ -155,14 +155,14 @@ double reprojectionRms(const CalibrationViews& views, const camera::CameraModel&
   for (const auto& v : views.views()) {
     cv::Vec3d rvec;
     cv::Vec3d tvec;
-    if (!cv::solvePnP(object, v.image_points, camera::cameraMatrix(model),
+    if (!cv::solvePnP(object, v.imagePoints, camera::cameraMatrix(model),
                       camera::distortionCoefficients(model), rvec, tvec))
       continue;
     std::vector<cv::Point2f> proj;
     cv::projectPoints(object, rvec, tvec, camera::cameraMatrix(model), camera::distortionCoefficients(model),
                       proj);
     for (std::size_t i = 0; i < proj.size(); ++i) {
-      const cv::Point2f d = proj[i] - v.image_points[i];
+      const cv::Point2f d = proj[i] - v.imagePoints[i];
       sum += static_cast<double>(d.dot(d));
       ++count;
     }

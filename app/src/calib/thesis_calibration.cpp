@@ -9,9 +9,9 @@ namespace ts::calib {
 namespace {
 
 struct Pair {
-  double dist_to_centre;
-  double spacing_px;
-  double spacing_mm;
+  double distToCentre;
+  double spacingPx;
+  double spacingMm;
 };
 
 }  // namespace
@@ -43,7 +43,7 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
   cv::Point2d centre{(size.width - 1) / 2.0, (size.height - 1) / 2.0};
   if (fov) {
     centre = cv::Point2d(fov->cx, fov->cy);
-    out.centre_from_fov = true;
+    out.centreFromFov = true;
   }
 
   const auto object = boardPoints(board);
@@ -51,9 +51,9 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
   for (const auto& v : views.views()) {
     std::vector<Pair> pairs;
     const auto consider = [&](std::size_t a, std::size_t b) {
-      const cv::Point2f mid = 0.5F * (v.image_points[a] + v.image_points[b]);
+      const cv::Point2f mid = 0.5F * (v.imagePoints[a] + v.imagePoints[b]);
       pairs.push_back({std::hypot(mid.x - centre.x, mid.y - centre.y),
-                       cv::norm(v.image_points[a] - v.image_points[b]),
+                       cv::norm(v.imagePoints[a] - v.imagePoints[b]),
                        static_cast<double>(cv::norm(object[a] - object[b]))});
     };
     for (int i = 0; i < board.rows; ++i) {
@@ -64,22 +64,22 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
       }
     }
     std::sort(pairs.begin(), pairs.end(),
-              [](const Pair& x, const Pair& y) { return x.dist_to_centre < y.dist_to_centre; });
+              [](const Pair& x, const Pair& y) { return x.distToCentre < y.distToCentre; });
     const std::size_t use = std::min<std::size_t>(4, pairs.size());
     double px = 0.0;
     double mm = 0.0;
     for (std::size_t k = 0; k < use; ++k) {
-      px += pairs[k].spacing_px / static_cast<double>(use);
-      mm += pairs[k].spacing_mm / static_cast<double>(use);
+      px += pairs[k].spacingPx / static_cast<double>(use);
+      mm += pairs[k].spacingMm / static_cast<double>(use);
     }
-    const double z = depthsMm[static_cast<std::size_t>(v.frame_index)];
+    const double z = depthsMm[static_cast<std::size_t>(v.frameIndex)];
     out.table.push_back(DepthScale{v.name, z, px, mm, mm / px, px * z / mm});
   }
   std::sort(out.table.begin(), out.table.end(),
-            [](const DepthScale& a, const DepthScale& b) { return a.depth_mm < b.depth_mm; });
+            [](const DepthScale& a, const DepthScale& b) { return a.depthMm < b.depthMm; });
 
   double f = 0.0;
-  for (const auto& row : out.table) f += row.focal_px / static_cast<double>(out.table.size());
+  for (const auto& row : out.table) f += row.focalPx / static_cast<double>(out.table.size());
   out.model.width = size.width;
   out.model.height = size.height;
   out.model.fx = f;
@@ -95,14 +95,14 @@ Result<ThesisCalibration> calibrateThesis(const CalibrationViews& views, const s
 
 double mmPerPixelAt(const std::vector<DepthScale>& table, double depthMm) {
   if (table.empty()) return 0.0;
-  if (table.size() == 1) return table.front().mm_per_px * depthMm / table.front().depth_mm;
+  if (table.size() == 1) return table.front().mmPerPx * depthMm / table.front().depthMm;
   std::size_t hi = 1;
-  while (hi + 1 < table.size() && table[hi].depth_mm < depthMm) ++hi;
+  while (hi + 1 < table.size() && table[hi].depthMm < depthMm) ++hi;
   const auto& a = table[hi - 1];
   const auto& b = table[hi];
-  if (b.depth_mm == a.depth_mm) return a.mm_per_px;
-  const double t = (depthMm - a.depth_mm) / (b.depth_mm - a.depth_mm);
-  return a.mm_per_px + t * (b.mm_per_px - a.mm_per_px);
+  if (b.depthMm == a.depthMm) return a.mmPerPx;
+  const double t = (depthMm - a.depthMm) / (b.depthMm - a.depthMm);
+  return a.mmPerPx + t * (b.mmPerPx - a.mmPerPx);
 }
 
 }  // namespace ts::calib

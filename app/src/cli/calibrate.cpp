@@ -22,13 +22,13 @@ namespace {
 struct CalibrateArgs {
   std::string pattern = "chessboard";
   std::string board = "9x6";
-  double square_mm = 0.0;
+  double squareMm = 0.0;
   std::string method = "opencv";
   std::string out;
   std::string depths;  // comma-separated mm, one per image
   std::string white;   // thesis: white-background shot for the image centre
   int every = 1;
-  bool fix_k3 = false;
+  bool fixK3 = false;
   std::vector<std::string> inputs;
 };
 
@@ -83,24 +83,24 @@ int runThesis(const calib::CalibrationViews& views, const std::vector<double>& d
     std::vector<double> depth;
     std::vector<double> mmPerPx;
     for (const auto& row : table) {
-      depth.push_back(row.depth_mm);
-      mmPerPx.push_back(row.mm_per_px);
+      depth.push_back(row.depthMm);
+      mmPerPx.push_back(row.mmPerPx);
     }
     fs << "thesis_depth_mm" << depth;
     fs << "thesis_mm_per_px" << mmPerPx;
   });
   if (!s) return fail(s.message());
-  if (!result->centre_from_fov)
+  if (!result->centreFromFov)
     log::warn(
         "no circular field of view found; the thesis method used the image centre as the principal point");
   std::cout << "depth_mm  spacing_px  spacing_mm  mm_per_px  focal_px  view\n";
   for (const auto& row : table)
-    std::cout << num(row.depth_mm, 1, 8) << "  " << num(row.spacing_px, 3, 10) << "  "
-              << num(row.spacing_mm, 3, 10) << "  " << num(row.mm_per_px, 5, 9) << "  "
-              << num(row.focal_px, 2, 8) << "  " << row.view << '\n';
+    std::cout << num(row.depthMm, 1, 8) << "  " << num(row.spacingPx, 3, 10) << "  "
+              << num(row.spacingMm, 3, 10) << "  " << num(row.mmPerPx, 5, 9) << "  " << num(row.focalPx, 2, 8)
+              << "  " << row.view << '\n';
   printModel("thesis", result->model);
   // The same images through OpenCV's method, for comparison (not written).
-  options.detect_fov = false;
+  options.detectFov = false;
   auto cvModel = calib::calibrateOpenCv(views, options);
   if (cvModel) {
     printModel("opencv", *cvModel);
@@ -150,7 +150,7 @@ int run(const CalibrateArgs& args) {
   board.kind = *kind;
   board.cols = size->width;
   board.rows = size->height;
-  board.square_mm = args.square_mm;
+  board.squareMm = args.squareMm;
   calib::CalibrationViews views(board);
   const std::string patternText = std::string(calib::patternName(board.kind)) + " " + args.board;
   auto status =
@@ -164,7 +164,7 @@ int run(const CalibrateArgs& args) {
   if (!status) return fail(status.message());
 
   calib::OpenCvCalibrationOptions options;
-  if (args.fix_k3) options.flags |= cv::CALIB_FIX_K3;
+  if (args.fixK3) options.flags |= cv::CALIB_FIX_K3;
   if (!thesis) {
     auto model = calib::calibrateOpenCv(views, options);
     if (!model) return fail(model.message());
@@ -197,7 +197,7 @@ void registerCalibrate(CLI::App& app, Outcome& outcome) {
   sub->add_option("--pattern", args->pattern, "chessboard | circles | asymmetric-circles")->required();
   sub->add_option("--board", args->board, "COLSxROWS: inner corners (chessboard) or dots (circle grids)")
       ->required();
-  sub->add_option("--square", args->square_mm, "square size / dot spacing in mm")
+  sub->add_option("--square", args->squareMm, "square size / dot spacing in mm")
       ->required()
       ->check(positiveNumber(1000));
   sub->add_option("--method", args->method, "opencv (calibrateCamera) | thesis (thesis §2.2)")
@@ -211,7 +211,7 @@ void registerCalibrate(CLI::App& app, Outcome& outcome) {
   sub->add_option("--every", args->every, "videos: use every n-th frame")
       ->check(wholeNumber(1, 1000000))
       ->capture_default_str();
-  sub->add_flag("--fix-k3", args->fix_k3, "estimate k1, k2, p1, p2 only (k3 = 0)");
+  sub->add_flag("--fix-k3", args->fixK3, "estimate k1, k2, p1, p2 only (k3 = 0)");
   sub->add_option("--out", args->out, "output calibration file (OpenCV YAML)")->required();
   sub->add_option("INPUT", args->inputs, "image files, directories (sorted by name) or video files")
       ->required();

@@ -6,7 +6,6 @@ namespace ts::viewer {
 namespace {
 
 // Drawing constants of the menus and the cube (px, 0..1).
-constexpr float kLabelPx = InteractionLayer::kLabelPx;
 constexpr float kCubeEdgePx = 2.0f;
 constexpr double kHighlightAlphaGain = 1.8;
 const glm::vec4 kLabelColour{1.0f, 1.0f, 1.0f, 0.95f};

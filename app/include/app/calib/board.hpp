@@ -6,7 +6,7 @@
 //   asymmetric-circles  cols x rows dots (OpenCV's patternSize), dot (i, j) at
 //                       ((2j + i mod 2)*s, i*s): s is the spacing between
 //                       diagonal neighbours' rows, each row is 2s apart in x.
-// s = square_mm; point (i, j) is row i, column j; the board is the z = 0 plane.
+// s = squareMm; point (i, j) is row i, column j; the board is the z = 0 plane.
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
@@ -22,9 +22,9 @@ struct BoardSpec {
   PatternKind kind = PatternKind::Chessboard;
   int cols = 9;
   int rows = 6;
-  double square_mm = 10.0;
-  // Dot radius as a fraction of square_mm (circle grids only).
-  double dot_radius_fraction = 0.3;
+  double squareMm = 10.0;
+  // Dot radius as a fraction of squareMm (circle grids only).
+  double dotRadiusFraction = 0.3;
 };
 
 // "chessboard" | "circles" | "asymmetric-circles".

@@ -16,8 +16,8 @@ inline constexpr int kMinViews = 5;
 
 struct ViewDetection {
   std::string name;
-  int frame_index = 0;                    // position among all frames added
-  std::vector<cv::Point2f> image_points;  // in boardPoints() order
+  int frameIndex = 0;                    // position among all frames added
+  std::vector<cv::Point2f> imagePoints;  // in boardPoints() order
 };
 
 // Detects the board in one 8-bit image (grey or BGR); empty when not found.
@@ -50,8 +50,8 @@ class CalibrationViews {
 };
 
 struct OpenCvCalibrationOptions {
-  int flags = 0;           // cv::CALIB_* flags for calibrateCamera
-  bool detect_fov = true;  // look for the scope's circular field of view
+  int flags = 0;          // cv::CALIB_* flags for calibrateCamera
+  bool detectFov = true;  // look for the scope's circular field of view
 };
 
 // Fewer than kMinViews views → an error saying how many of how many frames showed the board.

@@ -21,17 +21,17 @@ namespace ts::calib {
 
 struct DepthScale {
   std::string view;
-  double depth_mm = 0.0;
-  double spacing_px = 0.0;  // Δpx for spacing_mm
-  double spacing_mm = 0.0;  // Δmm
-  double mm_per_px = 0.0;   // figure 2.13
-  double focal_px = 0.0;    // Δpx · Z / Δmm
+  double depthMm = 0.0;
+  double spacingPx = 0.0;  // Δpx for spacingMm
+  double spacingMm = 0.0;  // Δmm
+  double mmPerPx = 0.0;    // figure 2.13
+  double focalPx = 0.0;    // Δpx · Z / Δmm
 };
 
 struct ThesisCalibration {
   camera::CameraModel model;      // fx = fy = f, no distortion, rms from solvePnP per view
   std::vector<DepthScale> table;  // sorted by depth
-  bool centre_from_fov = false;   // false: no FOV circle, the image centre was used
+  bool centreFromFov = false;     // false: no FOV circle, the image centre was used
 };
 
 // depthsMm: one per frame added to `views` (skipped frames included), the
