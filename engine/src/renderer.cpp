@@ -572,9 +572,15 @@ Status Renderer::render(FrameContent& frame, bool* rendered) {
 }
 
 Result<cv::Mat> Renderer::renderAndRead(FrameContent& frame) {
+  cv::Mat bgr;
+  if (auto st = renderAndRead(frame, bgr); !st) return st.error();
+  return bgr;
+}
+
+Status Renderer::renderAndRead(FrameContent& frame, cv::Mat& bgr) {
   bool rendered = false;
   FrameSlot* slot = nullptr;
-  if (auto st = submitFrame(frame, true, &rendered, &slot); !st) return st.error();
+  if (auto st = submitFrame(frame, true, &rendered, &slot); !st) return st;
   if (!rendered || slot == nullptr)
     return makeError("no frame was rendered (window minimised or being resized)");
   const auto r = ctx_.device().waitForFences(*slot->fence, VK_TRUE, UINT64_MAX);
@@ -584,11 +590,11 @@ Result<cv::Mat> Renderer::renderAndRead(FrameContent& frame) {
       static_cast<std::size_t>(ext.width) * 4;  // bufferRowLength = width, 4 bytes/texel
   const cv::Mat raw(static_cast<int>(ext.height), static_cast<int>(ext.width), CV_8UC4, slot->readback.mapped,
                     rowPitch);
-  cv::Mat bgr;
   const bool bgra =
       slot->readbackFormat == vk::Format::eB8G8R8A8Unorm || slot->readbackFormat == vk::Format::eB8G8R8A8Srgb;
-  cv::cvtColor(raw, bgr, bgra ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
-  return bgr;
+  cv::cvtColor(raw, bgr,
+               bgra ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);  // reuses bgr's buffer at the same size
+  return {};
 }
 
 }  // namespace ts::gfx

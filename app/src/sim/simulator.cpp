@@ -29,7 +29,8 @@ struct Simulator::Gpu {
   gfx::Intrinsics hi;                       // the supersampled pinhole camera
   std::vector<glm::dvec2> subpixelOffsets;  // per pass, in supersampled pixels
   gfx::FrameContent content;
-  cv::Mat hiFloat, hiSum, lowFloat;
+  // Per-frame buffers, reused: a frame allocates only the images it returns.
+  cv::Mat hiBgr, hiFloat, hiSum, lowFloat;
 };
 
 namespace {
@@ -199,6 +200,8 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const gfx::Context& ctx, Mo
       sim->sensorGain_.at<float>(y, x) = static_cast<float>(cover * (1.0 - o.vignetting * q * q));
     }
   }
+  cv::merge(std::vector<cv::Mat>{sim->sensorGain_, sim->sensorGain_, sim->sensorGain_}, sim->sensorGain3_);
+  cv::compare(sim->sensorGain_, 0.0, sim->sensorInside_, cv::CMP_GT);
 
   auto gpu = std::make_unique<Gpu>();
   gpu->supersample = o.supersample;
@@ -347,12 +350,11 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
     k.cx += g.subpixelOffsets[p].x;
     k.cy += g.subpixelOffsets[p].y;
     g.renderer->setCamera(k);
-    auto img = g.renderer->renderAndRead(f);
-    if (!img) return makeError("sim: " + img.message());
+    if (auto st = g.renderer->renderAndRead(f, g.hiBgr); !st) return makeError("sim: " + st.message());
     if (p == 0) {
-      img->convertTo(g.hiSum, CV_32FC3);
+      g.hiBgr.convertTo(g.hiSum, CV_32FC3);
     } else {
-      img->convertTo(g.hiFloat, CV_32FC3);
+      g.hiBgr.convertTo(g.hiFloat, CV_32FC3);
       g.hiSum += g.hiFloat;
     }
   }
@@ -362,14 +364,18 @@ Status Simulator::renderPinhole(double tS, cv::Mat& accumulate) {
   } else {
     g.hiSum.copyTo(g.lowFloat);
   }
-  if (accumulate.empty()) accumulate = cv::Mat::zeros(g.canvasH, g.canvasW, CV_32FC3);
   accumulate += g.lowFloat;
   return {};
 }
 
 Result<cv::Mat> Simulator::renderRadiance(double tS) {
   const SceneOptions& o = script_.scene;
-  cv::Mat acc;
+  // Undistorted, the sum is the radiance returned (a new image); distorted, the remap writes the
+  // image returned and the sum is a buffer reused frame to frame.
+  cv::Mat fresh;
+  cv::Mat& acc = mapX_.empty() ? fresh : accum_;
+  acc.create(gpu_->canvasH, gpu_->canvasW, CV_32FC3);
+  acc.setTo(cv::Scalar::all(0));
   const int n = std::max(1, o.motionBlur);
   for (int k = 0; k < n; ++k) {
     const double t = n == 1 ? tS : tS + ((k + 0.5) / n - 0.5) * o.shutter / script_.fps;
@@ -382,23 +388,19 @@ Result<cv::Mat> Simulator::renderRadiance(double tS) {
   return out;
 }
 
-cv::Mat Simulator::expose(const cv::Mat& radiance, int frameIndex) const {
-  cv::Mat gain3, lit;
-  cv::merge(std::vector<cv::Mat>{sensorGain_, sensorGain_, sensorGain_}, gain3);
-  cv::multiply(radiance, gain3, lit);
+cv::Mat Simulator::expose(const cv::Mat& radiance, int frameIndex) {
+  cv::multiply(radiance, sensorGain3_, lit_);
   const double sigma = script_.scene.noiseSigma;
   if (sigma > 0) {
     // Deterministic: the stream depends only on the seed and the frame index.
     cv::RNG rng((static_cast<std::uint64_t>(script_.scene.seed) << 32) ^
                 (static_cast<std::uint64_t>(frameIndex) * 0x9E3779B97F4A7C15ull) ^ 0x5DEECE66Dull);
-    cv::Mat noise(lit.size(), CV_32FC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
-    cv::Mat inside;
-    cv::compare(sensorGain_, 0.0, inside, cv::CMP_GT);
-    cv::add(lit, noise, lit, inside);
+    noise_.create(lit_.size(), CV_32FC3);
+    rng.fill(noise_, cv::RNG::NORMAL, 0.0, sigma);
+    cv::add(lit_, noise_, lit_, sensorInside_);
   }
   cv::Mat out;
-  lit.convertTo(out, CV_8UC3);  // rounds and saturates
+  lit_.convertTo(out, CV_8UC3);  // rounds and saturates
   return out;
 }
 

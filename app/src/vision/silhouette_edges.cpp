@@ -204,10 +204,10 @@ std::optional<Line2> fitLine(std::vector<V2> pts, double minResidual) {
 std::optional<V3> hitCylinder(const V3& ray, const V3& x0, const V3& a, double r) {
   const V3 d = ray - a * ray.dot(a);
   const V3 m = -x0 - a * (-x0).dot(a);  // origin relative to axis, perpendicular part
-  const double A = d.squaredNorm(), B = 2 * d.dot(m), C = m.squaredNorm() - r * r;
-  const double disc = B * B - 4 * A * C;
-  if (disc < 0 || A <= 0) return std::nullopt;
-  const double t = (-B - std::sqrt(disc)) / (2 * A);
+  const double qa = d.squaredNorm(), qb = 2 * d.dot(m), qc = m.squaredNorm() - r * r;
+  const double disc = qb * qb - 4 * qa * qc;
+  if (disc < 0 || qa <= 0) return std::nullopt;
+  const double t = (-qb - std::sqrt(disc)) / (2 * qa);
   if (t <= 0) return std::nullopt;
   return V3(ray * t);
 }

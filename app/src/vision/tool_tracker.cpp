@@ -20,7 +20,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 struct ToolTracker::Track {
   bool initialised = false;
   Vec6 x = Vec6::Zero();
-  Mat6 P = Mat6::Identity();
+  Mat6 covariance = Mat6::Identity();
   double timeMs = 0;
   int hits = 0, misses = 0, rejects = 0;
   bool visible = false;
@@ -34,16 +34,16 @@ struct ToolTracker::Track {
   std::int64_t lastAcceptedFrame = 0;
 
   void predict(double dtS, double accel) {
-    Mat6 F = Mat6::Identity();
-    F.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * dtS;
+    Mat6 transition = Mat6::Identity();
+    transition.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * dtS;
     const double q = accel * accel;
-    Mat6 Q = Mat6::Zero();
-    Q.block<3, 3>(0, 0) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 4) / 4;
-    Q.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 3) / 2;
-    Q.block<3, 3>(3, 0) = Q.block<3, 3>(0, 3);
-    Q.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * q * dtS * dtS;
-    x = F * x;
-    P = F * P * F.transpose() + Q;
+    Mat6 processNoise = Mat6::Zero();
+    processNoise.block<3, 3>(0, 0) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 4) / 4;
+    processNoise.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity() * q * std::pow(dtS, 3) / 2;
+    processNoise.block<3, 3>(3, 0) = processNoise.block<3, 3>(0, 3);
+    processNoise.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() * q * dtS * dtS;
+    x = transition * x;
+    covariance = transition * covariance * transition.transpose() + processNoise;
   }
 };
 
@@ -161,10 +161,10 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     tr.timeMs = captureTimeMs;
 
     // Squared Mahalanobis distance of a measured position from the prediction.
-    auto innovationWith = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+    auto innovationWith = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& measurementNoise) {
       const Eigen::Vector3d nu = z - tr.x.head<3>();
-      const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
-      return nu.dot(S.ldlt().solve(nu));
+      const Eigen::Matrix3d innovationCov = tr.covariance.block<3, 3>(0, 0) + measurementNoise;
+      return nu.dot(innovationCov.ldlt().solve(nu));
     };
     // The gate weighs a measurement by its own (edge-support) covariance. Whether it agrees with
     // the prediction is judged at the nominal covariance: a weakly supported measurement claims
@@ -299,21 +299,21 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     // when the model explains it well (a fast move or a jump is not a reason to lose the tool).
     // started: the track (re)starts on this measurement (an acquisition or a restart).
     bool accepted = false, restarted = false, started = false, agrees = false;
-    auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+    auto restartAt = [&](const Eigen::Vector3d& z, const Eigen::Matrix3d& measurementNoise) {
       tr.x.head<3>() = z;
       tr.x.tail<3>().setZero();
-      tr.P = Mat6::Zero();
-      tr.P.block<3, 3>(0, 0) = R;
-      tr.P.block<3, 3>(3, 3) =
+      tr.covariance = Mat6::Zero();
+      tr.covariance.block<3, 3>(0, 0) = measurementNoise;
+      tr.covariance.block<3, 3>(3, 3) =
           Eigen::Matrix3d::Identity() * config_.startSpeedMmPerS * config_.startSpeedMmPerS;
       tr.initialised = true;
       tr.rejects = 0;
     };
     if (meas) {
       const Eigen::Vector3d z = meas->positionMm;
-      const Eigen::Matrix3d R = supportedNoise(*meas, spec, camera_.fx, config_);
+      const Eigen::Matrix3d measurementNoise = supportedNoise(*meas, spec, camera_.fx, config_);
       if (!tr.initialised || config_.stills) {
-        restartAt(z, R);
+        restartAt(z, measurementNoise);
         accepted = started = true;
       } else {
         const Eigen::Vector3d nu = z - tr.x.head<3>();
@@ -321,14 +321,14 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
           // Every measurement is weighed by its own covariance: a weakly supported one barely
           // moves the track, even where it agrees with the prediction.
           agrees = agreesWithPrediction(z);
-          const Eigen::Matrix3d S = tr.P.block<3, 3>(0, 0) + R;
-          const Eigen::Matrix<double, 6, 3> K = tr.P.block<6, 3>(0, 0) * S.inverse();
-          tr.x += K * nu;
-          tr.P = (Mat6::Identity() - K * Eigen::Matrix<double, 3, 6>::Identity()) * tr.P;
+          const Eigen::Matrix3d innovationCov = tr.covariance.block<3, 3>(0, 0) + measurementNoise;
+          const Eigen::Matrix<double, 6, 3> gain = tr.covariance.block<6, 3>(0, 0) * innovationCov.inverse();
+          tr.x += gain * nu;
+          tr.covariance = (Mat6::Identity() - gain * Eigen::Matrix<double, 3, 6>::Identity()) * tr.covariance;
           tr.rejects = 0;
           accepted = true;
         } else if (measFit.score() >= config_.restartScore || ++tr.rejects >= config_.rejectsToReset) {
-          restartAt(z, R);
+          restartAt(z, measurementNoise);
           accepted = restarted = started = true;
         }
       }
@@ -338,7 +338,7 @@ const std::vector<ToolState>& ToolTracker::process(const cv::Mat& bgr, std::int6
     bool trustedNow = false;
     if (accepted && !config_.stills) {
       const double nominalZ = std::sqrt(measurementNoise(tr.x.head<3>(), spec, camera_.fx)(2, 2));
-      const bool tight = std::sqrt(tr.P(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
+      const bool tight = std::sqrt(tr.covariance(2, 2)) <= config_.maxTrustedSigmaRatio * nominalZ;
       trustedNow = measStrong && (started ? tight : agrees && (tight || tr.confirmed));
     }
     tr.confirmed = trustedNow;

@@ -99,6 +99,9 @@ class Renderer {
   // Renders and reads the result back as a BGR8 image (off-screen or a presentable
   // swapchain image with TRANSFER_SRC), waiting for the GPU.
   Result<cv::Mat> renderAndRead(FrameContent& frame);
+  // The same into `bgr`, whose buffer is reused when it has the frame's size and type (a
+  // renderer read every frame allocates nothing after the first).
+  Status renderAndRead(FrameContent& frame, cv::Mat& bgr);
   // Waits until every submitted frame is done.
   void waitIdle();
   // Waits until the last frame submitted by render() is done (its fence signalled): the viewer's

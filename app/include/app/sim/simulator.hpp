@@ -67,7 +67,7 @@ class Simulator {
   // before vignetting, FOV and noise) at time tS, and the sensor (vignetting, FOV,
   // noise seeded by the script's seed and the frame index) turning it into BGR8.
   Result<cv::Mat> renderRadiance(double tS);
-  [[nodiscard]] cv::Mat expose(const cv::Mat& radiance, int frameIndex) const;
+  [[nodiscard]] cv::Mat expose(const cv::Mat& radiance, int frameIndex);
   [[nodiscard]] std::vector<ToolTruth> truthAt(double tS) const;
   // The script's flashes of frame `frameIndex`, added to a radiance of that frame (frame() does this).
   void addFlashes(cv::Mat& radiance, int frameIndex, const std::vector<ToolTruth>& truth) const;
@@ -75,7 +75,7 @@ class Simulator {
  private:
   Simulator() = default;
   struct Gpu;
-  Status renderPinhole(double tS, cv::Mat& accumulate);
+  Status renderPinhole(double tS, cv::Mat& accumulate);  // adds to accumulate (canvas size, CV_32FC3)
 
   MotionScript script_;
   std::vector<vision::ToolSpec> specs_;  // one per script tool, in script order
@@ -84,6 +84,10 @@ class Simulator {
   int padX_ = 0, padY_ = 0;  // canvas margin rendered around the frame for distortion
   cv::Mat mapX_, mapY_;      // output pixel -> canvas pixel (empty without distortion)
   cv::Mat sensorGain_;       // CV_32F: vignetting x FOV coverage
+  cv::Mat sensorGain3_;      // the same on 3 channels
+  cv::Mat sensorInside_;     // CV_8U: 255 where the gain is > 0 (noise is added there)
+  cv::Mat lit_, noise_;      // expose()'s buffers, reused frame to frame
+  cv::Mat accum_;            // renderRadiance()'s sum of renders when distortion remaps it
 };
 
 // The simulator as a frame source (frames 0 .. frameCount-1), with the truth of
