@@ -17,7 +17,7 @@ ToolState shaftAt(const Eigen::Vector3d& positionMm, const Eigen::Vector3d& axis
 class OutlineTest : public ::testing::Test {
  protected:
   const camera::CameraModel camera = camera::defaultCamera(640, 480);
-  const ToolSpec spec;                     // 5 mm shaft, 2 mm strip
+  const ToolSpec spec{};                   // 5 mm shaft, 2 mm strip
   const ShaftExtent own{0, 20, 2};         // 20 mm behind the strip: in the frame at 60 mm
   const ShaftExtent other{12, 150, 2};     // the tracker's occluder extent
   const Eigen::Vector3d marker{0, 0, 60};  // image (319.5, 239.5), outline 20.8 px either side
