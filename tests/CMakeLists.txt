@@ -1,13 +1,14 @@
-# Tests: GoogleTest executables registered with CTest through gtest_discover_tests.
-# Labels: unit (pure CPU), render (Vulkan off-screen), window (Xvfb).
+# Tests: GoogleTest executables registered with CTest one test per suite
+# (cmake/GTestSuites.cmake). Labels: unit (pure CPU), render (Vulkan off-screen),
+# window (Xvfb).
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(GTestSuites)
 
 # toolsight_test(NAME n SOURCES ... [LIBS ...] [LABELS ...])
 # Under a unity build (ci preset) an executable's sources are one batch, so a
 # file-local name that two of its sources define is a compile error, not a
-# silent ODR clash. ctest runs every GoogleTest case in its own process, so
-# one executable of many sources isolates its cases as many executables did.
+# silent ODR clash. ctest runs every GoogleTest suite in its own process, so
+# one executable of many sources isolates its suites as many executables did.
 function(toolsight_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
@@ -20,8 +21,7 @@ function(toolsight_test)
   endif()
   # TOOLSIGHT_VALIDATION=1: the toolsight binary run by CLI tests validates too and
   # exits non-zero on any validation message (in-process tests use VulkanTest).
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "TOOLSIGHT_VALIDATION=1"
-    DISCOVERY_TIMEOUT 60
+  toolsight_add_gtest_suites(TARGET ${T_NAME} LABELS ${T_LABELS} ENVIRONMENT "TOOLSIGHT_VALIDATION=1"
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
