@@ -5,8 +5,9 @@
 // Early ray termination and empty-space skipping through the coarse min/max grid.
 layout(set = 0, binding = 0) uniform sampler3D uVolume;  // R16 unorm
 layout(set = 0, binding = 1) uniform sampler3D uBlocks;  // RG16 unorm: min, max per block (nearest)
-// Direct volume rendering: straight colour and opacity (RGBA32F), entry 0 at the window's low
-// end, the last at its high end. Bound (unused) in the other modes too.
+// Direct volume rendering: straight colour and optical depth -log2(1 - opacity) per 1/128 of
+// the box diagonal (RGBA32F), entry 0 at the window's low end, the last at its high end.
+// Bound (unused) in the other modes too.
 layout(set = 1, binding = 0) uniform sampler1D uTransfer;
 layout(push_constant) uniform Push {
   mat4 cameraToBox;  // inverse of the box's pose, computed on the CPU
@@ -28,9 +29,9 @@ float toValue(float s) { return s * pc.values.x + pc.values.y; }
 // ray's non-uniform control flow, and costly on lavapipe).
 float sampleVolume(vec3 uvw) { return textureLod(uVolume, uvw, 0.0).r; }
 
-// Colour and opacity of value v: its place in the window (0 at the low end, 1 at the high end,
-// clamped) between the table's entries, interpolated here from two texel fetches (cheaper on
-// lavapipe than a filtered sample).
+// Colour and optical depth of value v: its place in the window (0 at the low end, 1 at the high
+// end, clamped) between the table's entries, interpolated here from two texel fetches (no
+// filter-format requirement; a filtered sample costs as much on lavapipe).
 vec4 transfer(float v, float invWidth, float lastEntry) {
   float x = clamp((v - pc.values.z) * invWidth, 0.0, 1.0) * lastEntry;
   float i0 = min(floor(x), lastEntry - 1.0);
@@ -110,7 +111,8 @@ vec4 marchRay(vec2 px) {
       best = max(best, v);
     } else if (mode == 1) {
       vec4 s = transfer(v, invWidth, lastEntry);
-      s.a = 1.0 - pow(1.0 - clamp(s.a, 0.0, 1.0), alphaExponent);
+      // Opacity for this step: 1 - (1 - a)^(128 / steps) = 1 - 2^(-depth · 128 / steps).
+      s.a = 1.0 - exp2(-s.a * alphaExponent);
       acc.rgb += (1.0 - acc.a) * s.a * s.rgb;
       acc.a += (1.0 - acc.a) * s.a;
       if (acc.a > 0.985) break;  // early ray termination

@@ -87,7 +87,7 @@ struct Renderer::VolumeStream {
 inline constexpr std::size_t kMaxSlabCopies = 8;
 
 struct Renderer::TransferGpu {
-  GpuImage table;  // RGBA32F 1D: straight colour and opacity
+  GpuImage table;  // RGBA32F 1D: straight colour and optical depth -log2(1 - opacity)
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet set{nullptr};
   // Places in the window (0 low end, 1 high end) up to which the table is transparent:

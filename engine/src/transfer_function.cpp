@@ -1,8 +1,12 @@
 // Transfer functions: a table of colour and opacity uploaded once as a 1D
-// RGBA32F texture, read with texel fetches (no filtering needed), with its own
+// RGBA32F texture of colour and optical depth (-log2(1 - opacity), so the march
+// corrects a sample's opacity for its step with one exp2 instead of a pow), read
+// with two texel fetches and a linear blend (no filtering needed), with its own
 // descriptor set (set 1 of the volume pipelines).
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <vector>
 
 #include "engine/renderer.hpp"
 #include "renderer_internal.hpp"
@@ -11,6 +15,9 @@ namespace ts::gfx {
 namespace {
 
 constexpr vk::Format kTransferFormat = vk::Format::eR32G32B32A32Sfloat;
+// Optical depth stored for an opaque entry (opacity 1): at the finest step (2048 per
+// diagonal, exponent 128/2048) the march's 1 - 2^(-512/16) is still 1 in float.
+constexpr float kOpaqueDepth = 512.0f;
 
 Status checkEntries(const TransferFunction& t) {
   const std::size_t n = t.entries.size();
@@ -42,6 +49,17 @@ float transparentUpTo(const TransferFunction& t) {
   return std::numeric_limits<float>::infinity();
 }
 
+// The texels: colour as given, opacity a as optical depth -log2(1 - a) (in double: exact
+// for small a), kOpaqueDepth for a = 1.
+std::vector<glm::vec4> texels(const TransferFunction& t) {
+  std::vector<glm::vec4> out(t.entries);
+  for (glm::vec4& e : out) {
+    e.a = e.a < 1.0f ? static_cast<float>(-std::log1p(-static_cast<double>(e.a)) / std::numbers::ln2)
+                     : kOpaqueDepth;
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Renderer::TransferGpu>> Renderer::uploadTransfer(const TransferFunction& t) {
@@ -53,7 +71,8 @@ Result<std::unique_ptr<Renderer::TransferGpu>> Renderer::uploadTransfer(const Tr
   if (!img) return img.error();
   gpu->table = std::move(img).value();
   static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "tightly packed RGBA32F texels");
-  if (auto st = uploadImage(ctx_, gpu->table, t.entries.data(), t.entries.size() * sizeof(glm::vec4)); !st)
+  const std::vector<glm::vec4> data = texels(t);
+  if (auto st = uploadImage(ctx_, gpu->table, data.data(), data.size() * sizeof(glm::vec4)); !st)
     return st.error();
   try {
     const vk::DescriptorPoolSize size{vk::DescriptorType::eCombinedImageSampler, 1};
