@@ -14,3 +14,9 @@ set_source_files_properties(board_renderer.cpp PROPERTIES COMPILE_OPTIONS "$<$<C
 # toolsight_test_main: the tests' main (GoogleTest under the product's heap policy).
 add_library(toolsight_test_main STATIC test_main.cpp)
 target_link_libraries(toolsight_test_main PUBLIC GTest::gtest PRIVATE toolsight_core toolsight_warnings)
+# toolsight_keep_loaded (sanitizer builds): the dlclose that tools/test --asan
+# preloads so LeakSanitizer can name the library of a leak (keep_libraries_loaded.cpp).
+# Not instrumented: a preloaded library comes before the ASan runtime.
+if(TOOLSIGHT_SANITIZE)
+  add_library(toolsight_keep_loaded SHARED keep_libraries_loaded.cpp)
+endif()
