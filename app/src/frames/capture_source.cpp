@@ -1,6 +1,7 @@
 #include "app/frames/capture_source.hpp"
 
 #include <filesystem>
+#include <opencv2/videoio/registry.hpp>
 
 #include "core/log.hpp"
 
@@ -9,6 +10,18 @@ namespace {
 
 // A file's frames that fail to decode are skipped; this many in a row end the stream.
 constexpr int kMaxUndecodableInARow = 100;
+
+// A file through OpenCV's stream backends in their order, less gPhoto2: it reads
+// cameras, not files, and given a file no other backend opens it enumerates the
+// USB bus (libgphoto2's port driver then leaks libusb's device list: 22 kB in
+// 5 007 allocations per junk video, seen by LeakSanitizer).
+bool openVideoFile(cv::VideoCapture& cap, const std::string& path) {
+  for (const cv::VideoCaptureAPIs api : cv::videoio_registry::getStreamBackends()) {
+    if (api == cv::CAP_GPHOTO2) continue;
+    if (cap.open(path, api) && cap.isOpened()) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -28,7 +41,7 @@ Result<std::unique_ptr<FrameSource>> CaptureSource::openFile(const std::string& 
   s->name_ = path;
   s->loop_ = options.loop;
   try {
-    if (!s->cap_.open(path) || !s->cap_.isOpened()) return makeError(path + ": cannot be opened as a video");
+    if (!openVideoFile(s->cap_, path)) return makeError(path + ": cannot be opened as a video");
   } catch (const cv::Exception& e) {
     return makeError(path + ": cannot be opened as a video (" + e.err + ")");
   }
