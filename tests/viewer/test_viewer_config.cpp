@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -86,6 +87,22 @@ TEST(ViewerConfig, AMissingFileOrAFolderIsNamed) {
             "/nonexistent/toolsight.toml: no such file");
   EXPECT_EQ(loadViewerConfig(TOOLSIGHT_SOURCE_DIR, c).message(),
             std::string(TOOLSIGHT_SOURCE_DIR) + ": is a directory, not a TOML file");
+}
+
+// Negative zero is a float in the printed TOML ("-0" would be TOML's integer 0, read back as +0):
+// found by fuzz_viewer_config (tests/fuzz/corpus/viewer_config/negative_zero_time.toml).
+TEST(ViewerConfig, NegativeZeroPrintsAsAFloatAndReadsBackTheSame) {
+  ViewerConfig a;
+  ASSERT_TRUE(
+      parseViewerConfig("[contour]\nballoon = -0.0\n[[run.key]]\nt = -0.0\nkey = \"G\"\n", "v.toml", "/", a));
+  const std::string printed = toToml(a);
+  EXPECT_NE(printed.find("\nballoon = -0.0\n"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("\nt = -0.0\n"), std::string::npos) << printed;
+  ViewerConfig b;
+  ASSERT_TRUE(parseViewerConfig(printed, "printed", "/", b));
+  EXPECT_EQ(toToml(b), printed);
+  ASSERT_EQ(b.keys.size(), 1u);
+  EXPECT_TRUE(std::signbit(b.keys[0].tS));
 }
 
 // --print-config writes what the file reads back to the same configuration.

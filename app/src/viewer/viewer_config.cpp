@@ -269,6 +269,15 @@ Status loadViewerConfig(const fs::path& path, ViewerConfig& config) {
 
 namespace {
 
+// A double as TOML text that reads back as the same double: the shortest round-trip form,
+// except that negative zero is written "-0.0" (TOML's "-0" is the integer 0, which reads
+// back as +0, so the printed configuration would not print the same again).
+std::string tomlNumber(double v) {
+  std::string s = roundTripText(v);
+  if (s == "-0") s = "-0.0";
+  return s;
+}
+
 // The [menu] table as read (every layout key kept) with the effective mode, or only the mode.
 std::string menuSection(const ViewerConfig& c) {
   const std::string mode(interaction::menuModeName(c.menu.mode));
@@ -287,11 +296,11 @@ std::string menuSection(const ViewerConfig& c) {
 std::string contourSection(const interaction::ContourRefineParams& p) {
   std::ostringstream os;
   os << "[contour]\nrefine = \"" << interaction::contourRefineName(p.method)
-     << "\"\nalpha = " << roundTripText(p.snake.alpha) << "\nbeta = " << roundTripText(p.snake.beta)
-     << "\nkappa = " << roundTripText(p.snake.kappa) << "\nballoon = " << roundTripText(p.snake.balloon)
-     << "\nanchor_weight = " << roundTripText(p.snake.anchorWeight) << "\nsigmas = [";
+     << "\"\nalpha = " << tomlNumber(p.snake.alpha) << "\nbeta = " << tomlNumber(p.snake.beta)
+     << "\nkappa = " << tomlNumber(p.snake.kappa) << "\nballoon = " << tomlNumber(p.snake.balloon)
+     << "\nanchor_weight = " << tomlNumber(p.snake.anchorWeight) << "\nsigmas = [";
   for (std::size_t i = 0; i < p.snake.sigmas.size(); ++i)
-    os << (i ? ", " : "") << roundTripText(p.snake.sigmas[i]);
+    os << (i ? ", " : "") << tomlNumber(p.snake.sigmas[i]);
   os << "]\nmax_iterations = " << p.snake.maxIterationsPerPass << "\n\n";
   return os.str();
 }
@@ -313,20 +322,19 @@ std::string toToml(const ViewerConfig& c) {
      << "scans = " << q(c.scans) << "\n"
      << "volume = " << q(c.volume) << "\n"
      << "mode = " << q(c.mode) << "\n\n"
-     << "[cube]\ncentre_mm = [" << roundTripText(c.cube.centreMm[0]) << ", "
-     << roundTripText(c.cube.centreMm[1]) << ", " << roundTripText(c.cube.centreMm[2])
-     << "]\nside_mm = " << roundTripText(c.cube.sideMm) << "\n\n"
+     << "[cube]\ncentre_mm = [" << tomlNumber(c.cube.centreMm[0]) << ", " << tomlNumber(c.cube.centreMm[1])
+     << ", " << tomlNumber(c.cube.centreMm[2]) << "]\nside_mm = " << tomlNumber(c.cube.sideMm) << "\n\n"
      << contourSection(c.contour) << "[switch]\nsource = " << q(c.switchSource) << "\n\n"
      << menuSection(c) << "[overlays]\nmarkers = " << b(c.overlays.markers)
      << "\nstatus = " << b(c.overlays.status) << "\nvolume = " << b(c.overlays.volume) << "\n\n"
      << "[run]\nout = " << q(c.out) << "\nevents = " << q(c.events) << "\nframes = " << c.frames
      << "\nheadless = " << b(c.headless) << "\nlockstep = " << b(c.lockstep)
      << "\nrealtime = " << b(c.realtime) << "\nvideo = " << b(c.video) << "\nloop = " << b(c.loop)
-     << "\npredict = " << b(c.predict) << "\nfps = " << roundTripText(c.fps) << "\nwidth = " << c.width
+     << "\npredict = " << b(c.predict) << "\nfps = " << tomlNumber(c.fps) << "\nwidth = " << c.width
      << "\nheight = " << c.height << "\nscan_width = " << c.scanWidth << "\nscan_height = " << c.scanHeight
      << "\n";
   for (const ScriptedKey& k : c.keys)
-    os << "\n[[run.key]]\nt = " << roundTripText(k.tS) << "\nkey = " << q(k.key) << "\n";
+    os << "\n[[run.key]]\nt = " << tomlNumber(k.tS) << "\nkey = " << q(k.key) << "\n";
   return os.str();
 }
 
