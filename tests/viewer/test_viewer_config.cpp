@@ -89,7 +89,7 @@ TEST(ViewerConfig, AMissingFileOrAFolderIsNamed) {
             std::string(TOOLSIGHT_SOURCE_DIR) + ": is a directory, not a TOML file");
 }
 
-// Negative zero is a float in the printed TOML ("-0" would be TOML's integer 0, read back as +0):
+// Numbers are printed as TOML floats: negative zero as "-0.0" ("-0" would be the integer 0, read back as +0):
 // found by fuzz_viewer_config (tests/fuzz/corpus/viewer_config/negative_zero_time.toml).
 TEST(ViewerConfig, NegativeZeroPrintsAsAFloatAndReadsBackTheSame) {
   ViewerConfig a;
@@ -103,6 +103,18 @@ TEST(ViewerConfig, NegativeZeroPrintsAsAFloatAndReadsBackTheSame) {
   EXPECT_EQ(toToml(b), printed);
   ASSERT_EQ(b.keys.size(), 1u);
   EXPECT_TRUE(std::signbit(b.keys[0].tS));
+}
+
+// A whole number past 64 bits is printed as a float too (found by fuzz_viewer_config,
+// tests/fuzz/corpus/viewer_config/centre_past_64_bits.toml).
+TEST(ViewerConfig, AWholeNumberPast64BitsPrintsAsAFloat) {
+  ViewerConfig a;
+  ASSERT_TRUE(parseViewerConfig("[cube]\ncentre_mm = [0, 0, 3333333333333333333333.0]\n", "v.toml", "/", a));
+  const std::string printed = toToml(a);
+  EXPECT_NE(printed.find("centre_mm = [0.0, 0.0, 3333333333333333508096.0]"), std::string::npos) << printed;
+  ViewerConfig b;
+  ASSERT_TRUE(parseViewerConfig(printed, "printed", "/", b));
+  EXPECT_EQ(toToml(b), printed);
 }
 
 // --print-config writes what the file reads back to the same configuration.

@@ -269,12 +269,13 @@ Status loadViewerConfig(const fs::path& path, ViewerConfig& config) {
 
 namespace {
 
-// A double as TOML text that reads back as the same double: the shortest round-trip form,
-// except that negative zero is written "-0.0" (TOML's "-0" is the integer 0, which reads
-// back as +0, so the printed configuration would not print the same again).
+// A double as a TOML float that reads back as the same double: the shortest round-trip form,
+// with ".0" added where that form has neither a point nor an exponent. TOML reads such text as an
+// integer, which would lose a negative zero ("-0" is the integer 0) and refuse a value past 64 bits
+// ("3333333333333333508096").
 std::string tomlNumber(double v) {
   std::string s = roundTripText(v);
-  if (s == "-0") s = "-0.0";
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
 }
 
