@@ -117,6 +117,20 @@ TEST(ViewerConfig, AWholeNumberPast64BitsPrintsAsAFloat) {
   EXPECT_EQ(toToml(b), printed);
 }
 
+// Strings are printed as one escaped basic string: toml++'s multi-line form would lose a leading
+// newline (found by fuzz_viewer_config, tests/fuzz/corpus/viewer_config/volume_with_control_escapes.toml).
+TEST(ViewerConfig, AStringStartingWithANewlinePrintsEscapedAndReadsBackTheSame) {
+  ViewerConfig a;
+  ASSERT_TRUE(parseViewerConfig("volume = \"\\nct\\fx\"\n", "v.toml", "/", a));
+  EXPECT_EQ(a.volume, "/\nct\fx");  // relative to the file's folder, "/"
+  const std::string printed = toToml(a);
+  EXPECT_NE(printed.find("\nvolume = \"/\\nct\\fx\"\n"), std::string::npos) << printed;
+  ViewerConfig b;
+  ASSERT_TRUE(parseViewerConfig(printed, "printed", "/", b));
+  EXPECT_EQ(b.volume, a.volume);
+  EXPECT_EQ(toToml(b), printed);
+}
+
 // --print-config writes what the file reads back to the same configuration.
 TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
   ViewerConfig a;

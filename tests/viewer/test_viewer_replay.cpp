@@ -87,7 +87,7 @@ TEST_F(ViewReplay, AReplayWritesTheSameEventsAndFramesAsTheRecordedSession) {
   EXPECT_EQ(readWholeFile(rec / "events.jsonl"), readWholeFile(dir_ / "a" / "events.jsonl"));
   const std::string config = readWholeFile(rec / "config.toml");
   EXPECT_NE(config.find("[[run.key]]\nt = 2"), std::string::npos) << config;  // the key, as applied
-  EXPECT_NE(config.find("calibration = 'camera.yml'"), std::string::npos) << config;
+  EXPECT_NE(config.find("calibration = \"camera.yml\""), std::string::npos) << config;
   EXPECT_NE(config.find("band_inner = 0.5"), std::string::npos) << config;  // the menu layout
   const std::vector<std::string> sw = lines(rec / "switch.csv");
   EXPECT_EQ(std::count_if(sw.begin(), sw.end(),

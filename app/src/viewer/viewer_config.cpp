@@ -269,6 +269,14 @@ Status loadViewerConfig(const fs::path& path, ViewerConfig& config) {
 
 namespace {
 
+// toml++'s printing without its multi-line, literal and real-tab string forms: every string is
+// one escaped basic string. TOML drops the newline right after an opening """, so a value that
+// starts with one would not read back the same.
+constexpr toml::format_flags kPrintFlags =
+    toml::toml_formatter::default_flags &
+    ~(toml::format_flags::allow_multi_line_strings | toml::format_flags::allow_literal_strings |
+      toml::format_flags::allow_real_tabs_in_strings);
+
 // A double as a TOML float that reads back as the same double: the shortest round-trip form,
 // with ".0" added where that form has neither a point nor an exponent. TOML reads such text as an
 // integer, which would lose a negative zero ("-0" is the integer 0) and refuse a value past 64 bits
@@ -290,7 +298,7 @@ std::string menuSection(const ViewerConfig& c) {
   if (!root["menu"].is_table()) root.insert_or_assign("menu", toml::table{});
   root["menu"].as_table()->insert_or_assign("mode", mode);
   std::ostringstream os;
-  os << root << "\n\n";
+  os << toml::toml_formatter{root, kPrintFlags} << "\n\n";
   return os.str();
 }
 
@@ -311,7 +319,7 @@ std::string contourSection(const interaction::ContourRefineParams& p) {
 std::string toToml(const ViewerConfig& c) {
   auto q = [](const std::string& s) {
     std::ostringstream os;
-    os << toml::value<std::string>(s);
+    os << toml::toml_formatter{toml::value<std::string>(s), kPrintFlags};
     return os.str();
   };
   auto b = [](bool v) { return v ? "true" : "false"; };
