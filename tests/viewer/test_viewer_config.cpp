@@ -131,6 +131,14 @@ TEST(ViewerConfig, AStringStartingWithANewlinePrintsEscapedAndReadsBackTheSame) 
   EXPECT_EQ(toToml(b), printed);
 }
 
+// A float past 64 bits where an integer is expected is refused, never converted (found by
+// fuzz_viewer_config under UBSan, tests/fuzz/corpus/viewer_config/frames_float_past_64_bits.toml).
+TEST(ViewerConfig, AFloatWhereAnIntegerIsExpectedIsRefused) {
+  ViewerConfig c;
+  EXPECT_EQ(parseViewerConfig("[run]\nframes = 1.2e53\n", "v.toml", "/", c).message(),
+            "v.toml: run.frames: expected an integer");
+}
+
 // --print-config writes what the file reads back to the same configuration.
 TEST(ViewerConfig, ThePrintedConfigurationReadsBackTheSame) {
   ViewerConfig a;

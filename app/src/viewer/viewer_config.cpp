@@ -51,8 +51,10 @@ class TableReader {
   void integer(const std::string& key, std::int64_t lo, std::int64_t hi,
                const std::function<void(std::int64_t)>& set) {
     readers_[key] = [this, key, lo, hi, set](const toml::node& n) -> Status {
-      auto v = n.value<std::int64_t>();
-      if (!n.is_integer() || !v) return err(key, "expected an integer");
+      // Only an integer node is asked for its value: toml++ converts a float to an integer
+      // without a range check (undefined past 64 bits).
+      const auto v = n.is_integer() ? n.value<std::int64_t>() : std::nullopt;
+      if (!v) return err(key, "expected an integer");
       if (*v < lo || *v > hi)
         return err(
             key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
